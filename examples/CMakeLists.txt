@@ -1,0 +1,5 @@
+foreach(example IN ITEMS grid_world llm_client cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${example}/CMakeLists.txt)
+    add_subdirectory(${example})
+  endif()
+endforeach()
