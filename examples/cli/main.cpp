@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+/// \file The `tandem` command-line tool: formulas, automata, language, plans and the demo.
+///
+/// Exit status: 0 on success, 1 when the answer is "no" or an input was bad, 2 on a usage
+/// error (see shared CLI contract in the README).
+
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <tandem/version.hpp>
+
+#include "args.hpp"
+#include "commands.hpp"
+
+namespace {
+
+void print_usage(std::ostream& out) {
+  out << "usage: tandem <command> [options] [arguments]\n\ncommands:\n";
+  for (const auto& c : tandem::cli::commands()) out << "  " << c.name << "\t" << c.summary << "\n";
+  out << "\n'tandem <command> --help' tells more. tandem " TANDEM_VERSION "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    print_usage(args.empty() ? std::cerr : std::cout);
+    return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "--version") {
+    std::cout << "tandem " TANDEM_VERSION "\n";
+    return 0;
+  }
+  const std::string name = args[0];
+  args.erase(args.begin());
+  for (const auto& c : tandem::cli::commands()) {
+    if (c.name != name) continue;
+    try {
+      return c.run(args, std::cin, std::cout, std::cerr);
+    } catch (const tandem::cli::UsageError& e) {
+      std::cerr << "tandem " << name << ": " << e.what() << "\n(try 'tandem " << name
+                << " --help')\n";
+      return 2;
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return 1;
+    }
+  }
+  std::cerr << "tandem: unknown command '" << name << "'\n";
+  print_usage(std::cerr);
+  return 2;
+}

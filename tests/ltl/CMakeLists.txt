@@ -1,0 +1,5 @@
+# Every *_test.cpp here joins one executable for the stage; keep the files few and focused.
+file(GLOB ltl_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(ltl_test_sources)
+  tandem_add_test_suite(ltl_tests ${ltl_test_sources})
+endif()
