@@ -18,8 +18,36 @@ function(tandem_add_test_suite name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(stage IN ITEMS ltl automata plan nl grid_world llm_client headers link static)
+option(TANDEM_HEADER_CHECKS "Compile every public header alone" ON)
+
+foreach(stage IN ITEMS ltl automata plan nl grid_world llm_client link static)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()
 endforeach()
+
+if(TANDEM_HEADER_CHECKS)
+  add_subdirectory(headers)
+endif()
+
+# Consumers: an installed package found with find_package, and a vendored add_subdirectory.
+if(TANDEM_INSTALL AND NOT TANDEM_SANITIZE)
+  set(consumer_prefix ${CMAKE_CURRENT_BINARY_DIR}/package-prefix)
+  add_test(NAME "package: install the library"
+    COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${consumer_prefix})
+  set_tests_properties("package: install the library" PROPERTIES FIXTURES_SETUP tandem_installed)
+  add_test(NAME "package: a consumer builds with find_package(tandem)"
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/package
+      ${CMAKE_CURRENT_BINARY_DIR}/package-consumer --build-generator ${CMAKE_GENERATOR}
+      --build-options -DCMAKE_PREFIX_PATH=${consumer_prefix} -DCMAKE_BUILD_TYPE=Release
+      --test-command consumer)
+  set_tests_properties("package: a consumer builds with find_package(tandem)" PROPERTIES
+    FIXTURES_REQUIRED tandem_installed PASS_REGULAR_EXPRESSION "consumer: task")
+  add_test(NAME "package: a consumer builds with add_subdirectory"
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/subproject
+      ${CMAKE_CURRENT_BINARY_DIR}/subproject-consumer --build-generator ${CMAKE_GENERATOR}
+      --build-options -DTANDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_BUILD_TYPE=Release
+      --test-command consumer)
+  set_tests_properties("package: a consumer builds with add_subdirectory" PROPERTIES
+    PASS_REGULAR_EXPRESSION "consumer: task")
+endif()

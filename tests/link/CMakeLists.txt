@@ -1,0 +1,8 @@
+# Two translation units include the whole library and link into one program: no duplicate
+# symbols (every non-template function in a header is inline), one formula table.
+add_executable(link_test link_a.cpp link_b.cpp)
+target_link_libraries(link_test PRIVATE tandem::tandem tandem_warnings)
+set_target_properties(link_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+add_test(NAME "link: two translation units share one formula table" COMMAND link_test)
+set_tests_properties("link: two translation units share one formula table" PROPERTIES
+  PASS_REGULAR_EXPRESSION "one table: yes")
