@@ -91,8 +91,8 @@ class Args {
       used = 0;
     }
     if (used != v->size() || v->empty() || x < lo || x > hi)
-      throw UsageError("--" + name + " must be a whole number from " + std::to_string(lo) +
-                       " to " + std::to_string(hi) + ", not '" + *v + "'");
+      throw UsageError("--" + name + " must be a whole number from " + std::to_string(lo) + " to " +
+                       std::to_string(hi) + ", not '" + *v + "'");
     return x;
   }
   const std::vector<std::string>& positional() const { return positional_; }

@@ -12,11 +12,11 @@
 #ifdef NDEBUG
 #define TANDEM_ASSERT(cond) static_cast<void>(0)
 #else
-#define TANDEM_ASSERT(cond)                                                             \
-  ((cond) ? static_cast<void>(0)                                                        \
-          : (std::fprintf(stderr, "%s:%d: tandem internal error: %s\n", __FILE__, __LINE__, \
-                          #cond),                                                       \
-             std::abort()))
+#define TANDEM_ASSERT(cond)                                                                      \
+  ((cond)                                                                                        \
+       ? static_cast<void>(0)                                                                    \
+       : (std::fprintf(stderr, "%s:%d: tandem internal error: %s\n", __FILE__, __LINE__, #cond), \
+          std::abort()))
 #endif
 
 namespace tandem {

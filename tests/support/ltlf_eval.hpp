@@ -132,7 +132,9 @@ class LtlfEvaluator {
         for (std::size_t i = 0; i < n; ++i) {
           const bool x = a[i] != 0;
           const bool y = b[i] != 0;
-          r[i] = f.op() == Op::implication ? (!x || y) : f.op() == Op::equivalence ? x == y : x != y;
+          r[i] = f.op() == Op::implication   ? (!x || y)
+                 : f.op() == Op::equivalence ? x == y
+                                             : x != y;
         }
         break;
       }

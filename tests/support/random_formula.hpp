@@ -16,7 +16,8 @@ namespace tandem::testing {
 class RandomFormulas {
  public:
   RandomFormulas(std::uint64_t seed, unsigned num_aps) : rng_(seed) {
-    for (unsigned i = 0; i < num_aps; ++i) aps_.push_back(ltl::Formula::ap("p" + std::to_string(i)));
+    for (unsigned i = 0; i < num_aps; ++i)
+      aps_.push_back(ltl::Formula::ap("p" + std::to_string(i)));
   }
   RandomFormulas(std::uint64_t seed, const std::vector<std::string>& names) : rng_(seed) {
     for (const auto& n : names) aps_.push_back(ltl::Formula::ap(n));
@@ -37,7 +38,8 @@ class RandomFormulas {
       // Constants are rare but present.
       return pick(4) == 0 ? ltl::Formula::constant(k == aps_.size()) : aps_[pick(aps_.size())];
     }
-    if (size == 2 || pick(3) == 0) return ltl::Formula::unop(unary_[pick(unary_.size())], (*this)(size - 1));
+    if (size == 2 || pick(3) == 0)
+      return ltl::Formula::unop(unary_[pick(unary_.size())], (*this)(size - 1));
     const unsigned left = 1 + static_cast<unsigned>(pick(size - 2));
     const ltl::Formula a = (*this)(left);
     const ltl::Formula b = (*this)(size - 1 - left);
@@ -55,11 +57,12 @@ class RandomFormulas {
 
   std::mt19937_64 rng_;
   std::vector<ltl::Formula> aps_;
-  std::vector<ltl::Op> unary_{ltl::Op::negation, ltl::Op::next,    ltl::Op::strong_next,
-                              ltl::Op::finally,  ltl::Op::globally};
-  std::vector<ltl::Op> binary_{ltl::Op::conjunction, ltl::Op::disjunction,   ltl::Op::implication,
-                               ltl::Op::equivalence, ltl::Op::exclusive_or,  ltl::Op::until,
-                               ltl::Op::release,     ltl::Op::weak_until,    ltl::Op::strong_release};
+  std::vector<ltl::Op> unary_{ltl::Op::negation, ltl::Op::next, ltl::Op::strong_next,
+                              ltl::Op::finally, ltl::Op::globally};
+  std::vector<ltl::Op> binary_{
+      ltl::Op::conjunction, ltl::Op::disjunction,  ltl::Op::implication,
+      ltl::Op::equivalence, ltl::Op::exclusive_or, ltl::Op::until,
+      ltl::Op::release,     ltl::Op::weak_until,   ltl::Op::strong_release};
 };
 
 }  // namespace tandem::testing

@@ -161,9 +161,7 @@ inline Formula finally(Formula f) { return Formula::unop(Op::finally, f); }
 inline Formula globally(Formula f) { return Formula::unop(Op::globally, f); }
 inline Formula implies(Formula a, Formula b) { return Formula::binop(Op::implication, a, b); }
 inline Formula equiv(Formula a, Formula b) { return Formula::binop(Op::equivalence, a, b); }
-inline Formula exclusive_or(Formula a, Formula b) {
-  return Formula::binop(Op::exclusive_or, a, b);
-}
+inline Formula exclusive_or(Formula a, Formula b) { return Formula::binop(Op::exclusive_or, a, b); }
 inline Formula until(Formula a, Formula b) { return Formula::binop(Op::until, a, b); }
 inline Formula release(Formula a, Formula b) { return Formula::binop(Op::release, a, b); }
 inline Formula weak_until(Formula a, Formula b) { return Formula::binop(Op::weak_until, a, b); }
@@ -184,9 +182,7 @@ inline std::size_t interned_node_count() { return detail::node_table().size(); }
 
 namespace detail {
 
-inline std::uint8_t leaf_props() {
-  return prop_boolean | prop_cosafe | prop_safety | prop_nnf;
-}
+inline std::uint8_t leaf_props() { return prop_boolean | prop_cosafe | prop_safety | prop_nnf; }
 
 inline std::uint8_t compute_props(Op op, const Node* const* kids, std::uint32_t arity) {
   auto has = [](const Node* n, std::uint8_t bit) { return (n->props & bit) != 0; };
@@ -323,9 +319,8 @@ inline Formula build_nary(Op op, std::span<const Formula> operands) {
       kids.push_back(n);
     }
   }
-  std::sort(kids.begin(), kids.end(), [](const Node* a, const Node* b) {
-    return structural_less(a, b);
-  });
+  std::sort(kids.begin(), kids.end(),
+            [](const Node* a, const Node* b) { return structural_less(a, b); });
   kids.erase(std::unique(kids.begin(), kids.end()), kids.end());
   if (kids.empty()) return Formula::from_node(neutral);
   if (kids.size() == 1) return Formula::from_node(kids[0]);
@@ -333,9 +328,8 @@ inline Formula build_nary(Op op, std::span<const Formula> operands) {
   for (const Node* k : kids) {
     if (k->op != Op::negation) continue;
     const Node* inner = k->kids[0];
-    auto it = std::lower_bound(kids.begin(), kids.end(), inner, [](const Node* a, const Node* b) {
-      return structural_less(a, b);
-    });
+    auto it = std::lower_bound(kids.begin(), kids.end(), inner,
+                               [](const Node* a, const Node* b) { return structural_less(a, b); });
     if (it != kids.end() && *it == inner) return Formula::from_node(absorbing);
   }
   return Formula::from_node(make(op, kids.data(), static_cast<std::uint32_t>(kids.size())));

@@ -56,11 +56,11 @@ namespace detail {
 
 /// Cached syntactic properties of a node, computed once when it is interned.
 enum PropertyBit : std::uint8_t {
-  prop_boolean = 1U << 0,  ///< no temporal operator below
-  prop_cosafe = 1U << 1,   ///< syntactic guarantee (co-safety) formula
-  prop_safety = 1U << 2,   ///< syntactic safety formula
-  prop_nnf = 1U << 3,      ///< negation normal form: ! only on atoms; no xor, ->, <->
-  prop_has_next = 1U << 4, ///< contains X or X[!]
+  prop_boolean = 1U << 0,   ///< no temporal operator below
+  prop_cosafe = 1U << 1,    ///< syntactic guarantee (co-safety) formula
+  prop_safety = 1U << 2,    ///< syntactic safety formula
+  prop_nnf = 1U << 3,       ///< negation normal form: ! only on atoms; no xor, ->, <->
+  prop_has_next = 1U << 4,  ///< contains X or X[!]
 };
 
 /// An immutable formula node. Nodes are created only by the table below, never freed
