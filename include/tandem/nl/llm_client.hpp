@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// \file The `LlmClient` concept: chat messages in, text out. The library holds no
+/// networking; `examples/llm_client` supplies an OpenAI-compatible HTTP model of it.
+///
+/// Valid expressions (`c` a `C&`, `r` a `const ChatRequest&`):
+///
+/// | expression      | type           | meaning                                              |
+/// |-----------------|----------------|------------------------------------------------------|
+/// | `c.complete(r)` | `ChatResponse` | the model's answer to `r.messages`; throws LlmError  |
+///
+/// A client honours what it can of the request (temperature, max_tokens, stop, seed,
+/// grammar) and ignores what its server cannot do; `grammar` is a GBNF grammar
+/// (`tandem/nl/gbnf.hpp`) that a constraining server (llama.cpp's `grammar`) applies.
+
+#include <concepts>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <tandem/config.hpp>
+
+namespace tandem::nl {
+
+/// One message of a chat: `role` is "system", "user" or "assistant".
+struct ChatMessage {
+  std::string role;
+  std::string content;
+  friend bool operator==(const ChatMessage&, const ChatMessage&) = default;
+};
+
+/// A chat-completion request.
+struct ChatRequest {
+  std::vector<ChatMessage> messages;
+  double temperature = 0.0;
+  int max_tokens = 256;
+  std::vector<std::string> stop;
+  std::optional<std::uint64_t> seed;
+  /// A GBNF grammar that constrains decoding, for servers that support it.
+  std::optional<std::string> grammar;
+};
+
+/// A chat-completion answer.
+struct ChatResponse {
+  std::string text;           ///< the assistant message's content
+  std::string finish_reason;  ///< "stop", "length", ... (empty when the server said none)
+  std::string model;          ///< the model the server says answered (may be empty)
+};
+
+/// A model server could not answer (after the client's own retries): the message says
+/// what happened (HTTP status and the server's message, a timeout, malformed JSON, ...).
+class LlmError : public Error {
+ public:
+  using Error::Error;
+};
+
+namespace detail {
+
+/// `c.complete(request)` returns a `ChatResponse`.
+template <class C>
+concept HasComplete = requires(C& c, const ChatRequest& r) {
+  { c.complete(r) } -> std::same_as<ChatResponse>;
+};
+
+}  // namespace detail
+
+/// A chat model (see the table above).
+template <class C>
+concept LlmClient = detail::HasComplete<C>;
+
+/// Checks `C` against `LlmClient` with a readable message; use as
+/// `static_assert(check_llm_client<C>())`.
+template <class C>
+constexpr bool check_llm_client() {
+  static_assert(detail::HasComplete<C>,
+                "tandem::nl::LlmClient: C must provide `ChatResponse complete(const "
+                "ChatRequest&)`; see tandem/nl/llm_client.hpp");
+  return detail::HasComplete<C>;
+}
+
+}  // namespace tandem::nl
