@@ -1,0 +1,322 @@
+// SPDX-License-Identifier: MIT
+/// \file Grid maps, distance fields and the motion layer (prioritized planning, CBS).
+
+#include <cstdint>
+#include <deque>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <tandem_grid/distance.hpp>
+#include <tandem_grid/grid.hpp>
+#include <tandem_grid/mapf.hpp>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "grid_world/path_checker.hpp"
+
+using namespace tandem::grid;
+namespace tt = tandem::testing;
+
+namespace {
+
+/// Independent BFS distance (a plain deque over (x, y)), for cross-checking.
+int bfs_distance(const Grid& g, Cell from, Cell to, const std::vector<std::uint8_t>& forbidden) {
+  std::vector<int> d(g.size(), -1);
+  std::deque<Cell> q{from};
+  d[g.index(from)] = 0;
+  while (!q.empty()) {
+    Cell c = q.front();
+    q.pop_front();
+    if (c == to) return d[g.index(c)];
+    const Cell next[4] = {{c.x + 1, c.y}, {c.x - 1, c.y}, {c.x, c.y + 1}, {c.x, c.y - 1}};
+    for (Cell n : next) {
+      if (!g.free(n) || d[g.index(n)] >= 0) continue;
+      if (!forbidden.empty() && forbidden[g.index(n)] != 0) continue;
+      d[g.index(n)] = d[g.index(c)] + 1;
+      q.push_back(n);
+    }
+  }
+  return -1;
+}
+
+/// k distinct random free starts and goals, each goal reachable from its start.
+MapfProblem random_problem(const Grid& g, std::size_t k, std::uint64_t seed,
+                           std::vector<std::uint8_t> forbidden = {}) {
+  std::mt19937_64 rng(seed);
+  MapfProblem p;
+  p.forbidden = std::move(forbidden);
+  std::vector<std::uint8_t> used_s(g.size(), 0);
+  std::vector<std::uint8_t> used_g(g.size(), 0);
+  auto ok = [&](std::size_t i) {
+    return g.free(i) && (p.forbidden.empty() || p.forbidden[i] == 0);
+  };
+  for (int tries = 0; p.starts.size() < k && tries < 100000; ++tries) {
+    const std::size_t s = rng() % g.size();
+    const std::size_t t = rng() % g.size();
+    if (!ok(s) || !ok(t) || used_s[s] != 0 || used_g[t] != 0) continue;
+    if (bfs_distance(g, g.cell(s), g.cell(t), p.forbidden) < 0) continue;
+    used_s[s] = used_g[t] = 1;
+    p.starts.push_back(g.cell(s));
+    p.goals.push_back(g.cell(t));
+  }
+  return p;
+}
+
+std::string independent_check(const Grid& g, const MapfProblem& p, const MapfResult& r) {
+  std::vector<std::vector<tt::XY>> paths;
+  for (const auto& path : r.paths) {
+    paths.emplace_back();
+    for (Cell c : path) paths.back().push_back({c.x, c.y});
+  }
+  std::vector<tt::XY> s, e;
+  for (Cell c : p.starts) s.push_back({c.x, c.y});
+  for (Cell c : p.goals) e.push_back({c.x, c.y});
+  return tt::check_paths(
+      g.width(), g.height(),
+      [&](int x, int y) {
+        return !g.free(Cell{x, y});
+      },
+      [&](int x, int y) {
+        return !p.forbidden.empty() && p.forbidden[g.index(Cell{x, y})] != 0;
+      },
+      paths, s, e);
+}
+
+}  // namespace
+
+TEST_CASE("Grid: rows, MovingAI text and their errors", "[grid_world][grid]") {
+  const Grid g = grid_from_rows({"..@.", "G.T.", "...."});
+  CHECK(g.width() == 4);
+  CHECK(g.height() == 3);
+  CHECK(g.free(Cell{0, 1}));  // G is free
+  CHECK_FALSE(g.free(Cell{2, 0}));
+  CHECK_FALSE(g.free(Cell{2, 1}));
+  CHECK_FALSE(g.free(Cell{4, 0}));
+  CHECK(g.free_count() == 10);
+  const Grid m = parse_movingai_map("type octile\nheight 2\nwidth 3\nmap\n.@.\nWS.\n");
+  CHECK(m.width() == 3);
+  CHECK(m.height() == 2);
+  CHECK(m.free_count() == 3);  // S (swamp) is blocked
+  CHECK_THROWS_WITH(parse_movingai_map("type octile\nheight 2\nwidth 3\nmap\n...\n", "x.map"),
+                    Catch::Contains("x.map") && Catch::Contains("expected 2 rows"));
+  CHECK_THROWS_WITH(parse_movingai_map("type octile\nheight 1\nwidth 3\nmap\n..\n", "x.map"),
+                    Catch::Contains("x.map:5") && Catch::Contains("expected 3"));
+  CHECK_THROWS_WITH(parse_movingai_map("height 1\nwidth 1\nmap\n.\n"),
+                    Catch::Contains("type octile"));
+  CHECK_THROWS_WITH(parse_movingai_map("type octile\nwidth 1\nmap\n.\n"),
+                    Catch::Contains("height"));
+  CHECK_THROWS_WITH(grid_from_rows({"...", ".."}), Catch::Contains("row 1"));
+  CHECK_THROWS_AS(load_movingai_map("/nonexistent/x.map"), MapError);
+}
+
+TEST_CASE("Grid: the shared MovingAI maps load", "[grid_world][grid][data]") {
+  const std::filesystem::path dir = std::filesystem::path(TANDEM_SHARED_DATA) / "maps";
+  if (!std::filesystem::exists(dir)) {
+    WARN("skipped: no shared maps at " << dir);
+    return;
+  }
+  std::size_t loaded = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() != ".map") continue;
+    const Grid g = load_movingai_map(e.path());
+    CHECK(g.width() > 0);
+    CHECK(g.free_count() > 0);
+    if (e.path().filename() == "random-32-32-10.map") {
+      CHECK(g.width() == 32);
+      CHECK(g.height() == 32);
+    }
+    if (e.path().filename() == "warehouse-10-20-10-2-1.map") {
+      CHECK(g.width() == 161);
+      CHECK(g.height() == 63);
+    }
+    ++loaded;
+  }
+  CHECK(loaded >= 5);
+}
+
+TEST_CASE("Distance: the Eigen field equals an independent BFS", "[grid_world][distance]") {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const Grid g = random_grid(30, 20, 0.25, seed);
+    std::vector<std::uint8_t> forbidden(g.size(), 0);
+    for (int x = 10; x < 14; ++x)
+      for (int y = 0; y < 10; ++y) forbidden[g.index(Cell{x, y})] = 1;
+    std::mt19937_64 rng(seed);
+    for (int k = 0; k < 5; ++k) {
+      const Cell target = g.cell(rng() % g.size());
+      if (!g.free(target) || forbidden[g.index(target)] != 0) continue;
+      DistanceField f(g, target, &forbidden);
+      CHECK(f.values().rows() == 20);
+      CHECK(f.values().cols() == 30);
+      for (std::size_t i = 0; i < g.size(); i += 7) {
+        const Cell c = g.cell(i);
+        if (!g.free(c) || forbidden[i] != 0) continue;
+        const int d = bfs_distance(g, c, target, forbidden);
+        CHECK((d < 0 ? !f.reachable(c) : f.at(c) == d));
+        // Gradient following reaches the target in exactly d steps.
+        if (d > 0) {
+          Cell at = c;
+          int steps = 0;
+          while (auto next = f.downhill(g, at)) {
+            at = *next;
+            ++steps;
+          }
+          CHECK(at == target);
+          CHECK(steps == d);
+        }
+      }
+    }
+  }
+  const Grid open = random_grid(10, 10, 0.0, 1);
+  DistanceCache cache(open);
+  CHECK(cache.distance(Cell{0, 0}, Cell{9, 9}) == 18);
+  CHECK(cache.distance(Cell{9, 9}, Cell{9, 9}) == 0);
+  CHECK(cache.size() == 1);
+}
+
+TEST_CASE("MAPF: solutions on seeded random maps are collision-free and reach every goal",
+          "[grid_world][mapf]") {
+  struct Kind {
+    const char* name;
+    Grid grid;
+    std::size_t agents;
+  };
+  std::vector<Kind> kinds;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    kinds.push_back({"random", random_grid(40, 40, 0.15, seed), 40});
+    kinds.push_back({"blocks", obstacle_blocks(40, 40, 0.2, 5, seed), 30});
+    kinds.push_back({"corridors", narrow_corridors(30, 30, seed), 12});
+    kinds.push_back({"rooms", rooms_with_doors(33, 33, 7, seed), 25});
+  }
+  std::size_t solved = 0;
+  std::uint64_t seed = 100;
+  for (const auto& k : kinds) {
+    const MapfProblem p = random_problem(k.grid, k.agents, ++seed);
+    INFO(k.name << " seed " << seed);
+    REQUIRE_FALSE(check_problem(k.grid, p).has_value());
+    MapfOptions o;
+    o.time_budget = std::chrono::milliseconds(5000);
+    const MapfResult r = solve_prioritized(k.grid, p, o);
+    INFO(r.message);
+    CHECK(r.status == MapfStatus::solved);
+    if (!r) continue;
+    ++solved;
+    CHECK(independent_check(k.grid, p, r) == "");
+    CHECK_FALSE(validate_solution(k.grid, p, r.paths).has_value());
+    CHECK(r.sum_of_costs >= r.lower_bound);
+    CHECK(r.sum_of_costs == sum_of_costs(r.paths));
+  }
+  CHECK(solved == kinds.size());  // 100 %: every goal was reachable
+}
+
+TEST_CASE("MAPF: forbidden cells are never entered", "[grid_world][mapf]") {
+  const Grid g = random_grid(30, 30, 0.1, 7);
+  std::vector<std::uint8_t> forbidden(g.size(), 0);
+  for (int x = 5; x < 25; ++x)
+    for (int y = 12; y < 16; ++y)
+      if (x != 15) forbidden[g.index(Cell{x, y})] = 1;
+  const MapfProblem p = random_problem(g, 20, 9, forbidden);
+  const MapfResult r = solve_prioritized(g, p);
+  INFO(r.message);
+  REQUIRE(r);
+  CHECK(independent_check(g, p, r) == "");
+  const MapfResult c = solve_cbs(g, random_problem(g, 6, 11, forbidden));
+  REQUIRE(c);
+  CHECK(independent_check(g, random_problem(g, 6, 11, forbidden), c) == "");
+}
+
+TEST_CASE("MAPF: a corridor swap needs an agent at its goal to step aside", "[grid_world][mapf]") {
+  // A dead-end corridor with one side pocket: b sits at its goal in the corridor, a must
+  // pass it; b steps into the pocket and back.
+  const Grid g = grid_from_rows({
+      "@@@.@@",
+      "......",
+  });
+  MapfProblem p;
+  p.starts = {Cell{0, 1}, Cell{2, 1}};
+  p.goals = {Cell{5, 1}, Cell{2, 1}};
+  for (auto solve : {&solve_prioritized, &solve_cbs}) {
+    const MapfResult r = solve(g, p, {});
+    INFO(r.message);
+    REQUIRE(r);
+    CHECK(independent_check(g, p, r) == "");
+    CHECK(r.paths[1][r.makespan] == Cell{2, 1});
+  }
+  // Two agents swapping ends of a corridor with a pocket in the middle.
+  p.starts = {Cell{0, 1}, Cell{5, 1}};
+  p.goals = {Cell{5, 1}, Cell{0, 1}};
+  for (auto solve : {&solve_prioritized, &solve_cbs}) {
+    const MapfResult r = solve(g, p, {});
+    INFO(r.message);
+    REQUIRE(r);
+    CHECK(independent_check(g, p, r) == "");
+  }
+}
+
+TEST_CASE("MAPF: CBS is optimal and never worse than prioritized planning",
+          "[grid_world][mapf][cbs]") {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const Grid g = random_grid(12, 12, 0.2, seed);
+    const MapfProblem p = random_problem(g, 6, seed * 31);
+    const MapfResult c = solve_cbs(g, p);
+    const MapfResult pp = solve_prioritized(g, p);
+    INFO("seed " << seed << ": " << c.message << " / " << pp.message);
+    REQUIRE(c);
+    REQUIRE(pp);
+    CHECK(independent_check(g, p, c) == "");
+    CHECK(c.sum_of_costs <= pp.sum_of_costs);
+    CHECK(c.sum_of_costs >= c.lower_bound);
+  }
+}
+
+TEST_CASE("MAPF: bad and unreachable instances are reported before moving", "[grid_world][mapf]") {
+  const Grid g = grid_from_rows({"..@..", "..@..", "..@.."});
+  auto status = [&](MapfProblem p) {
+    const MapfResult a = solve_prioritized(g, p);
+    const MapfResult b = solve_cbs(g, p);
+    CHECK(a.status == b.status);
+    CHECK(a.paths.empty());
+    return std::pair{a.status, a.message};
+  };
+  MapfProblem p;
+  p.starts = {Cell{0, 0}};
+  p.goals = {Cell{4, 0}};
+  auto [s1, m1] = status(p);
+  CHECK(s1 == MapfStatus::unreachable);
+  CHECK_THAT(m1, Catch::Contains("agent 0") && Catch::Contains("[4, 0]"));
+  p.goals = {Cell{2, 0}};
+  CHECK(status(p).first == MapfStatus::invalid);
+  p.goals = {Cell{9, 0}};
+  CHECK_THAT(status(p).second, Catch::Contains("off the"));
+  p.starts = {Cell{0, 0}, Cell{0, 0}};
+  p.goals = {Cell{1, 0}, Cell{1, 1}};
+  CHECK_THAT(status(p).second, Catch::Contains("both start"));
+  p.starts = {Cell{0, 0}, Cell{0, 1}};
+  p.goals = {Cell{1, 0}, Cell{1, 0}};
+  CHECK_THAT(status(p).second, Catch::Contains("same goal"));
+  // A goal cut off by a forbidden wall.
+  p.starts = {Cell{0, 0}};
+  p.goals = {Cell{1, 2}};
+  p.forbidden.assign(g.size(), 0);
+  for (int x = 0; x < 2; ++x) p.forbidden[g.index(Cell{x, 1})] = 1;
+  CHECK(status(p).first == MapfStatus::unreachable);
+}
+
+TEST_CASE("MAPF: a hopeless budget ends with a clear message, never a hang", "[grid_world][mapf]") {
+  const Grid g = random_grid(64, 64, 0.1, 3);
+  const MapfProblem p = random_problem(g, 60, 5);
+  MapfOptions o;
+  o.time_budget = std::chrono::milliseconds(30);
+  o.max_cbs_nodes = 1000000;
+  const auto t0 = std::chrono::steady_clock::now();
+  const MapfResult c = solve_cbs(g, p, o);
+  const auto ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0);
+  CHECK(ms.count() < 3000);
+  if (!c) {
+    CHECK(c.status == MapfStatus::budget_exhausted);
+    CHECK_THAT(c.message, Catch::Contains("no solution found"));
+  }
+  o.time_budget = std::chrono::milliseconds(0);
+  const MapfResult r = solve_prioritized(g, p, o);
+  CHECK(r.status == MapfStatus::budget_exhausted);
+}
