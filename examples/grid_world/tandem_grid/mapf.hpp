@@ -454,7 +454,7 @@ inline MapfResult solve_prioritized(const Grid& grid, const MapfProblem& problem
   std::vector<std::size_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return h[a]->at(start[a]) > h[b]->at(start[b]);
+    return h[a]->at(start[a]) < h[b]->at(start[b]);
   });
   std::mt19937_64 rng(options.seed);
   detail::ReservationTable table(grid.size());
