@@ -1,0 +1,320 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// \file `Dfa`: a deterministic automaton on finite words over a boost::adjacency_list.
+///
+/// States carry acceptance and, when they came from one, their formula; edges carry a
+/// `Guard`. There is at most one edge per (source, target) pair and the guards leaving a
+/// state are pairwise disjoint. The rejecting sink is implicit: a letter no edge admits
+/// leads to it. The empty word is never accepted.
+///
+/// A Dfa made by `to_dfa` keeps its transitions as a decision diagram and builds the
+/// Boost.Graph edges the first time `graph()` is called (so that counting states and
+/// running words never materialises edges). Copies share that data; a Dfa is immutable
+/// and safe to read from several threads.
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <boost/graph/adjacency_list.hpp>
+
+#include <tandem/automata/guard.hpp>
+#include <tandem/config.hpp>
+#include <tandem/ltl/formula.hpp>
+
+namespace tandem::automata {
+
+struct DfaState {
+  bool accepting = false;
+  std::optional<ltl::Formula> formula;  ///< what the rest of the word must satisfy
+};
+struct DfaEdge {
+  Guard guard;
+};
+using DfaGraph =
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS, DfaState, DfaEdge>;
+/// States are 0 .. num_states()-1.
+using State = DfaGraph::vertex_descriptor;
+
+namespace detail {
+
+/// Transitions as one shared multi-terminal decision diagram: `roots[s]` is the diagram of
+/// state s; inner nodes test proposition `var`; a leaf (`var == terminal_var`) holds the
+/// target state in `lo` (`no_state`: the rejecting sink).
+struct SymbolicTransitions {
+  static constexpr std::uint32_t leaf_var = 0xffffffffU;
+  static constexpr std::uint32_t no_state = 0xffffffffU;
+  struct Node {
+    std::uint32_t var;
+    std::uint32_t lo;
+    std::uint32_t hi;
+  };
+  std::vector<Node> nodes;
+  std::vector<std::uint32_t> roots;
+
+  std::uint32_t target(std::uint32_t s, Letter l) const {
+    std::uint32_t n = roots[s];
+    while (nodes[n].var != leaf_var)
+      n = ((l >> nodes[n].var) & 1U) != 0 ? nodes[n].hi : nodes[n].lo;
+    return nodes[n].lo;
+  }
+};
+
+}  // namespace detail
+
+class Dfa {
+ public:
+  /// The empty language over no propositions: one non-accepting state, no edges.
+  Dfa() : Dfa(std::vector<std::string>{}, make_single_state_graph(), 0) {}
+  /// From an explicit graph. Throws tandem::Error if there are more than 64 propositions,
+  /// `initial` is not a state, or two edges leaving a state overlap.
+  Dfa(std::vector<std::string> aps, DfaGraph graph, State initial);
+  /// From symbolic transitions (used by to_dfa).
+  Dfa(std::vector<std::string> aps, std::vector<DfaState> states,
+      detail::SymbolicTransitions transitions, State initial);
+
+  const std::vector<std::string>& aps() const { return data_->aps; }
+  std::optional<std::size_t> ap_index(std::string_view name) const {
+    for (std::size_t i = 0; i < data_->aps.size(); ++i)
+      if (data_->aps[i] == name) return i;
+    return std::nullopt;
+  }
+  /// The letter in which exactly `true_props` hold (names not in aps() are ignored).
+  Letter letter(const std::vector<std::string>& true_props) const {
+    Letter l = 0;
+    for (const auto& p : true_props)
+      if (auto i = ap_index(p)) l |= Letter{1} << *i;
+    return l;
+  }
+  State initial() const { return data_->initial; }
+  /// The implicit rejecting sink is not counted.
+  std::size_t num_states() const { return data_->states.size(); }
+  /// Number of edges (one per source and target pair), without building the graph.
+  std::size_t num_edges() const;
+  bool accepting(State s) const { return data_->states[s].accepting; }
+  /// The formula state s stands for, if it came from one.
+  const std::optional<ltl::Formula>& formula(State s) const { return data_->states[s].formula; }
+  /// out_edges(s, graph()) carry DfaEdge{guard}.
+  const DfaGraph& graph() const;
+  /// nullopt: the rejecting sink.
+  std::optional<State> successor(State s, Letter l) const;
+  /// The state after `word` from `from` (nullopt: the sink).
+  std::optional<State> run(std::span<const Letter> word, State from) const {
+    std::optional<State> s = from;
+    for (Letter l : word) {
+      s = successor(*s, l);
+      if (!s) return std::nullopt;
+    }
+    return s;
+  }
+  std::optional<State> run(std::span<const Letter> word) const { return run(word, initial()); }
+  /// The empty word: false.
+  bool accepts(std::span<const Letter> word) const {
+    if (word.empty()) return false;
+    const auto s = run(word);
+    return s && accepting(*s);
+  }
+  /// The guard of the letters that lead from s to the sink.
+  Guard sink_guard(State s) const;
+  /// True when the decision diagram is kept (Dfa from to_dfa).
+  bool is_symbolic() const { return data_->symbolic.has_value(); }
+  const detail::SymbolicTransitions* symbolic() const {
+    return data_->symbolic ? &*data_->symbolic : nullptr;
+  }
+
+ private:
+  struct Data {
+    std::vector<std::string> aps;
+    std::vector<DfaState> states;
+    State initial = 0;
+    std::optional<detail::SymbolicTransitions> symbolic;
+    std::once_flag graph_once;
+    DfaGraph graph;
+  };
+
+  static DfaGraph make_single_state_graph() {
+    DfaGraph g;
+    boost::add_vertex(DfaState{}, g);
+    return g;
+  }
+  void build_graph_from_symbolic() const;
+
+  std::shared_ptr<Data> data_;
+};
+
+/// Is the language of `dfa` empty? (A Dfa may have states that cannot reach acceptance
+/// unless it came from to_dfa or minimize.)
+bool is_empty(const Dfa& dfa);
+
+// Implementation
+
+inline Dfa::Dfa(std::vector<std::string> aps, DfaGraph graph, State initial)
+    : data_(std::make_shared<Data>()) {
+  if (aps.size() > max_propositions)
+    throw Error("an automaton has at most 64 propositions; this one has " +
+                std::to_string(aps.size()));
+  const std::size_t n = boost::num_vertices(graph);
+  if (initial >= n)
+    throw Error("Dfa: the initial state " + std::to_string(initial) + " is not one of its " +
+                std::to_string(n) + " states");
+  data_->aps = std::move(aps);
+  data_->initial = initial;
+  data_->states.reserve(n);
+  for (std::size_t s = 0; s < n; ++s) {
+    data_->states.push_back(graph[s]);
+    Guard seen;
+    for (auto e : boost::make_iterator_range(boost::out_edges(s, graph))) {
+      const Guard& g = graph[e].guard;
+      if (!(seen & g).is_false())
+        throw Error("Dfa: the edges leaving state " + std::to_string(s) +
+                    " overlap (the automaton would not be deterministic)");
+      seen = seen | g;
+    }
+  }
+  data_->graph = std::move(graph);
+  std::call_once(data_->graph_once, [] {});
+}
+
+inline Dfa::Dfa(std::vector<std::string> aps, std::vector<DfaState> states,
+                detail::SymbolicTransitions transitions, State initial)
+    : data_(std::make_shared<Data>()) {
+  TANDEM_ASSERT(aps.size() <= max_propositions);
+  TANDEM_ASSERT(initial < states.size());
+  TANDEM_ASSERT(transitions.roots.size() == states.size());
+  data_->aps = std::move(aps);
+  data_->states = std::move(states);
+  data_->initial = initial;
+  data_->symbolic = std::move(transitions);
+}
+
+inline void Dfa::build_graph_from_symbolic() const {
+  const detail::SymbolicTransitions& t = *data_->symbolic;
+  DfaGraph& g = data_->graph;
+  const std::size_t n = data_->states.size();
+  for (std::size_t s = 0; s < n; ++s) boost::add_vertex(data_->states[s], g);
+  constexpr std::uint32_t leaf = detail::SymbolicTransitions::leaf_var;
+  constexpr std::uint32_t sink = detail::SymbolicTransitions::no_state;
+  std::vector<std::uint32_t> slot(n, sink);  // target -> index in `targets`
+  std::vector<std::pair<std::uint32_t, std::vector<Cube>>> targets;
+  struct Frame {
+    std::uint32_t node;
+    Cube cube;
+  };
+  std::vector<Frame> stack;
+  for (std::size_t s = 0; s < n; ++s) {
+    targets.clear();
+    stack.push_back(Frame{t.roots[s], Cube{}});
+    while (!stack.empty()) {
+      const Frame f = stack.back();
+      stack.pop_back();
+      const auto& node = t.nodes[f.node];
+      if (node.var == leaf) {
+        if (node.lo == sink) continue;
+        if (slot[node.lo] == sink) {
+          slot[node.lo] = static_cast<std::uint32_t>(targets.size());
+          targets.emplace_back(node.lo, std::vector<Cube>{});
+        }
+        targets[slot[node.lo]].second.push_back(f.cube);
+        continue;
+      }
+      const std::uint64_t bit = std::uint64_t{1} << node.var;
+      stack.push_back(Frame{node.hi, Cube{f.cube.care | bit, f.cube.value | bit}});
+      stack.push_back(Frame{node.lo, Cube{f.cube.care | bit, f.cube.value}});
+    }
+    std::sort(targets.begin(), targets.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& [target, cubes] : targets) {
+      slot[target] = sink;
+      if (cubes.size() > 1 && cubes.size() <= 64) cubes = merge_cubes(std::move(cubes));
+      boost::add_edge(s, target, DfaEdge{Guard(std::move(cubes))}, g);
+    }
+  }
+}
+
+inline const DfaGraph& Dfa::graph() const {
+  std::call_once(data_->graph_once, [this] { build_graph_from_symbolic(); });
+  return data_->graph;
+}
+
+inline std::size_t Dfa::num_edges() const {
+  if (!data_->symbolic) return boost::num_edges(data_->graph);
+  const detail::SymbolicTransitions& t = *data_->symbolic;
+  const std::size_t n = data_->states.size();
+  constexpr std::uint32_t leaf = detail::SymbolicTransitions::leaf_var;
+  constexpr std::uint32_t sink = detail::SymbolicTransitions::no_state;
+  std::vector<std::uint32_t> target_seen(n, sink);
+  std::vector<std::uint32_t> node_seen(t.nodes.size(), sink);
+  std::vector<std::uint32_t> stack;
+  std::size_t edges = 0;
+  for (std::uint32_t s = 0; s < n; ++s) {
+    stack.push_back(t.roots[s]);
+    while (!stack.empty()) {
+      const std::uint32_t x = stack.back();
+      stack.pop_back();
+      if (node_seen[x] == s) continue;
+      node_seen[x] = s;
+      const auto& node = t.nodes[x];
+      if (node.var == leaf) {
+        if (node.lo != sink && target_seen[node.lo] != s) {
+          target_seen[node.lo] = s;
+          ++edges;
+        }
+        continue;
+      }
+      stack.push_back(node.hi);
+      stack.push_back(node.lo);
+    }
+  }
+  return edges;
+}
+
+inline std::optional<State> Dfa::successor(State s, Letter l) const {
+  if (data_->symbolic) {
+    const std::uint32_t t = data_->symbolic->target(static_cast<std::uint32_t>(s), l);
+    if (t == detail::SymbolicTransitions::no_state) return std::nullopt;
+    return State{t};
+  }
+  const DfaGraph& g = data_->graph;
+  for (auto e : boost::make_iterator_range(boost::out_edges(s, g)))
+    if (g[e].guard(l)) return boost::target(e, g);
+  return std::nullopt;
+}
+
+inline Guard Dfa::sink_guard(State s) const {
+  const DfaGraph& g = graph();
+  Guard all;
+  for (auto e : boost::make_iterator_range(boost::out_edges(s, g))) all = all | g[e].guard;
+  return !all;
+}
+
+inline bool is_empty(const Dfa& dfa) {
+  const std::size_t n = dfa.num_states();
+  std::vector<char> seen(n, 0);
+  std::vector<State> stack{dfa.initial()};
+  seen[dfa.initial()] = 1;
+  const DfaGraph& g = dfa.graph();
+  while (!stack.empty()) {
+    const State s = stack.back();
+    stack.pop_back();
+    for (auto e : boost::make_iterator_range(boost::out_edges(s, g))) {
+      const State t = boost::target(e, g);
+      if (g[e].guard.is_false()) continue;
+      if (dfa.accepting(t)) return false;
+      if (!seen[t]) {
+        seen[t] = 1;
+        stack.push_back(t);
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace tandem::automata

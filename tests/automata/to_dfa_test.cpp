@@ -1,0 +1,285 @@
+// SPDX-License-Identifier: MIT
+/// \file to_dfa against the brute-force LTLf evaluator, minimality, regressions, bad input.
+
+// g++ 12 warns falsely on `"p" + std::to_string(i)` at -O3 (GCC bug 105329).
+#pragma GCC diagnostic ignored "-Wrestrict"
+
+#include <cstdint>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include <tandem/automata/distance.hpp>
+#include <tandem/automata/monitor.hpp>
+#include <tandem/automata/to_dfa.hpp>
+
+#include "support/ltlf_eval.hpp"
+#include "support/random_formula.hpp"
+
+namespace {
+
+using tandem::automata::Dfa;
+using tandem::automata::Letter;
+using tandem::automata::Semantics;
+using tandem::automata::State;
+using tandem::ltl::Formula;
+
+Formula ap(const char* name) { return Formula::ap(name); }
+
+std::vector<std::string> names(unsigned n) {
+  std::vector<std::string> v;
+  for (unsigned i = 0; i < n; ++i) v.push_back("p" + std::to_string(i));
+  return v;
+}
+
+/// Letter over the evaluator's p0..pn-1 to a letter over the Dfa's own proposition list.
+struct LetterMap {
+  LetterMap(const Dfa& dfa, unsigned n) {
+    for (unsigned i = 0; i < n; ++i) {
+      auto k = dfa.ap_index("p" + std::to_string(i));
+      bit.push_back(k ? static_cast<int>(*k) : -1);
+    }
+  }
+  Letter operator()(Letter l) const {
+    Letter r = 0;
+    for (std::size_t i = 0; i < bit.size(); ++i)
+      if (bit[i] >= 0 && ((l >> i) & 1U) != 0) r |= Letter{1} << static_cast<unsigned>(bit[i]);
+    return r;
+  }
+  std::vector<int> bit;
+};
+
+/// The number of classes of an independent explicit Moore minimisation of the complete
+/// automaton (the Dfa plus its sink), enumerating all letters, minus the sink's class.
+std::size_t explicit_minimal_size(const Dfa& dfa) {
+  const std::size_t n = dfa.num_states();
+  const std::size_t sink = n;
+  const Letter letters = Letter{1} << dfa.aps().size();
+  std::vector<std::vector<std::size_t>> succ(n + 1, std::vector<std::size_t>(letters, sink));
+  for (std::size_t s = 0; s < n; ++s)
+    for (Letter l = 0; l < letters; ++l)
+      if (auto t = dfa.successor(s, l)) succ[s][l] = *t;
+  std::vector<std::size_t> cls(n + 1);
+  for (std::size_t s = 0; s <= n; ++s) cls[s] = s < n && dfa.accepting(s) ? 1U : 0U;
+  std::size_t count = 0;
+  for (;;) {
+    std::map<std::vector<std::size_t>, std::size_t> ids;
+    std::vector<std::size_t> next(n + 1);
+    for (std::size_t s = 0; s <= n; ++s) {
+      std::vector<std::size_t> key{cls[s]};
+      for (Letter l = 0; l < letters; ++l) key.push_back(cls[succ[s][l]]);
+      next[s] = ids.emplace(key, ids.size()).first->second;
+    }
+    if (ids.size() == count) break;
+    count = ids.size();
+    cls = next;
+  }
+  // Classes reachable from the initial state, without the sink's class, minus nothing else:
+  // every Dfa state is reachable by construction.
+  std::vector<bool> used(count, false);
+  for (std::size_t s = 0; s < n; ++s) used[cls[s]] = true;
+  std::size_t k = 0;
+  for (std::size_t c = 0; c < count; ++c) k += used[c] && c != cls[sink] ? 1U : 0U;
+  return k;
+}
+
+void check_against_evaluator(Formula f, unsigned num_aps, std::size_t max_len,
+                             std::mt19937_64& rng) {
+  const Dfa dfa = tandem::automata::to_dfa(f);
+  tandem::testing::LtlfEvaluator eval(names(num_aps));
+  const LetterMap map(dfa, num_aps);
+  std::size_t mismatches = 0;
+  tandem::testing::for_each_trace(num_aps, max_len, [&](const tandem::testing::Trace& t) {
+    std::vector<Letter> w;
+    for (Letter l : t) w.push_back(map(l));
+    if (dfa.accepts(w) != eval.holds(f, t)) ++mismatches;
+  });
+  // Random longer traces.
+  std::uniform_int_distribution<Letter> letter(0, (Letter{1} << num_aps) - 1);
+  for (int k = 0; k < 8; ++k) {
+    tandem::testing::Trace t(6 + static_cast<std::size_t>(k) * 2);
+    for (auto& l : t) l = letter(rng);
+    std::vector<Letter> w;
+    for (Letter l : t) w.push_back(map(l));
+    if (dfa.accepts(w) != eval.holds(f, t)) ++mismatches;
+  }
+  INFO("formula: " << tandem::ltl::to_string(f));
+  REQUIRE(mismatches == 0);
+  // Minimal and trim: an independent minimisation finds no smaller automaton, and every
+  // state can reach acceptance.
+  const bool empty = tandem::automata::is_empty(dfa);
+  REQUIRE(explicit_minimal_size(dfa) == (empty ? 0 : dfa.num_states()));
+  if (empty) REQUIRE(dfa.num_states() == 1);
+  const auto dist = tandem::automata::distance_to_acceptance(dfa);
+  if (dfa.num_states() > 1 || dfa.accepting(0) || dfa.num_edges() > 0)
+    for (std::size_t d : dist) REQUIRE(d != tandem::automata::unreachable);
+}
+
+}  // namespace
+
+TEST_CASE("to_dfa: the paper's Figure 1 formula has 5 states", "[automata][to_dfa]") {
+  const Formula f =
+      finally(ap("book") & finally(ap("desk_a"))) & finally(ap("juice") & finally(ap("desk_a")));
+  const Dfa dfa = tandem::automata::to_dfa(f);
+  REQUIRE(dfa.num_states() == 5);
+  REQUIRE(dfa.initial() == 0);
+  REQUIRE_FALSE(dfa.accepting(0));
+  const Letter book = dfa.letter({"book"});
+  const Letter juice = dfa.letter({"juice"});
+  const Letter desk = dfa.letter({"desk_a"});
+  const std::vector<Letter> good{book, juice, desk};
+  const std::vector<Letter> bad{desk, book, juice};
+  CHECK(dfa.accepts(good));
+  CHECK_FALSE(dfa.accepts(bad));
+  CHECK(dfa.accepts(std::vector<Letter>{book | juice | desk}));
+  CHECK_FALSE(dfa.accepts(std::vector<Letter>{}));
+  // One edge per (source, target) pair; the guards of a state are disjoint.
+  const auto& g = dfa.graph();
+  REQUIRE(boost::num_edges(g) == dfa.num_edges());
+  for (State s = 0; s < dfa.num_states(); ++s) {
+    std::vector<State> targets;
+    for (auto e : boost::make_iterator_range(boost::out_edges(s, g))) {
+      for (State t : targets) REQUIRE(t != boost::target(e, g));
+      targets.push_back(boost::target(e, g));
+    }
+    REQUIRE(dfa.sink_guard(s).is_false());  // the formula is never violated for good
+  }
+  const auto dist = tandem::automata::distance_to_acceptance(dfa);
+  CHECK(dist[0] == 1);
+}
+
+TEST_CASE("to_dfa: regressions where Spot's compositional translation erred",
+          "[automata][to_dfa]") {
+  const Formula a = ap("a");
+  const Formula b = ap("b");
+  // !(a -> (G b | a U b)) accepts {a};{}.
+  const Dfa d1 = tandem::automata::to_dfa(!implies(a, globally(b) | until(a, b)));
+  CHECK(d1.accepts(std::vector<Letter>{d1.letter({"a"}), d1.letter({})}));
+  // G p3 & ((G p3 xor (p0 <-> G p4)) W X p0): minimal is 9 states (Spot gave 12).
+  const Formula p0 = ap("p0");
+  const Formula p3 = ap("p3");
+  const Formula p4 = ap("p4");
+  const Formula f2 =
+      globally(p3) & weak_until(exclusive_or(globally(p3), equiv(p0, globally(p4))), next(p0));
+  const Dfa d2 = tandem::automata::to_dfa(f2);
+  CHECK(d2.num_states() == 9);
+  CHECK(explicit_minimal_size(d2) == 9);
+  std::mt19937_64 rng(7);
+  check_against_evaluator(f2, 5, 3, rng);
+}
+
+TEST_CASE("to_dfa: constants and simple formulas", "[automata][to_dfa]") {
+  const Dfa t = tandem::automata::to_dfa(Formula::tt());
+  REQUIRE(t.num_states() == 2);  // initial (nothing read) and accepting
+  CHECK_FALSE(t.accepts(std::vector<Letter>{}));
+  CHECK(t.accepts(std::vector<Letter>{0}));
+  const Dfa f = tandem::automata::to_dfa(Formula::ff());
+  REQUIRE(f.num_states() == 1);
+  CHECK_FALSE(f.accepting(0));
+  CHECK(f.num_edges() == 0);
+  CHECK(tandem::automata::is_empty(f));
+  // X false (weak) holds exactly on traces of length 1.
+  const Dfa last = tandem::automata::to_dfa(next(Formula::ff()));
+  CHECK(last.accepts(std::vector<Letter>{0}));
+  CHECK_FALSE(last.accepts(std::vector<Letter>{0, 0}));
+  // X[!] true: length at least 2.
+  const Dfa two = tandem::automata::to_dfa(strong_next(Formula::tt()));
+  CHECK_FALSE(two.accepts(std::vector<Letter>{0}));
+  CHECK(two.accepts(std::vector<Letter>{0, 0, 0}));
+}
+
+TEST_CASE("to_dfa: random formulas agree with the brute-force evaluator and are minimal",
+          "[automata][to_dfa][random]") {
+  std::mt19937_64 rng(20240601);
+  struct Run {
+    unsigned aps;
+    unsigned formulas;
+    std::size_t max_len;
+  };
+  for (const Run run : {Run{2, 1200, 5}, Run{3, 400, 4}, Run{4, 60, 3}, Run{5, 20, 3}}) {
+    tandem::testing::RandomFormulas gen(1000U + run.aps, run.aps);
+    for (unsigned i = 0; i < run.formulas; ++i) {
+      const Formula f = gen(1 + static_cast<unsigned>(i % 10));
+      check_against_evaluator(f, run.aps, run.max_len, rng);
+    }
+  }
+}
+
+TEST_CASE("to_dfa: co-safe semantics gives the good prefixes", "[automata][to_dfa][cosafe]") {
+  const Formula a = ap("a");
+  const Formula b = ap("b");
+  // F a: good prefixes are those containing a.
+  const Dfa fa = tandem::automata::to_dfa(finally(a), Semantics::cosafe);
+  CHECK(fa.num_states() == 2);
+  CHECK(fa.accepts(std::vector<Letter>{0, 1}));
+  CHECK_FALSE(fa.accepts(std::vector<Letter>{0, 0}));
+  // X a with infinite-word next: a at the second position; X[!] is the same.
+  const Dfa xa = tandem::automata::to_dfa(next(a), Semantics::cosafe);
+  const Dfa sxa = tandem::automata::to_dfa(strong_next(a), Semantics::cosafe);
+  CHECK(xa.num_states() == sxa.num_states());
+  CHECK_FALSE(xa.accepts(std::vector<Letter>{1}));
+  CHECK(xa.accepts(std::vector<Letter>{0, 1}));
+  // A good prefix that is not informative: after one letter, F b | F !b is valid.
+  const Dfa patho = tandem::automata::to_dfa(a & next(finally(b) | finally(!b)), Semantics::cosafe);
+  CHECK(patho.accepts(std::vector<Letter>{patho.letter({"a"})}));
+  CHECK_FALSE(patho.accepts(std::vector<Letter>{patho.letter({})}));
+  // !G !a is co-safe (the negation of a safety formula) and means F a.
+  const Dfa nga = tandem::automata::to_dfa(!globally(!a), Semantics::cosafe);
+  CHECK(nga.num_states() == 2);
+  CHECK(nga.accepts(std::vector<Letter>{0, 1}));
+  // a U b
+  const Dfa ub = tandem::automata::to_dfa(until(a, b), Semantics::cosafe);
+  CHECK(ub.accepts(std::vector<Letter>{ub.letter({"a"}), ub.letter({"b"})}));
+  CHECK_FALSE(ub.accepts(std::vector<Letter>{ub.letter({"a"}), ub.letter({})}));
+}
+
+TEST_CASE("to_dfa: bad input is refused clearly", "[automata][to_dfa][errors]") {
+  // More than 64 propositions.
+  std::vector<Formula> many;
+  for (int i = 0; i < 65; ++i) many.push_back(finally(Formula::ap("q" + std::to_string(i))));
+  const Formula big = tandem::ltl::conjunction(many);
+  CHECK_THROWS_AS(tandem::automata::to_dfa(big), tandem::automata::TooManyPropositions);
+  CHECK_THROWS_WITH(tandem::automata::to_dfa(big), Catch::Contains("at most 64"));
+  // Exactly 64 is fine (with F, the automaton stays small when the formula is a disjunction).
+  many.pop_back();
+  CHECK(tandem::automata::to_dfa(tandem::ltl::disjunction(many)).num_states() == 2);
+  // The state budget.
+  std::vector<Formula> visits;
+  for (int i = 0; i < 10; ++i) visits.push_back(finally(Formula::ap("v" + std::to_string(i))));
+  tandem::automata::DfaOptions budget;
+  budget.max_states = 100;
+  CHECK_THROWS_AS(
+      tandem::automata::to_dfa(tandem::ltl::conjunction(visits), Semantics::finite, budget),
+      tandem::automata::StateBudgetExceeded);
+  CHECK_THROWS_WITH(
+      tandem::automata::to_dfa(tandem::ltl::conjunction(visits), Semantics::finite, budget),
+      Catch::Contains("100 states") && Catch::Contains("size"));
+  // Not co-safe.
+  CHECK_THROWS_AS(tandem::automata::to_dfa(globally(ap("a")), Semantics::cosafe),
+                  tandem::automata::NotCosafe);
+  CHECK_THROWS_WITH(
+      tandem::automata::to_dfa(finally(ap("b")) & globally(ap("a")), Semantics::cosafe),
+      Catch::Contains("operator G") && Catch::Contains("'G a'"));
+  CHECK_THROWS_WITH(tandem::automata::to_dfa(!finally(ap("a")), Semantics::cosafe),
+                    Catch::Contains("operator F"));
+}
+
+TEST_CASE("Monitor: accepted, possible, violated", "[automata][monitor]") {
+  using tandem::automata::Verdict;
+  const Formula f = finally(ap("a")) & globally(!ap("b"));
+  const Dfa dfa = tandem::automata::to_dfa(f);
+  tandem::automata::Monitor m(dfa);
+  CHECK(m.verdict() == Verdict::possible);
+  CHECK(m.step(0) == Verdict::possible);
+  CHECK(m.step(dfa.letter({"a"})) == Verdict::accepted);
+  CHECK(m.step(0) == Verdict::accepted);
+  CHECK(m.step(dfa.letter({"b"})) == Verdict::violated);
+  CHECK_FALSE(m.state().has_value());
+  CHECK(m.step(dfa.letter({"a"})) == Verdict::violated);
+  m.reset();
+  CHECK(m.verdict() == Verdict::possible);
+  CHECK(m.distance() == 1);
+}
