@@ -467,6 +467,11 @@ inline MapfResult solve_prioritized(const Grid& grid, const MapfProblem& problem
     bool out_of_time = false;
     for (std::size_t k = 0; k < n && !failed; ++k) {
       const std::size_t a = order[k];
+      if (Clock::now() > deadline) {
+        failed = a;
+        out_of_time = true;
+        break;
+      }
       const std::uint32_t rest_from = table.free_from(goal[a]);
       if (rest_from == detail::none) {
         failed = a;
