@@ -1,5 +1,12 @@
 # Every *_test.cpp here joins one executable for the stage; keep the files few and focused.
+# The client needs Boost.JSON and OpenSSL, and lives in examples/llm_client.
 file(GLOB llm_client_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(llm_client_test_sources)
+  find_package(OpenSSL REQUIRED)
+  find_package(Boost 1.81 REQUIRED COMPONENTS json)
+  find_package(Threads REQUIRED)
   tandem_add_test_suite(llm_client_tests ${llm_client_test_sources})
+  target_include_directories(llm_client_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  target_link_libraries(llm_client_tests PRIVATE Boost::json OpenSSL::SSL OpenSSL::Crypto
+    Threads::Threads)
 endif()

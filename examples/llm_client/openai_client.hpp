@@ -1,0 +1,575 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// \file `OpenAiClient`: an OpenAI-compatible chat-completions client over Boost.Beast
+/// (HTTP, and HTTPS with OpenSSL) and Boost.JSON. It models `tandem::nl::LlmClient`.
+///
+/// It speaks `POST {base}/chat/completions` as llama.cpp's server, vLLM, Ollama's `/v1`
+/// and OpenAI do: `model`, `messages`, `temperature`, `max_tokens`, `stop`, `seed`, and
+/// llama.cpp's `grammar` (a GBNF text, sent only when the request has one). The API key
+/// (`ClientOptions::api_key`, by default `$TANDEM_LLM_API_KEY`) goes in an
+/// `Authorization: Bearer` header.
+///
+/// - Streaming (`ClientOptions::stream`): the answer arrives as server-sent events
+///   (`data: {...}` lines with `choices[0].delta.content`, `: ping` comments, `[DONE]`),
+///   chunked or not; each piece is handed to `on_delta` as it arrives.
+/// - Timeout: one deadline (`timeout`, default 120 s) bounds each HTTP attempt from
+///   resolving the host to the last byte, so a server that hangs or trickles is cut off.
+/// - Retries: 429, 500, 502, 503, 504 and connection failures (refused, reset, closed
+///   before an answer) are retried up to `max_retries` times with exponential backoff
+///   (`initial_backoff`, doubling, at most `max_backoff`), honouring a `Retry-After` of
+///   whole seconds (at most `max_retry_after`). A timeout is retried only with
+///   `retry_on_timeout`.
+/// - Everything else is an `nl::LlmError` saying what happened: the HTTP status with the
+///   server's own message, malformed JSON, an answer without choices or content, a
+///   message that is not UTF-8.
+///
+/// One client serves one request at a time (it is not thread-safe); each request opens a
+/// new connection.
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstdlib>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <utility>
+
+#include <boost/asio/connect.hpp>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/ssl.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/ssl.hpp>
+#include <boost/json.hpp>
+
+#include <tandem/nl/llm_client.hpp>
+
+#include "llm_client/sse.hpp"
+#include "llm_client/url.hpp"
+
+namespace tandem::llm_client {
+
+struct ClientOptions {
+  std::string base_url = "http://127.0.0.1:8080/v1";
+  /// The model name; empty: the field is left out (llama.cpp serves its one model).
+  std::string model;
+  /// The Bearer token; nullopt: `$TANDEM_LLM_API_KEY` if set, else none.
+  std::optional<std::string> api_key;
+  std::chrono::milliseconds timeout{120'000};  ///< per HTTP attempt
+  bool stream = false;
+  /// Streaming: called with each piece of the answer as it arrives.
+  std::function<void(std::string_view)> on_delta;
+  int max_retries = 3;
+  std::chrono::milliseconds initial_backoff{500};
+  std::chrono::milliseconds max_backoff{8'000};
+  std::chrono::milliseconds max_retry_after{30'000};
+  bool retry_on_timeout = false;
+  bool verify_tls = true;  ///< check the server's certificate and host name (HTTPS)
+  /// The request field that carries `ChatRequest::grammar` (llama.cpp: "grammar").
+  std::string grammar_field = "grammar";
+  std::size_t max_response_bytes = 64U << 20U;
+};
+
+/// The server answered with an HTTP error status.
+class HttpStatusError : public nl::LlmError {
+ public:
+  HttpStatusError(const std::string& what, unsigned status, std::string server_message)
+      : nl::LlmError(what), status_(status), server_message_(std::move(server_message)) {}
+  unsigned status() const noexcept { return status_; }
+  const std::string& server_message() const noexcept { return server_message_; }
+
+ private:
+  unsigned status_;
+  std::string server_message_;
+};
+
+/// The per-request deadline passed.
+class TimeoutError : public nl::LlmError {
+ public:
+  using nl::LlmError::LlmError;
+};
+
+class OpenAiClient {
+ public:
+  explicit OpenAiClient(ClientOptions options = {});
+
+  /// Sends `request`, retrying as the file comment says; throws nl::LlmError.
+  nl::ChatResponse complete(const nl::ChatRequest& request);
+
+  const ClientOptions& options() const noexcept { return options_; }
+  const Url& url() const noexcept { return url_; }
+  /// HTTP attempts the last `complete` made (1 when the first one answered).
+  int last_attempts() const noexcept { return last_attempts_; }
+
+  /// The JSON body `complete` sends for `request`.
+  std::string request_body(const nl::ChatRequest& request) const;
+
+ private:
+  nl::ChatResponse attempt(const std::string& body);
+  template <class Stream>
+  nl::ChatResponse exchange(Stream& stream, boost::asio::io_context& ioc,
+                            std::chrono::steady_clock::time_point deadline,
+                            const std::string& body);
+
+  ClientOptions options_;
+  Url url_;
+  std::string api_key_;
+  int last_attempts_ = 0;
+};
+
+// Implementation
+
+namespace detail {
+
+namespace beast = boost::beast;
+namespace http = boost::beast::http;
+namespace net = boost::asio;
+namespace json = boost::json;
+
+/// A failure worth another attempt.
+struct Retryable {
+  std::string message;
+  std::optional<std::chrono::milliseconds> retry_after;
+};
+
+/// Runs the asynchronous operation that `start(handler)` begins until it completes.
+template <class Start>
+beast::error_code run_op(net::io_context& ioc, Start&& start) {
+  beast::error_code result;
+  bool done = false;
+  start([&](beast::error_code ec, auto&&...) {
+    result = ec;
+    done = true;
+  });
+  ioc.restart();
+  ioc.run();
+  if (!done) result = net::error::operation_aborted;
+  return result;
+}
+
+inline bool valid_utf8(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n = 0;
+    std::uint32_t cp = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      n = 1;
+      cp = c & 0x1FU;
+    } else if ((c & 0xF0) == 0xE0) {
+      n = 2;
+      cp = c & 0x0FU;
+    } else if ((c & 0xF8) == 0xF0) {
+      n = 3;
+      cp = c & 0x07U;
+    } else {
+      return false;
+    }
+    if (i + n >= s.size()) return false;
+    for (std::size_t k = 1; k <= n; ++k) {
+      const auto d = static_cast<unsigned char>(s[i + k]);
+      if ((d & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (d & 0x3FU);
+    }
+    if ((n == 1 && cp < 0x80) || (n == 2 && cp < 0x800) || (n == 3 && cp < 0x10000) ||
+        cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
+      return false;
+    i += n + 1;
+  }
+  return true;
+}
+
+inline std::string shorten(std::string_view s, std::size_t max = 300) {
+  std::string out(s.substr(0, max));
+  for (char& c : out)
+    if (c == '\n' || c == '\r') c = ' ';
+  if (s.size() > max) out += "...";
+  return out;
+}
+
+/// The server's message in an error body: `{"error": {"message": ...}}`,
+/// `{"error": "..."}`, `{"message": ...}`, `{"detail": ...}`, else the body itself.
+inline std::string server_message(std::string_view body) {
+  beast::error_code ec;
+  json::value v = json::parse(body, ec);
+  if (!ec && v.is_object()) {
+    const auto& o = v.as_object();
+    auto text_of = [](const json::value& x) -> std::optional<std::string> {
+      if (x.is_string()) return std::string(x.as_string());
+      if (x.is_object()) {
+        if (const auto* m = x.as_object().if_contains("message"); m && m->is_string())
+          return std::string(m->as_string());
+      }
+      return std::nullopt;
+    };
+    for (const char* key : {"error", "message", "detail"})
+      if (const auto* e = o.if_contains(key))
+        if (auto t = text_of(*e)) return *t;
+  }
+  return shorten(body);
+}
+
+inline std::optional<std::chrono::milliseconds> parse_retry_after(std::string_view value) {
+  while (!value.empty() && value.front() == ' ') value.remove_prefix(1);
+  while (!value.empty() && value.back() == ' ') value.remove_suffix(1);
+  if (value.empty() || value.size() > 9) return std::nullopt;
+  long long seconds = 0;
+  for (char c : value) {
+    if (c < '0' || c > '9') return std::nullopt;  // an HTTP date: use the backoff
+    seconds = seconds * 10 + (c - '0');
+  }
+  return std::chrono::milliseconds(seconds * 1000);
+}
+
+/// The text of `choices[0]` of a parsed answer (`message.content`, or `delta.content` in a
+/// stream chunk); appends to `text`, sets `finish` when the server gave a reason.
+/// Returns false when there is no choice.
+inline bool read_choice(const json::object& o, const char* part, std::string& text,
+                        std::string& finish, bool& saw_content) {
+  const auto* choices = o.if_contains("choices");
+  if (choices == nullptr || !choices->is_array() || choices->as_array().empty()) return false;
+  const auto& c0 = choices->as_array().front();
+  if (!c0.is_object()) return false;
+  const auto& choice = c0.as_object();
+  if (const auto* m = choice.if_contains(part); m && m->is_object()) {
+    if (const auto* content = m->as_object().if_contains("content");
+        content && content->is_string()) {
+      text.append(content->as_string().data(), content->as_string().size());
+      saw_content = true;
+    }
+  } else if (const auto* t = choice.if_contains("text"); t && t->is_string()) {
+    text.append(t->as_string().data(), t->as_string().size());  // a completions-style server
+    saw_content = true;
+  }
+  if (const auto* f = choice.if_contains("finish_reason"); f && f->is_string())
+    finish = std::string(f->as_string());
+  return true;
+}
+
+inline std::string model_of(const json::object& o) {
+  if (const auto* m = o.if_contains("model"); m && m->is_string())
+    return std::string(m->as_string());
+  return {};
+}
+
+}  // namespace detail
+
+inline OpenAiClient::OpenAiClient(ClientOptions options)
+    : options_(std::move(options)), url_(parse_url(options_.base_url)) {
+  if (options_.api_key) {
+    api_key_ = *options_.api_key;
+  } else if (const char* k = std::getenv("TANDEM_LLM_API_KEY")) {
+    api_key_ = k;
+  }
+  if (options_.timeout.count() <= 0) throw Error("the LLM request timeout must be positive");
+  if (options_.max_retries < 0) options_.max_retries = 0;
+}
+
+inline std::string OpenAiClient::request_body(const nl::ChatRequest& request) const {
+  namespace json = boost::json;
+  json::object o;
+  if (!options_.model.empty()) o["model"] = options_.model;
+  json::array messages;
+  for (std::size_t i = 0; i < request.messages.size(); ++i) {
+    const auto& m = request.messages[i];
+    if (!detail::valid_utf8(m.content) || !detail::valid_utf8(m.role))
+      throw nl::LlmError("message " + std::to_string(i + 1) + " (" + detail::shorten(m.role, 20) +
+                         ") is not valid UTF-8");
+    messages.push_back(json::object{{"role", m.role}, {"content", m.content}});
+  }
+  o["messages"] = std::move(messages);
+  o["temperature"] = request.temperature;
+  if (request.max_tokens > 0) o["max_tokens"] = request.max_tokens;
+  if (!request.stop.empty()) {
+    json::array stop;
+    for (const auto& s : request.stop) stop.emplace_back(s);
+    o["stop"] = std::move(stop);
+  }
+  if (request.seed) o["seed"] = *request.seed;
+  if (request.grammar) {
+    if (!detail::valid_utf8(*request.grammar)) throw nl::LlmError("the grammar is not valid UTF-8");
+    o[options_.grammar_field] = *request.grammar;
+  }
+  o["stream"] = options_.stream;
+  return json::serialize(o);
+}
+
+inline nl::ChatResponse OpenAiClient::complete(const nl::ChatRequest& request) {
+  const std::string body = request_body(request);
+  const std::string where =
+      "POST " + url_.scheme + "://" + url_.host_header() + url_.chat_completions_target();
+  std::chrono::milliseconds backoff = options_.initial_backoff;
+  last_attempts_ = 0;
+  for (int attempt_no = 1;; ++attempt_no) {
+    last_attempts_ = attempt_no;
+    try {
+      return attempt(body);
+    } catch (const detail::Retryable& r) {
+      if (attempt_no > options_.max_retries)
+        throw nl::LlmError(where + ": " + r.message + " (gave up after " +
+                           std::to_string(attempt_no) +
+                           (attempt_no == 1 ? " attempt)" : " attempts)"));
+      std::chrono::milliseconds wait = backoff;
+      if (r.retry_after) wait = std::min(*r.retry_after, options_.max_retry_after);
+      std::this_thread::sleep_for(wait);
+      backoff = std::min(backoff * 2, options_.max_backoff);
+    } catch (const HttpStatusError& e) {
+      throw HttpStatusError(where + ": " + e.what(), e.status(), e.server_message());
+    } catch (const TimeoutError& e) {
+      throw TimeoutError(where + ": " + e.what());
+    } catch (const nl::LlmError& e) {
+      throw nl::LlmError(where + ": " + e.what());
+    }
+  }
+}
+
+inline nl::ChatResponse OpenAiClient::attempt(const std::string& body) {
+  namespace net = detail::net;
+  namespace beast = detail::beast;
+  using tcp = net::ip::tcp;
+  const auto deadline = std::chrono::steady_clock::now() + options_.timeout;
+  const auto timeout_text = std::to_string(options_.timeout.count()) + " ms";
+  auto timed_out = [&]() -> nl::ChatResponse {
+    if (options_.retry_on_timeout)
+      throw detail::Retryable{"no answer within " + timeout_text, std::nullopt};
+    throw TimeoutError("no answer within " + timeout_text);
+  };
+  net::io_context ioc;
+
+  // Resolve, bounded by the deadline.
+  tcp::resolver resolver(ioc);
+  beast::error_code rec;
+  tcp::resolver::results_type endpoints;
+  bool resolved = false;
+  resolver.async_resolve(url_.host, url_.port,
+                         [&](beast::error_code ec, tcp::resolver::results_type r) {
+                           rec = ec;
+                           endpoints = std::move(r);
+                           resolved = true;
+                         });
+  ioc.run_for(options_.timeout);
+  if (!resolved) {
+    resolver.cancel();
+    ioc.restart();
+    ioc.run();
+    return timed_out();
+  }
+  if (rec) throw detail::Retryable{"cannot resolve " + url_.host + ": " + rec.message(), {}};
+
+  if (!url_.tls()) {
+    beast::tcp_stream stream(ioc);
+    stream.expires_at(deadline);
+    const auto ec = detail::run_op(
+        ioc, [&](auto handler) { stream.async_connect(endpoints, std::move(handler)); });
+    if (ec == beast::error::timeout) return timed_out();
+    if (ec) throw detail::Retryable{"cannot connect: " + ec.message(), {}};
+    auto response = exchange(stream, ioc, deadline, body);
+    beast::error_code ignored;
+    stream.socket().shutdown(tcp::socket::shutdown_both, ignored);
+    return response;
+  }
+
+  net::ssl::context ctx(net::ssl::context::tls_client);
+  ctx.set_default_verify_paths();
+  ctx.set_verify_mode(options_.verify_tls ? net::ssl::verify_peer : net::ssl::verify_none);
+  beast::ssl_stream<beast::tcp_stream> stream(ioc, ctx);
+  // SSL_set_tlsext_host_name, without the macro's C cast.
+  if (SSL_ctrl(stream.native_handle(), SSL_CTRL_SET_TLSEXT_HOSTNAME, TLSEXT_NAMETYPE_host_name,
+               const_cast<char*>(url_.host.c_str())) != 1)
+    throw nl::LlmError("cannot set the TLS server name " + url_.host);
+  if (options_.verify_tls) stream.set_verify_callback(net::ssl::host_name_verification(url_.host));
+  beast::get_lowest_layer(stream).expires_at(deadline);
+  auto ec = detail::run_op(ioc, [&](auto handler) {
+    beast::get_lowest_layer(stream).async_connect(endpoints, std::move(handler));
+  });
+  if (ec == beast::error::timeout) return timed_out();
+  if (ec) throw detail::Retryable{"cannot connect: " + ec.message(), {}};
+  ec = detail::run_op(ioc, [&](auto handler) {
+    stream.async_handshake(net::ssl::stream_base::client, std::move(handler));
+  });
+  if (ec == beast::error::timeout) return timed_out();
+  if (ec) throw nl::LlmError("TLS handshake with " + url_.host + " failed: " + ec.message());
+  auto response = exchange(stream, ioc, deadline, body);
+  beast::get_lowest_layer(stream).expires_after(std::chrono::seconds(2));
+  detail::run_op(ioc, [&](auto handler) { stream.async_shutdown(std::move(handler)); });
+  return response;
+}
+
+template <class Stream>
+nl::ChatResponse OpenAiClient::exchange(Stream& stream, boost::asio::io_context& ioc,
+                                        std::chrono::steady_clock::time_point deadline,
+                                        const std::string& body) {
+  namespace beast = detail::beast;
+  namespace http = detail::http;
+  namespace json = detail::json;
+  (void)deadline;  // the stream's expiry was set by the caller and bounds every step
+  const auto timeout_text = std::to_string(options_.timeout.count()) + " ms";
+  auto timed_out = [&]() -> nl::ChatResponse {
+    if (options_.retry_on_timeout)
+      throw detail::Retryable{"no answer within " + timeout_text, std::nullopt};
+    throw TimeoutError("no answer within " + timeout_text);
+  };
+
+  http::request<http::string_body> req{http::verb::post, url_.chat_completions_target(), 11};
+  req.set(http::field::host, url_.host_header());
+  req.set(http::field::user_agent, "tandem-llm-client/0.1");
+  req.set(http::field::content_type, "application/json");
+  req.set(http::field::accept, options_.stream ? "text/event-stream" : "application/json");
+  if (!api_key_.empty()) req.set(http::field::authorization, "Bearer " + api_key_);
+  req.body() = body;
+  req.prepare_payload();
+
+  auto ec = detail::run_op(
+      ioc, [&](auto handler) { http::async_write(stream, req, std::move(handler)); });
+  if (ec == beast::error::timeout) return timed_out();
+  if (ec) throw detail::Retryable{"sending the request failed: " + ec.message(), {}};
+
+  beast::flat_buffer buffer;
+  http::response_parser<http::string_body> parser;
+  parser.body_limit(options_.max_response_bytes);
+  ec = detail::run_op(ioc, [&](auto handler) {
+    http::async_read_header(stream, buffer, parser, std::move(handler));
+  });
+  if (ec == beast::error::timeout) return timed_out();
+  if (ec && ec.category() == http::make_error_code(http::error::bad_version).category() &&
+      ec != http::error::end_of_stream && ec != http::error::partial_message)
+    throw nl::LlmError("the server's answer is not HTTP (" + ec.message() + ")");
+  if (ec) throw detail::Retryable{"the connection ended before an answer: " + ec.message(), {}};
+
+  const unsigned status = parser.get().result_int();
+  const auto& header = parser.get();
+  const std::string content_type(header[http::field::content_type]);
+  const bool event_stream = content_type.find("text/event-stream") != std::string::npos;
+
+  auto read_all = [&]() {
+    while (!parser.is_done()) {
+      auto e = detail::run_op(
+          ioc, [&](auto handler) { http::async_read(stream, buffer, parser, std::move(handler)); });
+      if (e == beast::error::timeout) timed_out();
+      if (e == http::error::body_limit)
+        throw nl::LlmError("the answer is larger than " +
+                           std::to_string(options_.max_response_bytes) + " bytes");
+      if (e) throw detail::Retryable{"the connection broke during the answer: " + e.message(), {}};
+    }
+  };
+
+  if (status != 200) {
+    std::optional<std::chrono::milliseconds> retry_after;
+    if (auto it = header.find(http::field::retry_after); it != header.end())
+      retry_after =
+          detail::parse_retry_after(std::string_view(it->value().data(), it->value().size()));
+    std::string message;
+    try {
+      read_all();
+      message = detail::server_message(parser.get().body());
+    } catch (const nl::LlmError&) {
+      throw;
+    } catch (const detail::Retryable&) {
+      message = "(the body was cut off)";
+    }
+    const std::string what = "HTTP " + std::to_string(status) + " " + std::string(header.reason()) +
+                             (message.empty() ? "" : ": ") + message;
+    if (status == 429 || status == 408 || status == 500 || status == 502 || status == 503 ||
+        status == 504)
+      throw detail::Retryable{what, retry_after};
+    throw HttpStatusError(what, status, message);
+  }
+
+  nl::ChatResponse out;
+  if (!event_stream) {
+    read_all();
+    const std::string& text = parser.get().body();
+    json::error_code jec;
+    json::value v = json::parse(text, jec);
+    if (jec || !v.is_object())
+      throw nl::LlmError("malformed JSON in the answer (" +
+                         (jec ? jec.message() : std::string("not an object")) +
+                         "): " + detail::shorten(text));
+    const auto& o = v.as_object();
+    if (o.contains("error")) throw nl::LlmError("the server says: " + detail::server_message(text));
+    bool saw_content = false;
+    if (!detail::read_choice(o, "message", out.text, out.finish_reason, saw_content))
+      throw nl::LlmError("the answer has no choices: " + detail::shorten(text));
+    if (!saw_content)
+      throw nl::LlmError("the answer's first choice has no text content: " + detail::shorten(text));
+    out.model = detail::model_of(o);
+    if (options_.on_delta) options_.on_delta(out.text);
+    return out;
+  }
+
+  // Server-sent events.
+  SseParser sse;
+  bool done = false;
+  bool any_choice = false;
+  bool saw_content = false;
+  bool delivered = false;  // pieces were handed to on_delta: a retry would repeat them
+  std::size_t consumed = 0;
+  auto on_event = [&](std::string_view data) {
+    if (done) return;
+    if (data == "[DONE]") {
+      done = true;
+      return;
+    }
+    json::error_code jec;
+    json::value v = json::parse(data, jec);
+    if (jec || !v.is_object())
+      throw nl::LlmError("malformed JSON in a streamed event (" +
+                         (jec ? jec.message() : std::string("not an object")) +
+                         "): " + detail::shorten(data));
+    const auto& o = v.as_object();
+    if (o.contains("error")) throw nl::LlmError("the server says: " + detail::server_message(data));
+    std::string piece;
+    bool piece_content = false;
+    if (detail::read_choice(o, "delta", piece, out.finish_reason, piece_content)) any_choice = true;
+    saw_content = saw_content || piece_content;
+    if (out.model.empty()) out.model = detail::model_of(o);
+    if (!piece.empty()) {
+      out.text += piece;
+      if (options_.on_delta) {
+        delivered = true;
+        options_.on_delta(piece);
+      }
+    }
+  };
+  auto drain = [&]() {
+    const std::string& b = parser.get().body();
+    if (b.size() > consumed) {
+      sse.feed(std::string_view(b).substr(consumed), on_event);
+      consumed = b.size();
+    }
+  };
+  drain();
+  while (!done && !parser.is_done()) {
+    auto e = detail::run_op(ioc, [&](auto handler) {
+      http::async_read_some(stream, buffer, parser, std::move(handler));
+    });
+    drain();
+    if (done) break;
+    if (e == beast::error::timeout) return timed_out();
+    if (e == http::error::body_limit)
+      throw nl::LlmError("the streamed answer is larger than " +
+                         std::to_string(options_.max_response_bytes) + " bytes");
+    if (e) {
+      if (delivered) throw nl::LlmError("the stream broke off: " + e.message());
+      throw detail::Retryable{"the stream broke off: " + e.message(), {}};
+    }
+  }
+  if (!done) sse.finish(on_event);
+  if (!done && out.finish_reason.empty())
+    throw nl::LlmError("the stream ended without [DONE] or a finish reason (" +
+                       std::to_string(out.text.size()) + " bytes of answer so far)");
+  if (!any_choice) throw nl::LlmError("the streamed answer has no choices");
+  if (!saw_content) throw nl::LlmError("the streamed answer has no text content");
+  return out;
+}
+
+static_assert(nl::check_llm_client<OpenAiClient>());
+
+}  // namespace tandem::llm_client
