@@ -1,0 +1,425 @@
+// SPDX-License-Identifier: MIT
+/// \file Translation accuracy: commands (Lang2LTL, scored by meaning) and preferences.
+///
+/// Usage: bench_translate [--data FILE] [--limit N] [--brute] [--show-errors N]
+///                        [--preferences FILE] [--llm URL]
+///
+/// Every Lang2LTL utterance is translated with the offline translator (vocabulary
+/// `a b c d h`) and compared with the reference by language equivalence over finite traces
+/// (LTLf): a product of the two minimal DFAs from `automata::to_dfa`, explored over every
+/// letter of the union of their propositions (exact). `--brute` uses the brute-force LTLf
+/// evaluator of tests/support instead (every trace up to a length bound: exact up to it).
+/// Results are cached per distinct (prediction, reference) pair.
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <tandem/automata/to_dfa.hpp>
+#include <tandem/ltl/aps.hpp>
+#include <tandem/ltl/parse.hpp>
+#include <tandem/ltl/print.hpp>
+#include <tandem/nl/offline_translator.hpp>
+#include <tandem/nl/translator.hpp>
+
+#include "support/ltlf_eval.hpp"
+
+namespace {
+
+using tandem::ltl::Formula;
+
+struct Row {
+  std::string pattern;
+  std::string utterance;
+  std::string reference;
+  int type_fold = -1;
+  bool valid = false;
+};
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+std::optional<std::vector<Row>> read_rows(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  std::string line;
+  std::getline(in, line);
+  const auto header = split_csv_line(line);
+  auto col = [&header](const std::string& name) -> std::size_t {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return i;
+    return header.size();
+  };
+  const std::size_t c_pat = col("pattern_type"), c_utt = col("utterance"),
+                    c_ltl = col("ltl_prefix"), c_fold = col("type_fold"),
+                    c_split = col("utterance_split_seed42");
+  std::vector<Row> rows;
+  while (std::getline(in, line)) {
+    auto f = split_csv_line(line);
+    if (f.size() < header.size()) continue;
+    Row r;
+    r.pattern = f[c_pat];
+    r.utterance = f[c_utt];
+    r.reference = f[c_ltl];
+    r.type_fold = c_fold < f.size() ? std::atoi(f[c_fold].c_str()) : -1;
+    r.valid = c_split < f.size() && f[c_split] == "valid";
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+/// Language equivalence over finite traces by the product of the two DFAs.
+class DfaEquivalence {
+ public:
+  bool operator()(Formula a, Formula b) {
+    const auto& da = dfa(a);
+    const auto& db = dfa(b);
+    std::vector<std::string> aps = da.aps();
+    for (const auto& p : db.aps())
+      if (std::find(aps.begin(), aps.end(), p) == aps.end()) aps.push_back(p);
+    if (aps.size() > 16) throw tandem::Error("too many propositions to compare");
+    // Letter of the union -> letters of each DFA.
+    const std::uint64_t n = std::uint64_t{1} << aps.size();
+    std::vector<tandem::automata::Letter> la(n), lb(n);
+    for (std::uint64_t l = 0; l < n; ++l) {
+      std::vector<std::string> t;
+      for (std::size_t i = 0; i < aps.size(); ++i)
+        if ((l >> i) & 1U) t.push_back(aps[i]);
+      la[l] = da.letter(t);
+      lb[l] = db.letter(t);
+    }
+    using S = std::optional<tandem::automata::State>;
+    std::set<std::pair<S, S>> seen;
+    std::vector<std::pair<S, S>> todo{{da.initial(), db.initial()}};
+    seen.insert(todo.front());
+    while (!todo.empty()) {
+      auto [x, y] = todo.back();
+      todo.pop_back();
+      for (std::uint64_t l = 0; l < n; ++l) {
+        S nx = x ? da.successor(*x, la[l]) : S{};
+        S ny = y ? db.successor(*y, lb[l]) : S{};
+        const bool ax = nx && da.accepting(*nx);
+        const bool ay = ny && db.accepting(*ny);
+        if (ax != ay) return false;
+        if (!nx && !ny) continue;
+        if (seen.insert({nx, ny}).second) todo.push_back({nx, ny});
+      }
+    }
+    return true;
+  }
+
+ private:
+  const tandem::automata::Dfa& dfa(Formula f) {
+    auto it = cache_.find(f.id());
+    if (it == cache_.end())
+      it = cache_.emplace(f.id(), tandem::automata::to_dfa(f, tandem::automata::Semantics::finite))
+               .first;
+    return it->second;
+  }
+  std::unordered_map<std::uint32_t, tandem::automata::Dfa> cache_;
+};
+
+/// Brute force: every trace up to a length bound (chosen so at most ~2^18 traces).
+class BruteEquivalence {
+ public:
+  std::size_t max_len_used = 0;
+  bool operator()(Formula a, Formula b) {
+    std::vector<std::string> aps = tandem::ltl::atomic_propositions(a);
+    for (const auto& p : tandem::ltl::atomic_propositions(b))
+      if (std::find(aps.begin(), aps.end(), p) == aps.end()) aps.push_back(p);
+    std::size_t len = 1;
+    while (len < 8 && static_cast<double>(len + 1) * static_cast<double>(aps.size()) <= 18.0) ++len;
+    max_len_used = std::max(max_len_used, len);
+    tandem::testing::LtlfEvaluator ev(aps);
+    bool same = true;
+    tandem::testing::for_each_trace(static_cast<unsigned>(aps.size()), len,
+                                    [&](const tandem::testing::Trace& t) {
+                                      if (same && ev.holds(a, t) != ev.holds(b, t)) same = false;
+                                    });
+    return same;
+  }
+};
+
+struct Tally {
+  std::size_t right = 0, total = 0;
+  void add(bool ok) {
+    ++total;
+    right += ok ? 1 : 0;
+  }
+  std::string pct() const {
+    if (total == 0) return "     -";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%5.1f%%",
+                  100.0 * static_cast<double>(right) / static_cast<double>(total));
+    return buf;
+  }
+};
+
+struct PreferenceCase {
+  std::string text;
+  std::string expected;
+  int tasks = 0;
+  std::string structure;
+};
+
+std::vector<PreferenceCase> read_preferences(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<PreferenceCase> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream ss(line);
+    PreferenceCase c;
+    std::string tasks;
+    std::getline(ss, tasks, '\t');
+    std::getline(ss, c.structure, '\t');
+    std::getline(ss, c.text, '\t');
+    std::getline(ss, c.expected, '\t');
+    c.tasks = std::atoi(tasks.c_str());
+    if (!c.text.empty()) out.push_back(c);
+  }
+  return out;
+}
+
+/// Scores every row with translator `t` (any `Translator`).
+template <class T, class Equal>
+int run_commands(T& translator, Equal& equal, const std::vector<Row>& rows, std::size_t show,
+                 const char* method) {
+  static_assert(tandem::nl::check_translator<T>());
+  const std::vector<std::string> vocab = {"a", "b", "c", "d", "h"};
+  std::map<std::string, Tally> all, valid, fold4;
+  Tally t_all, t_valid, t_fold4, t_dedup;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, bool> cache;
+  std::unordered_map<std::string, std::optional<Formula>> translations;
+  std::unordered_map<std::string, Formula> references;
+  std::set<std::pair<std::string, std::string>> distinct_pairs;
+  std::size_t errors = 0, bad_refs = 0, shown = 0;
+  std::map<std::string, std::size_t> error_kinds;
+  const auto start = std::chrono::steady_clock::now();
+  for (const auto& r : rows) {
+    auto [tit, fresh] = translations.try_emplace(r.utterance);
+    if (fresh) {
+      try {
+        tit->second = translator.translate({r.utterance, tandem::nl::TextKind::command, vocab});
+      } catch (const tandem::nl::TranslationError& e) {
+        // Counted by kind only: the benchmark's words are never printed (not a dev set).
+        const std::string& why = e.reason();
+        ++error_kinds[why.find("is not a name") != std::string::npos ? "a word in a place slot"
+                      : why.find("is named") != std::string::npos    ? "no place named"
+                                                                     : "other"];
+      }
+    }
+    auto rit = references.find(r.reference);
+    if (rit == references.end()) {
+      auto parsed = tandem::ltl::try_parse_prefix(r.reference);
+      if (!parsed) {
+        ++bad_refs;
+        continue;
+      }
+      rit = references.emplace(r.reference, *parsed.formula).first;
+    }
+    bool ok = false;
+    if (tit->second) {
+      const auto key = std::make_pair(tit->second->id(), rit->second.id());
+      auto cit = cache.find(key);
+      if (cit == cache.end()) cit = cache.emplace(key, equal(*tit->second, rit->second)).first;
+      ok = cit->second;
+    } else {
+      ++errors;
+    }
+    if (!ok && shown < show) {
+      ++shown;
+      std::cout << "  wrong [" << r.pattern << "] " << r.utterance << "\n    got "
+                << (tit->second ? tandem::ltl::to_string(*tit->second) : std::string("(error)"))
+                << "   want " << tandem::ltl::to_string(rit->second) << "\n";
+    }
+    all[r.pattern].add(ok);
+    t_all.add(ok);
+    if (r.valid) {
+      valid[r.pattern].add(ok);
+      t_valid.add(ok);
+    }
+    if (r.type_fold == 4) {
+      fold4[r.pattern].add(ok);
+      t_fold4.add(ok);
+    }
+    if (distinct_pairs.insert({r.utterance, r.reference}).second) t_dedup.add(ok);
+  }
+  const double secs =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "\nLang2LTL lifted, offline translator, scored by " << method << "\n";
+  std::cout << "rows " << rows.size() << ", distinct utterances " << translations.size()
+            << ", distinct (utterance, reference) pairs " << distinct_pairs.size() << " ("
+            << rows.size() - distinct_pairs.size() << " duplicate rows), refused " << errors
+            << ", unreadable references " << bad_refs << ", distinct comparisons " << cache.size()
+            << ", " << secs << " s\n\n";
+  std::printf("%-28s %8s %8s %8s %8s\n", "pattern", "rows", "all", "valid", "fold 4");
+  for (const auto& [p, t] : all)
+    std::printf("%-28s %8zu %8s %8s %8s\n", p.c_str(), t.total, t.pct().c_str(),
+                valid[p].pct().c_str(), fold4.count(p) ? fold4[p].pct().c_str() : "     -");
+  std::printf("%-28s %8zu %8s %8s %8s\n", "overall", t_all.total, t_all.pct().c_str(),
+              t_valid.pct().c_str(), t_fold4.pct().c_str());
+  std::printf("%-28s %8zu %8s\n", "overall, duplicates removed", t_dedup.total,
+              t_dedup.pct().c_str());
+  std::cout << "\nPublished (data README; exact-or-equivalent, Spot, infinite traces):\n"
+               "  model                               utterance holdout  formula holdout  "
+               "type holdout (fold 4)\n"
+               "  T5-base fine-tuned                  91.8 %             59.4 %           "
+               "0.09 % (0.06 %)\n"
+               "  GPT-3 davinci fine-tuned            93.9 %             62.4 %           "
+               "0.79 % (2.45 %)\n"
+               "  GPT-4, 3 examples per cell          ~72 %              ~63 %            "
+               "~29 % (~30 %)\n"
+               "  offline (this run, no training)     "
+            << t_valid.pct() << " (valid rows)   -                " << t_fold4.pct()
+            << " (fold 4)\n";
+  if (!error_kinds.empty()) {
+    std::cout << "\nrefusals by reason (distinct utterances):\n";
+    for (const auto& [k, n] : error_kinds) std::cout << "  " << n << "  " << k << "\n";
+  }
+  return 0;
+}
+
+template <class T>
+void run_preferences(T& translator, const std::string& path, std::size_t show) {
+  const auto cases = read_preferences(path);
+  if (cases.empty()) {
+    std::cout << "\npreferences: no evaluation set at " << path << " (skipped)\n";
+    return;
+  }
+  std::map<int, Tally> by_tasks;
+  std::map<std::string, Tally> by_structure;
+  std::size_t shown = 0;
+  for (const auto& c : cases) {
+    std::vector<std::string> vocab = {"a", "b", "c", "d", "e"};
+    bool ok = false;
+    std::string got = "(error)";
+    try {
+      const Formula f = translator.translate({c.text, tandem::nl::TextKind::preference, vocab});
+      got = tandem::ltl::to_string(f);
+      auto want = tandem::ltl::try_parse(c.expected);
+      ok = want && *want.formula == f;
+    } catch (const tandem::nl::TranslationError&) {
+    }
+    by_tasks[c.tasks].add(ok);
+    by_structure[c.structure].add(ok);
+    if (!ok && shown < show) {
+      ++shown;
+      std::cout << "  wrong preference: " << c.text << "\n    got " << got << "   want "
+                << c.expected << "\n";
+    }
+  }
+  std::size_t structures = by_structure.size();
+  std::size_t perfect = 0;
+  for (const auto& [s, t] : by_structure) perfect += t.right == t.total ? 1 : 0;
+  std::cout << "\nPreferences (" << path << "): " << cases.size() << " sentences, " << structures
+            << " sentence structures (" << perfect
+            << " all right), scored by identical conjunction of literals\n";
+  std::printf("  %-22s %8s %8s   %s\n", "tasks per sentence", "rows", "right", "paper / goal");
+  std::printf("  %-22s %8zu %8s   %s\n", "one", by_tasks[1].total, by_tasks[1].pct().c_str(),
+              "82 % (Llama2-7b, 5 examples) / 90 %");
+  std::printf("  %-22s %8zu %8s   %s\n", "two", by_tasks[2].total, by_tasks[2].pct().c_str(),
+              "(figure only) / 85 %");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string data = std::string(TANDEM_SHARED_DATA) + "/lang2ltl/lang2ltl_lifted.csv";
+  std::string prefs = std::string(TANDEM_NL_TEST_DATA) + "/preferences_eval.tsv";
+  std::size_t limit = 0, show = 0;
+  bool brute = false;
+  std::optional<std::string> llm;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << "bench_translate: " << a << " needs a value\n";
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--data")
+      data = value();
+    else if (a == "--preferences")
+      prefs = value();
+    else if (a == "--limit")
+      limit = std::stoul(value());
+    else if (a == "--show-errors")
+      show = std::stoul(value());
+    else if (a == "--brute")
+      brute = true;
+    else if (a == "--llm")
+      llm = value();
+    else {
+      std::cerr << "usage: bench_translate [--data FILE] [--limit N] [--brute] "
+                   "[--show-errors N] [--preferences FILE] [--llm URL]\n";
+      return 2;
+    }
+  }
+  if (llm) {
+    // Hook for the LLM translator: construct `tandem::nl::LlmTranslator<Client>` with the
+    // OpenAI-compatible client of examples/llm_client (link `tandem_llm_client`) and pass
+    // it to run_commands / run_preferences below in place of the offline translator.
+    std::cerr << "bench_translate: --llm is not wired into this benchmark yet (see the hook "
+                 "in benchmarks/translate/main.cpp); running the offline translator only\n";
+    return 2;
+  }
+  tandem::nl::OfflineTranslator offline;
+  auto rows = read_rows(data);
+  if (!rows) {
+    std::cout << "Lang2LTL data not found at " << data << ": command benchmark skipped\n";
+  } else {
+    if (limit > 0 && rows->size() > limit) rows->resize(limit);
+    if (brute) {
+      BruteEquivalence eq;
+      run_commands(offline, eq, *rows, show,
+                   "the brute-force LTLf evaluator (every trace up to a length bound: "
+                   "exact up to it)");
+      std::cout << "longest trace length used: " << eq.max_len_used << "\n";
+    } else {
+      DfaEquivalence eq;
+      run_commands(offline, eq, *rows, show,
+                   "language equivalence of minimal DFAs (automata::to_dfa, finite traces; "
+                   "exact)");
+    }
+  }
+  run_preferences(offline, prefs, show);
+  return 0;
+}

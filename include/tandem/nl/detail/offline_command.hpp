@@ -1,0 +1,805 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// \file The offline translator's command grammar: statements, constructions, composition.
+///
+/// A command is split into statements (at sentence ends, at "but"/"while", and where a new
+/// clause starts: ", never ...", "and you must ..."). Each statement is read as one
+/// construction over its grounded propositions, tried in this order:
+///
+/// | construction     | English (examples)                                  | meaning              |
+/// |------------------|-----------------------------------------------------|----------------------|
+/// | count            | "visit a at least 3 times", "at most twice", "once" | k separate visits    |
+/// | reaction         | "whenever a, go to b", "once you reach a, b too"    | G(a -> F b)          |
+/// |                  | "b immediately after a", "right after a, b"         | G(a -> X b)          |
+/// |                  | "once you have seen a, never go to b"               | G(a -> X G !b)       |
+/// |                  | "a right before b"                                  | G(X b -> a)          |
+/// | wait             | "stay at a until b", "do not leave a before b"      | a U b                |
+/// | avoid until      | "do not go to a until you see b"                    | !a U b               |
+/// | only after       | "visit b only after a"                              | !b U a & F b         |
+/// | avoidance        | "never visit a", "avoid a and b"                    | G !a & G !b          |
+/// | patrol           | "keep visiting a", "patrol a and b forever"         | G F a & G F b        |
+/// | sequence         | "a, then b", "b after a", "first a, finally b"      | F(a & F b)           |
+/// | ordered sequence | "visit a before b"                                  | !b U a & F b         |
+/// | visit            | "go to a and b"                                     | F a & F b            |
+///
+/// Statements are conjoined. Two facts combine across statements: a chain of "not x until y"
+/// constraints is a tour ("do not visit c until b, do not visit b until a": c is visited
+/// last), and "only once" on places of an ordered tour makes it strict (each place is one
+/// visit, before the next place).
+
+#include <algorithm>
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <tandem/ltl/formula.hpp>
+#include <tandem/nl/detail/lexicon.hpp>
+#include <tandem/nl/detail/offline_text.hpp>
+#include <tandem/nl/translator.hpp>
+
+namespace tandem::nl::detail {
+
+/// The meaning of one statement, before composition.
+struct Construction {
+  enum class Kind {
+    visit,
+    sequence,
+    avoid,
+    patrol,
+    count,
+    reaction,
+    wait,
+    avoid_until,
+  };
+  enum class Response { eventually, next, avoid_after, iff_next, iff_eventually, before_next };
+  Kind kind = Kind::visit;
+  std::vector<std::vector<std::string>> chain;  ///< sequence: sets in time order; else chain[0]
+  bool ordered = false;                         ///< sequence: no later place before an earlier one
+  bool strict = false;       ///< sequence: each place (but the last) visited once before the next
+  bool disjunctive = false;  ///< visit: one of the places
+  std::string a, b;          ///< reaction: trigger, response; wait: a U b; avoid_until: !a U b
+  std::vector<std::string> responses;  ///< reaction: every response place
+  Response response = Response::eventually;
+  int min = -1, max = -1;  ///< count: visits (-1: no bound)
+  bool once_mark = false;  ///< count: "only once" / "exactly once"
+};
+
+/// The formula builders of the constructions.
+namespace build {
+
+inline ltl::Formula ap(const std::string& name) { return ltl::Formula::ap(name); }
+
+/// At least `k` separate visits (maximal runs) of `p`.
+inline ltl::Formula at_least(ltl::Formula p, int k) {
+  if (k <= 0) return ltl::Formula::tt();
+  if (k == 1) return ltl::finally(p);
+  return ltl::finally(p & ltl::until(p, (!p) & at_least(p, k - 1)));
+}
+
+inline ltl::Formula count(ltl::Formula p, int min, int max) {
+  ltl::Formula f = ltl::Formula::tt();
+  if (min > 0) f = f & at_least(p, min);
+  if (max >= 0) f = f & !at_least(p, max + 1);
+  return f;
+}
+
+/// F(s1 & F(s2 & ...)) over sets: every place of a set before every place of the next.
+inline ltl::Formula sequence(const std::vector<std::vector<std::string>>& chain, std::size_t i) {
+  if (i >= chain.size()) return ltl::Formula::tt();
+  const ltl::Formula rest = sequence(chain, i + 1);
+  std::vector<ltl::Formula> parts;
+  for (const auto& p : chain[i]) parts.push_back(ltl::finally(ap(p) & rest));
+  return ltl::conjunction(parts);
+}
+
+/// A tour given by order edges (x before y): `!y U x` for each edge; every last place
+/// (no successor) visited; with `strict`, a place with one successor y is one visit before
+/// y (`!x U (x U (!x U y))`).
+inline ltl::Formula tour(const std::vector<std::string>& nodes,
+                         const std::vector<std::pair<std::string, std::string>>& edges,
+                         bool strict) {
+  std::vector<ltl::Formula> parts;
+  for (const auto& [x, y] : edges) parts.push_back(ltl::until(!ap(y), ap(x)));
+  for (const auto& n : nodes) {
+    std::vector<std::string> succ;
+    for (const auto& [x, y] : edges)
+      if (x == n && std::find(succ.begin(), succ.end(), y) == succ.end()) succ.push_back(y);
+    if (succ.empty()) parts.push_back(ltl::finally(ap(n)));
+    if (strict && succ.size() == 1) {
+      const auto x = ap(n);
+      parts.push_back(ltl::until(!x, ltl::until(x, ltl::until(!x, ap(succ[0])))));
+    }
+  }
+  return ltl::conjunction(parts);
+}
+
+}  // namespace build
+
+/// True for the symbols that only decorate a phrase.
+inline bool is_light(Sym s) {
+  return s == Sym::filler || s == Sym::article || s == Sym::modal || s == Sym::you ||
+         s == Sym::prep || s == Sym::place_noun || s == Sym::word;
+}
+
+inline bool starts_clause(Sym s) {
+  return s == Sym::neg || s == Sym::never || s == Sym::avoid || s == Sym::always ||
+         s == Sym::repeat || s == Sym::stay || s == Sym::leave || s == Sym::modal ||
+         s == Sym::you || s == Sym::once_conj || s == Sym::whenever || s == Sym::if_;
+}
+
+inline bool is_subordinator(Sym s) {
+  return s == Sym::once_conj || s == Sym::whenever || s == Sym::if_ || s == Sym::after ||
+         s == Sym::before || s == Sym::until || s == Sym::iff;
+}
+
+/// Reads the count word "once": a conjunction ("once you reach a") or a count ("visit a
+/// once"); rewrites items in place.
+inline void resolve_once(std::vector<Item>& items) {
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    if (items[k].sym != Sym::number || items[k].text != "once") continue;
+    // A count when a count word, only, or a proposition precedes it, or nothing follows.
+    std::optional<Sym> prev;
+    for (std::size_t j = k; j-- > 0;)
+      if (items[j].sym != Sym::filler) {
+        prev = items[j].sym;
+        break;
+      }
+    std::optional<Sym> next;
+    for (std::size_t j = k + 1; j < items.size(); ++j)
+      if (items[j].sym != Sym::filler) {
+        next = items[j].sym;
+        break;
+      }
+    const bool count_context =
+        prev && (*prev == Sym::only || *prev == Sym::exactly || *prev == Sym::at_least ||
+                 *prev == Sym::at_most || *prev == Sym::more_than || *prev == Sym::prop ||
+                 *prev == Sym::each || *prev == Sym::fewer_than || *prev == Sym::times);
+    const bool ends = !next || *next == Sym::stop || *next == Sym::comma || *next == Sym::and_ ||
+                      *next == Sym::then || *next == Sym::but_ || *next == Sym::or_more ||
+                      *next == Sym::or_fewer || *next == Sym::before || *next == Sym::after ||
+                      *next == Sym::until || *next == Sym::only || *next == Sym::in_order ||
+                      *next == Sym::neg || *next == Sym::never || *next == Sym::each;
+    const bool clause_follows =
+        next && (*next == Sym::you || *next == Sym::visit || *next == Sym::prop ||
+                 *next == Sym::stay || *next == Sym::article);
+    if (clause_follows || !(count_context || ends)) items[k].sym = Sym::once_conj;
+  }
+}
+
+/// Splits lexed items into statements (see the file comment).
+inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& items) {
+  std::vector<std::vector<Item>> out;
+  std::vector<Item> cur;
+  bool has_prop = false;
+  bool pending_sub = false;
+  auto flush = [&] {
+    if (!cur.empty()) out.push_back(std::move(cur));
+    cur.clear();
+    has_prop = false;
+    pending_sub = false;
+  };
+  auto only_light = [&cur] {
+    return std::all_of(cur.begin(), cur.end(), [](const Item& i) { return is_light(i.sym); });
+  };
+  auto last_heavy = [&cur]() -> std::optional<Sym> {
+    for (std::size_t j = cur.size(); j-- > 0;)
+      if (cur[j].sym != Sym::filler && cur[j].sym != Sym::word && cur[j].sym != Sym::place_noun)
+        return cur[j].sym;
+    return std::nullopt;
+  };
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const Item& it = items[k];
+    if (it.sym == Sym::stop) {
+      // "Go to a. Then go to b.": a sentence that starts with an order word continues.
+      std::optional<Sym> next;
+      for (std::size_t j = k + 1; j < items.size(); ++j)
+        if (!is_light(items[j].sym) && items[j].sym != Sym::stop && items[j].sym != Sym::comma) {
+          next = items[j].sym;
+          break;
+        }
+      if (has_prop && next && *next == Sym::then) continue;
+      flush();
+      continue;
+    }
+    if (it.sym == Sym::but_) {
+      if (has_prop && pending_sub) {
+        pending_sub = false;
+      } else if (has_prop) {
+        flush();
+      }
+      continue;
+    }
+    if (it.sym == Sym::comma || it.sym == Sym::and_) {
+      std::optional<Sym> next;
+      for (std::size_t j = k + 1; j < items.size(); ++j) {
+        const Sym s = items[j].sym;
+        if (s == Sym::comma || s == Sym::and_ || s == Sym::filler || s == Sym::article) continue;
+        next = s;
+        break;
+      }
+      if (has_prop && next && starts_clause(*next)) {
+        if (pending_sub) {
+          pending_sub = false;
+          cur.push_back(it);
+          continue;
+        }
+        flush();
+        continue;
+      }
+      cur.push_back(it);
+      continue;
+    }
+    if ((it.sym == Sym::neg || it.sym == Sym::never || it.sym == Sym::avoid) && has_prop) {
+      const auto lh = last_heavy();
+      if (lh && *lh == Sym::prop) {
+        if (pending_sub) {
+          pending_sub = false;
+        } else {
+          flush();
+        }
+      }
+    }
+    if (is_subordinator(it.sym) && only_light()) pending_sub = true;
+    cur.push_back(it);
+    if (it.sym == Sym::prop) has_prop = true;
+  }
+  flush();
+  return out;
+}
+
+/// The reading of one statement.
+class StatementReader {
+ public:
+  explicit StatementReader(const std::vector<Item>& items) : items_(items) {
+    for (std::size_t k = 0; k < items_.size(); ++k)
+      if (items_[k].sym == Sym::prop) {
+        positions_.push_back(k);
+        if (std::find(props_.begin(), props_.end(), items_[k].prop) == props_.end())
+          props_.push_back(items_[k].prop);
+      }
+  }
+
+  std::vector<Construction> read() const {
+    if (props_.empty()) return {};
+    if (auto c = read_count()) return *c;
+    if (auto c = read_reaction()) return {*c};
+    if (auto c = read_wait()) return {*c};
+    if (auto c = read_avoid_until()) return *c;
+    if (auto c = read_avoid()) return *c;
+    if (has(Sym::repeat) || has(Sym::always)) {
+      Construction c;
+      c.kind = Construction::Kind::patrol;
+      c.chain = {props_};
+      return {c};
+    }
+    if (auto c = read_sequence()) return {*c};
+    Construction c;
+    c.kind = Construction::Kind::visit;
+    c.chain = {props_};
+    c.disjunctive = has(Sym::or_) && !has(Sym::and_);
+    return {c};
+  }
+
+ private:
+  bool has(Sym s) const { return find(s).has_value(); }
+  std::optional<std::size_t> find(Sym s, std::size_t from = 0) const {
+    for (std::size_t k = from; k < items_.size(); ++k)
+      if (items_[k].sym == s) return k;
+    return std::nullopt;
+  }
+  /// The first proposition at or after `k`.
+  std::optional<std::string> prop_after(std::size_t k) const {
+    for (std::size_t j = k; j < items_.size(); ++j)
+      if (items_[j].sym == Sym::prop) return items_[j].prop;
+    return std::nullopt;
+  }
+  /// The distinct propositions in [from, to).
+  std::vector<std::string> props_in(std::size_t from, std::size_t to) const {
+    std::vector<std::string> out;
+    for (std::size_t j = from; j < to && j < items_.size(); ++j)
+      if (items_[j].sym == Sym::prop &&
+          std::find(out.begin(), out.end(), items_[j].prop) == out.end())
+        out.push_back(items_[j].prop);
+    return out;
+  }
+  bool any_of(std::initializer_list<Sym> syms) const {
+    for (Sym s : syms)
+      if (has(s)) return true;
+    return false;
+  }
+
+  std::optional<std::vector<Construction>> read_count() const {
+    int min = -1;
+    int max = -1;
+    bool found = false;
+    bool once = false;
+    for (std::size_t k = 0; k < items_.size() && !found; ++k) {
+      const Sym s = items_[k].sym;
+      auto number_after = [&](std::size_t from) -> std::optional<int> {
+        for (std::size_t j = from; j < items_.size() && j < from + 3; ++j)
+          if (items_[j].sym == Sym::number) return items_[j].value;
+        return std::nullopt;
+      };
+      bool negated = false;
+      for (std::size_t j = 0; j < k; ++j)
+        negated = negated || items_[j].sym == Sym::neg || items_[j].sym == Sym::never;
+      if (s == Sym::at_least || s == Sym::at_most || s == Sym::exactly || s == Sym::more_than ||
+          s == Sym::fewer_than) {
+        auto n = number_after(k + 1);
+        if (!n) continue;
+        found = true;
+        if (s == Sym::at_least) min = *n;
+        if (s == Sym::at_most) max = *n;
+        if (s == Sym::exactly) min = max = *n;
+        if (s == Sym::more_than) (negated ? max : min) = negated ? *n : *n + 1;
+        if (s == Sym::fewer_than) (negated ? min : max) = negated ? *n : *n - 1;
+        once = s == Sym::exactly && *n == 1;
+      } else if (s == Sym::number) {
+        // "3 or more", "twice or fewer", "only once", "once", "two times".
+        std::size_t j = k + 1;
+        while (j < items_.size() && items_[j].sym == Sym::times) ++j;
+        const int n = items_[k].value;
+        if (j < items_.size() && items_[j].sym == Sym::or_more) {
+          min = n;
+        } else if (j < items_.size() && items_[j].sym == Sym::or_fewer) {
+          max = n;
+        } else {
+          const bool counted = number_word_value(items_[k].text) < 0 || items_[k].text == "twice" ||
+                               items_[k].text == "thrice" ||
+                               (k + 1 < items_.size() && items_[k + 1].sym == Sym::times);
+          if (!counted) continue;
+          if (negated) {
+            // "not twice": at most once more than ... read as fewer than n.
+            max = n - 1;
+          } else {
+            min = max = n;
+            once = n == 1;
+          }
+        }
+        found = true;
+      }
+    }
+    if (!found) return std::nullopt;
+    std::vector<Construction> out;
+    const bool sequence_words =
+        any_of({Sym::then, Sym::after, Sym::before, Sym::in_order, Sym::first, Sym::until});
+    if (props_.size() >= 2 && sequence_words) {
+      // "visit a only once, then b": the places of a strict tour.
+      auto seq = read_sequence();
+      if (seq) {
+        Construction c = *seq;
+        if (min <= 1 && max == 1) c.strict = c.ordered = true;
+        return std::vector<Construction>{c};
+      }
+    }
+    if (props_.size() >= 2 && (has(Sym::neg) || has(Sym::never) || has(Sym::avoid)) &&
+        sequence_words)
+      return std::nullopt;
+    for (const auto& p : props_) {
+      Construction c;
+      c.kind = Construction::Kind::count;
+      c.chain = {{p}};
+      c.min = min;
+      c.max = max;
+      c.once_mark = once || (max == 1 && min <= 1);
+      out.push_back(c);
+    }
+    return out;
+  }
+
+  std::optional<Construction> read_reaction() const {
+    if (props_.size() < 2) return std::nullopt;
+    auto trig = find(Sym::whenever);
+    if (!trig) trig = find(Sym::once_conj);
+    if (!trig) trig = find(Sym::if_);
+    const bool imm = has(Sym::immediately);
+    const bool iff = has(Sym::iff);
+    auto after_pos = find(Sym::after);
+    auto before_pos = find(Sym::before);
+    if (iff) trig = find(Sym::iff);
+    if (!trig && imm && after_pos && !before_pos) trig = after_pos;
+    if (!trig && after_pos && !has(Sym::only) &&
+        (has(Sym::neg) || has(Sym::never) || has(Sym::avoid)))
+      trig = after_pos;  // "after a, never b"
+    Construction c;
+    c.kind = Construction::Kind::reaction;
+    if (!trig && imm && before_pos && after_pos) {
+      // "a right before b and b right after a": a exactly when b comes next.
+      auto later = prop_after(*before_pos + 1);
+      if (!later) return std::nullopt;
+      c.b = *later;
+      for (const auto& p : props_)
+        if (p != *later) {
+          c.a = p;
+          break;
+        }
+      if (c.a.empty()) return std::nullopt;
+      c.response = Construction::Response::iff_next;
+      c.responses = {c.b};
+      return c;
+    }
+    if (!trig && imm && before_pos) {
+      // "a right before b": every b comes right after an a.
+      auto later = prop_after(*before_pos + 1);
+      if (!later) return std::nullopt;
+      c.b = *later;
+      for (const auto& p : props_)
+        if (p != *later) {
+          c.a = p;
+          break;
+        }
+      if (c.a.empty()) return std::nullopt;
+      c.response = Construction::Response::before_next;
+      c.responses = {c.b};
+      return c;
+    }
+    if (!trig) return std::nullopt;
+    auto t = prop_after(*trig + 1);
+    if (!t) return std::nullopt;
+    c.a = *t;
+    for (const auto& p : props_)
+      if (p != c.a) c.responses.push_back(p);
+    if (c.responses.empty()) return std::nullopt;
+    c.b = c.responses.front();
+    if (iff) {
+      // "b exactly when a": the trigger of the statement is the other place.
+      c.response = imm ? Construction::Response::iff_next : Construction::Response::iff_eventually;
+      std::swap(c.a, c.b);
+      c.responses = {c.b};
+      return c;
+    }
+    if (has(Sym::neg) || has(Sym::never) || has(Sym::avoid))
+      c.response = Construction::Response::avoid_after;
+    else if (imm)
+      c.response = Construction::Response::next;
+    return c;
+  }
+
+  std::optional<Construction> read_wait() const {
+    if (props_.size() < 2) return std::nullopt;
+    auto stay = find(Sym::stay);
+    const bool negated_leave = has(Sym::leave) && (has(Sym::neg) || has(Sym::never));
+    if (!stay && negated_leave) stay = find(Sym::leave);
+    if (!stay) return std::nullopt;
+    auto until = find(Sym::until);
+    if (!until) until = find(Sym::before);
+    if (!until) return std::nullopt;
+    auto a = prop_after(*stay + 1);
+    auto b = prop_after(*until + 1);
+    if (!a || !b || *a == *b) {
+      // "until b, stay at a".
+      if (b && *until < *stay) a = prop_after(*stay + 1);
+      if (!a || !b || *a == *b) return std::nullopt;
+    }
+    Construction c;
+    c.kind = Construction::Kind::wait;
+    c.a = *a;
+    c.b = *b;
+    return c;
+  }
+
+  std::optional<std::vector<Construction>> read_avoid_until() const {
+    if (props_.size() < 2) return std::nullopt;
+    auto negp = find(Sym::neg);
+    if (!negp) negp = find(Sym::never);
+    if (!negp) negp = find(Sym::avoid);
+    auto only = find(Sym::only);
+    auto after_pos = find(Sym::after);
+    if (only && after_pos && !negp) {
+      // "visit b only after a", "only after a, visit b", "only visit b after a".
+      auto release = prop_after(*after_pos + 1);
+      if (!release) return std::nullopt;
+      std::vector<Construction> out;
+      for (const auto& p : props_) {
+        if (p == *release) continue;
+        Construction c;
+        c.kind = Construction::Kind::avoid_until;
+        c.a = p;
+        c.b = *release;
+        out.push_back(c);
+        Construction v;
+        v.kind = Construction::Kind::visit;
+        v.chain = {{p}};
+        out.push_back(v);
+      }
+      return out;
+    }
+    if (!negp) return std::nullopt;
+    auto until = find(Sym::until);
+    if (!until) until = find(Sym::before);
+    if (!until) return std::nullopt;
+    auto release = prop_after(*until + 1);
+    if (!release) return std::nullopt;
+    std::vector<std::string> avoided;
+    if (*until > *negp) {
+      avoided = props_in(*negp, *until);
+    } else {
+      // "until you reach b, do not go to a"
+      avoided = props_in(*negp, items_.size());
+    }
+    std::vector<Construction> out;
+    for (const auto& p : avoided) {
+      if (p == *release) continue;
+      Construction c;
+      c.kind = Construction::Kind::avoid_until;
+      c.a = p;
+      c.b = *release;
+      out.push_back(c);
+    }
+    if (out.empty()) return std::nullopt;
+    return out;
+  }
+
+  std::optional<std::vector<Construction>> read_avoid() const {
+    std::optional<std::size_t> negp;
+    for (std::size_t k = 0; k < items_.size(); ++k) {
+      const Sym s = items_[k].sym;
+      if (s == Sym::neg || s == Sym::never || s == Sym::avoid) {
+        negp = k;
+        break;
+      }
+    }
+    if (!negp) return std::nullopt;
+    std::vector<std::string> before = props_in(0, *negp);
+    std::vector<std::string> after = props_in(*negp, items_.size());
+    if (after.empty()) {
+      // "a is to be avoided", "a: never".
+      after = before;
+      before.clear();
+    }
+    std::vector<Construction> out;
+    Construction c;
+    c.kind = Construction::Kind::avoid;
+    c.chain = {after};
+    out.push_back(c);
+    if (!before.empty()) {
+      Construction v;
+      v.kind = Construction::Kind::visit;
+      v.chain = {before};
+      out.push_back(v);
+    }
+    return out;
+  }
+
+  std::optional<Construction> read_sequence() const {
+    if (props_.size() < 2) return std::nullopt;
+    if (!any_of({Sym::then, Sym::after, Sym::before, Sym::in_order, Sym::first, Sym::until}))
+      return std::nullopt;
+    // Segments between order words; each order word relates its neighbours.
+    struct Segment {
+      std::vector<std::string> props;
+      Sym link = Sym::then;  // how this segment relates to the previous one
+    };
+    std::vector<Segment> segs(1);
+    bool positive_before = false;
+    for (std::size_t k = 0; k < items_.size(); ++k) {
+      const Sym s = items_[k].sym;
+      if (s == Sym::then || s == Sym::after || s == Sym::before || s == Sym::until) {
+        if (!segs.back().props.empty()) segs.push_back({});
+        segs.back().link = s == Sym::until ? Sym::before : s;
+        if (s == Sym::before) positive_before = true;
+      } else if (s == Sym::prop) {
+        auto& ps = segs.back().props;
+        if (std::find(ps.begin(), ps.end(), items_[k].prop) == ps.end())
+          ps.push_back(items_[k].prop);
+      }
+    }
+    if (segs.back().props.empty()) segs.pop_back();
+    std::vector<std::vector<std::string>> chain;
+    // Build the time order: "then"/"before" append after the previous segment, "after"
+    // puts the segment before it (when the "after" segment is not the first one).
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+      if (i > 0 && segs[i].link == Sym::after) {
+        auto it = std::find(order.begin(), order.end(), i - 1);
+        order.insert(it, i);
+      } else {
+        order.push_back(i);
+      }
+    }
+    for (std::size_t i : order) chain.push_back(segs[i].props);
+    if (chain.size() == 1) {
+      // "a and b in this order", "a and b, after that": the order of mention.
+      chain.clear();
+      for (const auto& p : props_) chain.push_back({p});
+    }
+    // A place mentioned twice keeps its first position.
+    std::set<std::string> seen;
+    std::vector<std::vector<std::string>> clean;
+    for (auto& set : chain) {
+      std::vector<std::string> s;
+      for (auto& p : set)
+        if (seen.insert(p).second) s.push_back(p);
+      if (!s.empty()) clean.push_back(std::move(s));
+    }
+    if (clean.size() < 2) return std::nullopt;
+    Construction c;
+    c.kind = Construction::Kind::sequence;
+    c.chain = std::move(clean);
+    c.ordered = positive_before;
+    return c;
+  }
+
+  const std::vector<Item>& items_;
+  std::vector<std::size_t> positions_;
+  std::vector<std::string> props_;
+};
+
+/// Composes the statements' constructions into one formula (see the file comment).
+inline ltl::Formula compose(const std::vector<Construction>& cs) {
+  using K = Construction::Kind;
+  std::vector<ltl::Formula> parts;
+  // Order edges of tours: x before y.
+  std::vector<std::pair<std::string, std::string>> edges;
+  std::vector<std::string> nodes;
+  auto node = [&nodes](const std::string& p) {
+    if (std::find(nodes.begin(), nodes.end(), p) == nodes.end()) nodes.push_back(p);
+  };
+  std::size_t avoid_until_count = 0;
+  bool strict_tour = false;
+  for (const auto& c : cs) {
+    if (c.kind == K::avoid_until) {
+      ++avoid_until_count;
+      node(c.b);
+      node(c.a);
+      edges.emplace_back(c.b, c.a);
+    }
+    if (c.kind == K::sequence && (c.ordered || c.strict)) {
+      for (std::size_t i = 0; i + 1 < c.chain.size(); ++i)
+        for (const auto& x : c.chain[i])
+          for (const auto& y : c.chain[i + 1]) {
+            node(x);
+            node(y);
+            edges.emplace_back(x, y);
+          }
+      strict_tour = strict_tour || c.strict;
+    }
+  }
+  std::set<std::string> once_marked;
+  for (const auto& c : cs)
+    if (c.kind == K::count && c.once_mark && !edges.empty() &&
+        std::find(nodes.begin(), nodes.end(), c.chain[0][0]) != nodes.end())
+      once_marked.insert(c.chain[0][0]);
+  if (!once_marked.empty()) strict_tour = true;
+  const bool tour = strict_tour || avoid_until_count >= 2 ||
+                    std::any_of(cs.begin(), cs.end(), [](const Construction& c) {
+                      return c.kind == K::sequence && (c.ordered || c.strict);
+                    });
+  if (tour && !edges.empty()) {
+    parts.push_back(build::tour(nodes, edges, strict_tour));
+  } else {
+    for (const auto& c : cs)
+      if (c.kind == K::avoid_until) parts.push_back(ltl::until(!build::ap(c.a), build::ap(c.b)));
+  }
+  for (const auto& c : cs) {
+    switch (c.kind) {
+      case K::avoid_until:
+        break;
+      case K::visit: {
+        std::vector<ltl::Formula> fs;
+        for (const auto& p : c.chain[0]) fs.push_back(ltl::finally(build::ap(p)));
+        parts.push_back(c.disjunctive ? ltl::disjunction(fs) : ltl::conjunction(fs));
+        break;
+      }
+      case K::sequence:
+        if (!(tour && (c.ordered || c.strict))) parts.push_back(build::sequence(c.chain, 0));
+        break;
+      case K::avoid:
+        for (const auto& p : c.chain[0]) parts.push_back(ltl::globally(!build::ap(p)));
+        break;
+      case K::patrol:
+        for (const auto& p : c.chain[0]) parts.push_back(ltl::globally(ltl::finally(build::ap(p))));
+        break;
+      case K::count:
+        if (once_marked.count(c.chain[0][0]) == 0)
+          parts.push_back(build::count(build::ap(c.chain[0][0]), c.min, c.max));
+        break;
+      case K::wait:
+        parts.push_back(ltl::until(build::ap(c.a), build::ap(c.b)));
+        break;
+      case K::reaction: {
+        using R = Construction::Response;
+        const auto a = build::ap(c.a);
+        for (const auto& r : c.responses) {
+          const auto b = build::ap(r);
+          switch (c.response) {
+            case R::eventually:
+              parts.push_back(ltl::globally(ltl::implies(a, ltl::finally(b))));
+              break;
+            case R::next:
+              parts.push_back(ltl::globally(ltl::implies(a, ltl::next(b))));
+              break;
+            case R::avoid_after:
+              parts.push_back(ltl::globally(ltl::implies(a, ltl::next(ltl::globally(!b)))));
+              break;
+            case R::iff_next:
+              parts.push_back(ltl::globally(ltl::equiv(a, ltl::next(b))));
+              break;
+            case R::iff_eventually:
+              parts.push_back(ltl::globally(ltl::equiv(a, ltl::finally(b))));
+              break;
+            case R::before_next:
+              parts.push_back(ltl::globally(ltl::implies(ltl::next(b), a)));
+              break;
+          }
+        }
+        break;
+      }
+    }
+  }
+  return ltl::conjunction(parts);
+}
+
+/// Finds a word in a place slot that is not a name of the vocabulary ("go to the garage").
+/// With an empty vocabulary, such words become propositions instead (joined by '_').
+inline void ground_slots(std::vector<Item>& items, const std::vector<std::string>& vocabulary,
+                         std::string_view text) {
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    if (items[k].sym != Sym::word) continue;
+    std::optional<Sym> prev;
+    for (std::size_t j = k; j-- > 0;) {
+      const Sym s = items[j].sym;
+      if (s == Sym::article || s == Sym::place_noun || s == Sym::filler) continue;
+      prev = s;
+      break;
+    }
+    std::size_t end = k;
+    while (end < items.size() && items[end].sym == Sym::word) ++end;
+    const std::optional<Sym> next =
+        end < items.size() ? std::optional<Sym>(items[end].sym) : std::nullopt;
+    const bool verb_slot =
+        prev && (*prev == Sym::prep || *prev == Sym::visit || *prev == Sym::avoid ||
+                 *prev == Sym::stay || *prev == Sym::leave);
+    const bool list_slot =
+        prev &&
+        (*prev == Sym::then || *prev == Sym::and_ || *prev == Sym::comma || *prev == Sym::until ||
+         *prev == Sym::before || *prev == Sym::after || *prev == Sym::or_);
+    const bool next_is_boundary =
+        !next || *next == Sym::stop || *next == Sym::comma || *next == Sym::and_ ||
+        *next == Sym::or_ || *next == Sym::then || *next == Sym::but_ || *next == Sym::until ||
+        *next == Sym::before || *next == Sym::after || *next == Sym::number ||
+        *next == Sym::times || *next == Sym::at_least || *next == Sym::at_most ||
+        *next == Sym::exactly || *next == Sym::repeat || *next == Sym::immediately;
+    // Only the last word of a noun phrase is a name: "go to the garage", "then the garage."
+    if (!((verb_slot || list_slot) && next_is_boundary)) continue;
+    if (!vocabulary.empty()) {
+      std::string words;
+      for (std::size_t j = k; j < end; ++j) words += (j > k ? " " : "") + items[j].text;
+      throw TranslationError(std::string(text), "\"" + words + "\" (column " +
+                                                    std::to_string(items[k].column) +
+                                                    ") is not a name of the vocabulary (" +
+                                                    vocabulary_list(vocabulary) + ")");
+    }
+    std::string name;
+    for (std::size_t j = k; j < end; ++j) name += (j > k ? "_" : "") + items[j].text;
+    items[k].sym = Sym::prop;
+    items[k].prop = name;
+    items.erase(items.begin() + static_cast<std::ptrdiff_t>(k + 1),
+                items.begin() + static_cast<std::ptrdiff_t>(end));
+  }
+}
+
+/// Translates a command (see the file comment).
+inline ltl::Formula translate_command(std::string_view text,
+                                      const std::vector<std::string>& vocabulary) {
+  std::vector<Item> items = lex_text(text, vocabulary, command_lexicon());
+  resolve_once(items);
+  ground_slots(items, vocabulary, text);
+  std::vector<Construction> all;
+  for (const auto& stmt : split_statements(items)) {
+    auto cs = StatementReader(stmt).read();
+    all.insert(all.end(), cs.begin(), cs.end());
+  }
+  if (all.empty())
+    throw TranslationError(std::string(text), vocabulary.empty()
+                                                  ? std::string("no place or task is named")
+                                                  : "no place or task of the vocabulary (" +
+                                                        vocabulary_list(vocabulary) + ") is named");
+  return compose(all);
+}
+
+}  // namespace tandem::nl::detail
