@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// \file The random strategy, the paper's baseline: at each step pick uniformly among the
+/// feasible next tasks (the candidate transitions), with uniformly chosen able agents, each
+/// going to its nearest target. Seeded: the same seed gives the same plan on every platform.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <tandem/plan/detail/engine.hpp>
+#include <tandem/plan/greedy.hpp>
+#include <tandem/plan/plan.hpp>
+
+namespace tandem::plan {
+
+struct Random {
+  std::uint64_t seed = 1;
+  std::size_t max_steps = 0;  ///< 0: a bound from the DFA sizes
+};
+
+namespace detail {
+
+/// SplitMix64: small, seeded, identical everywhere (std distributions are not).
+struct SplitMix {
+  std::uint64_t state;
+  std::uint64_t next() {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+  std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
+};
+
+template <class W, class C, class V>
+Plan<typename W::Place> run(const Engine<W>& e, typename Engine<W>::Node node, const C&,
+                            const Random& options, V& vis, Plan<typename W::Place> plan) {
+  using Step = typename Engine<W>::Step;
+  using Choice = typename Engine<W>::Choice;
+  SplitMix rng{options.seed};
+  std::set<std::vector<std::size_t>> visited{node.q};
+  std::size_t limit = options.max_steps;
+  if (limit == 0) limit = 64 + 8 * (e.prop_count() + 1) * (e.agent_count() + 1);
+  std::size_t iterations = 0;
+  while (!e.accepting(node.q)) {
+    if (++iterations > limit) {
+      plan.failure = "random: no accepting state after " + std::to_string(limit) + " steps";
+      return plan;
+    }
+    const std::size_t here = e.distance(node.q);
+    const Mask avoid = e.waiting_forbidden(node.q);
+    std::vector<Step> fresh, closer;
+    for (Mask set : e.candidates(node.q)) {
+      for (int attempt = 0; attempt < 4; ++attempt) {
+        std::vector<Choice> choice;
+        std::vector<char> used(e.agent_count(), 0);
+        bool ok = true;
+        for (Mask m = set; m != 0 && ok; m &= m - 1) {
+          const auto p = static_cast<std::size_t>(std::countr_zero(m));
+          std::vector<std::pair<std::size_t, std::size_t>> able;
+          for (std::size_t i = 0; i < e.agent_count(); ++i) {
+            if (used[i] || !e.allowed(node, p, i)) continue;
+            const auto b = e.best_target(node, p, i, avoid);
+            if (std::isfinite(b.finish)) able.push_back({i, b.target});
+          }
+          if (able.empty()) {
+            ok = false;
+            break;
+          }
+          const auto [agent, target] = able[rng.below(able.size())];
+          used[agent] = 1;
+          choice.push_back({p, agent, target});
+        }
+        if (!ok) break;
+        auto step = e.evaluate(node, set, choice);
+        if (!step || step->post == step->pre) continue;
+        const std::size_t d = e.distance(step->post);
+        if (d == unreachable) continue;
+        if (e.accepting(step->post) || visited.count(step->post) == 0)
+          fresh.push_back(std::move(*step));
+        else if (d < here)
+          closer.push_back(std::move(*step));
+        break;
+      }
+    }
+    auto& pool = fresh.empty() ? closer : fresh;
+    if (pool.empty()) {
+      plan.failure = "random: no feasible joint step from the current DFA state";
+      return plan;
+    }
+    const Step& step = pool[rng.below(pool.size())];
+    auto ps = e.to_plan_step(node, step);
+    visit_step(vis, ps);
+    plan.steps.push_back(std::move(ps));
+    node = e.apply(node, step);
+    visited.insert(node.q);
+  }
+  finish_plan(plan);
+  return plan;
+}
+
+}  // namespace detail
+}  // namespace tandem::plan
