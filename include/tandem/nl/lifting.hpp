@@ -80,8 +80,8 @@ struct LiftedText {
 /// Finds the referring expressions of `text` (runs of up to four words, longest first,
 /// that ground to a vocabulary name) and replaces each by a placeholder; a name mentioned
 /// twice gets the same placeholder. Placeholders are single letters drawn from
-/// `a b c d h j k l n o p q s t y z` that are not words of the text (the letters of
-/// operators, `e` and `i` of LBT prefix syntax are never used). Throws LiftingError on an
+/// `a b c d h j k l n o p q s y z` that are not words of the text (the letters of
+/// operators and `e i t f` of LBT prefix syntax are never used). Throws LiftingError on an
 /// ambiguous expression, or when more names are mentioned than there are letters.
 LiftedText lift(std::string_view text, const std::vector<std::string>& vocabulary,
                 const GroundingOptions& options = {});
@@ -293,7 +293,7 @@ inline LiftedText lift(std::string_view text, const std::vector<std::string>& vo
   std::vector<std::string> taken;
   for (std::size_t k = 0; k < tokens.size(); ++k)
     if (!used[k]) taken.push_back(tokens[k].word);
-  static constexpr std::string_view letters = "abcdhjklnopqstyz";
+  static constexpr std::string_view letters = "abcdhjklnopqsyz";
   std::size_t next_letter = 0;
   LiftedText out;
   std::map<std::string, std::string> letter_of;  // name -> letter

@@ -119,6 +119,10 @@ inline AnswerReading read_answer(std::string_view answer, TextKind kind,
         continue;
       }
     }
+    if (kind == TextKind::preference && f.is_ff()) {
+      note("`" + c + "` contradicts itself: it asks the robots both to do a task and not to");
+      continue;
+    }
     if (kind == TextKind::preference && !is_preference_formula(f)) {
       note("`" + c +
            "` is not a preference: write a conjunction of task names, each possibly "
