@@ -38,6 +38,7 @@ enum class Sym : std::uint8_t {
   until,        ///< until, till, unless
   before,       ///< before, prior to
   after,        ///< after, following, subsequent to
+  preceded,     ///< "preceded by": the place after it comes first
   then,         ///< then, and then, afterwards, followed by, finally
   first,        ///< first, initially, start with
   in_order,     ///< in order, in this order, sequentially, one after another
@@ -405,6 +406,19 @@ inline Lexicon make_lexicon(bool preference) {
       many({"before", "prior to", "ahead of", "earlier than", "in advance of", "previous to",
             "preceding", "beforehand"},
            S::before);
+      add("only then", {S::only, S::then});
+      add("and only then", {S::only, S::then});
+      add("only after that", {S::only, S::then});
+      add("only afterwards", {S::only, S::then});
+      add("only later", {S::only, S::then});
+      many({"earlier", "sooner", "previously", "prior", "before that", "beforehand"}, S::filler);
+      many({"preceded by", "is preceded by", "be preceded by", "come after", "comes after"},
+           S::preceded);
+      add("multiple times", {S::at_least, S::number, S::times}, 2);
+      add("several times", {S::at_least, S::number, S::times}, 2);
+      add("many times", {S::at_least, S::number, S::times}, 2);
+      add("more than one time", {S::at_least, S::number, S::times}, 2);
+      add("more than once", {S::at_least, S::number}, 2);
       many({"after", "following", "subsequent to", "later than", "past the point of"}, S::after);
       many({"then",
             "and then",

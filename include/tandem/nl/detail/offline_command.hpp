@@ -187,8 +187,7 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
   };
   auto last_heavy = [&cur]() -> std::optional<Sym> {
     for (std::size_t j = cur.size(); j-- > 0;)
-      if (cur[j].sym != Sym::filler && cur[j].sym != Sym::word && cur[j].sym != Sym::place_noun)
-        return cur[j].sym;
+      if (!is_light(cur[j].sym)) return cur[j].sym;
     return std::nullopt;
   };
   for (std::size_t k = 0; k < items.size(); ++k) {
@@ -206,6 +205,13 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
       continue;
     }
     if (it.sym == Sym::but_) {
+      std::optional<Sym> next;
+      for (std::size_t j = k + 1; j < items.size(); ++j)
+        if (!is_light(items[j].sym) && items[j].sym != Sym::comma) {
+          next = items[j].sym;
+          break;
+        }
+      if (next && *next == Sym::only) continue;  // "go to b, but only after a"
       if (has_prop && pending_sub) {
         pending_sub = false;
       } else if (has_prop) {
@@ -233,7 +239,12 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
       cur.push_back(it);
       continue;
     }
-    if ((it.sym == Sym::neg || it.sym == Sym::never || it.sym == Sym::avoid) && has_prop) {
+    const bool has_verb = std::any_of(cur.begin(), cur.end(), [](const Item& i) {
+      return !is_light(i.sym) && i.sym != Sym::prop && i.sym != Sym::and_ && i.sym != Sym::comma &&
+             i.sym != Sym::or_;
+    });
+    if ((it.sym == Sym::neg || it.sym == Sym::never || it.sym == Sym::avoid) && has_prop &&
+        has_verb) {
       const auto lh = last_heavy();
       if (lh && *lh == Sym::prop) {
         if (pending_sub) {
@@ -306,6 +317,11 @@ class StatementReader {
         out.push_back(items_[j].prop);
     return out;
   }
+  bool is_count_marker(std::size_t k) const {
+    const Sym s = items_[k].sym;
+    return s == Sym::at_least || s == Sym::at_most || s == Sym::exactly || s == Sym::more_than ||
+           s == Sym::fewer_than || s == Sym::number;
+  }
   bool any_of(std::initializer_list<Sym> syms) const {
     for (Sym s : syms)
       if (has(s)) return true;
@@ -322,6 +338,9 @@ class StatementReader {
       auto number_after = [&](std::size_t from) -> std::optional<int> {
         for (std::size_t j = from; j < items_.size() && j < from + 3; ++j)
           if (items_[j].sym == Sym::number) return items_[j].value;
+        // "once at most", "3 times exactly".
+        for (std::size_t j = from - 1; j-- > 0 && j + 4 >= from;)
+          if (items_[j].sym == Sym::number) return items_[j].value;
         return std::nullopt;
       };
       bool negated = false;
@@ -332,6 +351,10 @@ class StatementReader {
         auto n = number_after(k + 1);
         if (!n) continue;
         found = true;
+        if (s == Sym::at_least && items_[k].text.find("more than") != std::string::npos) {
+          (negated ? max : min) = negated ? *n - 1 : *n;  // "more than once": at least 2
+          break;
+        }
         if (s == Sym::at_least) min = *n;
         if (s == Sym::at_most) max = *n;
         if (s == Sym::exactly) min = max = *n;
@@ -343,7 +366,10 @@ class StatementReader {
         std::size_t j = k + 1;
         while (j < items_.size() && items_[j].sym == Sym::times) ++j;
         const int n = items_[k].value;
-        if (j < items_.size() && items_[j].sym == Sym::or_more) {
+        if (j < items_.size() && (items_[j].sym == Sym::at_most || items_[j].sym == Sym::at_least ||
+                                  items_[j].sym == Sym::exactly)) {
+          continue;  // "once at most": read at the marker
+        } else if (j < items_.size() && items_[j].sym == Sym::or_more) {
           min = n;
         } else if (j < items_.size() && items_[j].sym == Sym::or_fewer) {
           max = n;
@@ -367,6 +393,29 @@ class StatementReader {
     std::vector<Construction> out;
     const bool sequence_words =
         any_of({Sym::then, Sym::after, Sym::before, Sym::in_order, Sym::first, Sym::until});
+    if (props_.size() >= 2 && (has(Sym::neg) || has(Sym::never) || has(Sym::avoid)) &&
+        sequence_words) {
+      // "do not visit b until you have visited a exactly once": the constraint, and the
+      // count on the place it follows.
+      auto au = read_avoid_until();
+      if (!au) return std::nullopt;
+      std::optional<std::string> counted;
+      for (std::size_t k = 0; k < items_.size(); ++k)
+        if (items_[k].sym == Sym::prop)
+          counted = items_[k].prop;
+        else if (is_count_marker(k))
+          break;
+      if (counted) {
+        Construction c;
+        c.kind = Construction::Kind::count;
+        c.chain = {{*counted}};
+        c.min = min;
+        c.max = max;
+        c.once_mark = once || (max == 1 && min <= 1);
+        au->push_back(c);
+      }
+      return au;
+    }
     if (props_.size() >= 2 && sequence_words) {
       // "visit a only once, then b": the places of a strict tour.
       auto seq = read_sequence();
@@ -376,9 +425,6 @@ class StatementReader {
         return std::vector<Construction>{c};
       }
     }
-    if (props_.size() >= 2 && (has(Sym::neg) || has(Sym::never) || has(Sym::avoid)) &&
-        sequence_words)
-      return std::nullopt;
     for (const auto& p : props_) {
       Construction c;
       c.kind = Construction::Kind::count;
@@ -400,13 +446,53 @@ class StatementReader {
     const bool iff = has(Sym::iff);
     auto after_pos = find(Sym::after);
     auto before_pos = find(Sym::before);
+    Construction c;
+    c.kind = Construction::Kind::reaction;
     if (iff) trig = find(Sym::iff);
+    if (!trig) {
+      // "every visit to a", "each visit to a"
+      for (std::size_t k = 0; k + 1 < items_.size() && !trig; ++k)
+        if (items_[k].sym == Sym::each && items_[k + 1].sym == Sym::visit) trig = k;
+    }
+    auto preceded = find(Sym::preceded);
+    auto then_pos = find(Sym::then);
+    if (!trig && imm && preceded && then_pos && props_.size() == 2) {
+      // "a is immediately followed by b, and b is immediately preceded by a"
+      c.a = props_[0];
+      c.b = props_[1];
+      c.response = Construction::Response::iff_next;
+      c.responses = {c.b};
+      return c;
+    }
+    if (!trig && imm && preceded) {
+      // "b is immediately preceded by a": every b comes right after an a.
+      auto earlier = prop_after(*preceded + 1);
+      std::optional<std::string> later;
+      for (std::size_t k = *preceded; k-- > 0;)
+        if (items_[k].sym == Sym::prop) {
+          later = items_[k].prop;
+          break;
+        }
+      if (!earlier || !later || *earlier == *later) return std::nullopt;
+      c.a = *earlier;
+      c.b = *later;
+      c.response = Construction::Response::before_next;
+      c.responses = {c.b};
+      return c;
+    }
+    if (!trig && imm && then_pos && (has(Sym::always) || has(Sym::each))) {
+      // "a is always immediately followed by b"
+      c.a = props_[0];
+      for (const auto& p : props_)
+        if (p != c.a) c.responses.push_back(p);
+      c.b = c.responses.front();
+      c.response = Construction::Response::next;
+      return c;
+    }
     if (!trig && imm && after_pos && !before_pos) trig = after_pos;
     if (!trig && after_pos && !has(Sym::only) &&
         (has(Sym::neg) || has(Sym::never) || has(Sym::avoid)))
       trig = after_pos;  // "after a, never b"
-    Construction c;
-    c.kind = Construction::Kind::reaction;
     if (!trig && imm && before_pos && after_pos) {
       // "a right before b and b right after a": a exactly when b comes next.
       auto later = prop_after(*before_pos + 1);
@@ -490,47 +576,77 @@ class StatementReader {
     auto only = find(Sym::only);
     auto after_pos = find(Sym::after);
     if (only && after_pos && !negp) {
-      // "visit b only after a", "only after a, visit b", "only visit b after a".
-      auto release = prop_after(*after_pos + 1);
-      if (!release) return std::nullopt;
+      // "visit b only after a", "only after a, visit b", "c only after b, b only after a".
       std::vector<Construction> out;
-      for (const auto& p : props_) {
-        if (p == *release) continue;
-        Construction c;
-        c.kind = Construction::Kind::avoid_until;
-        c.a = p;
-        c.b = *release;
-        out.push_back(c);
-        Construction v;
-        v.kind = Construction::Kind::visit;
-        v.chain = {{p}};
-        out.push_back(v);
+      std::vector<std::string> pending;
+      for (std::size_t k = 0; k < items_.size(); ++k) {
+        const Sym s = items_[k].sym;
+        if (s == Sym::prop) {
+          if (std::find(pending.begin(), pending.end(), items_[k].prop) == pending.end())
+            pending.push_back(items_[k].prop);
+        } else if (s == Sym::after) {
+          auto release = prop_after(k + 1);
+          if (!release) break;
+          std::size_t r = k + 1;
+          while (r < items_.size() && items_[r].sym != Sym::prop) ++r;
+          if (pending.empty()) {
+            // "only after a, visit b": the places after the release, up to the next marker.
+            for (std::size_t j = r + 1; j < items_.size() && items_[j].sym != Sym::after; ++j)
+              if (items_[j].sym == Sym::prop) pending.push_back(items_[j].prop);
+          }
+          for (const auto& p : pending) {
+            if (p == *release) continue;
+            Construction c;
+            c.kind = Construction::Kind::avoid_until;
+            c.a = p;
+            c.b = *release;
+            out.push_back(c);
+            Construction v;
+            v.kind = Construction::Kind::visit;
+            v.chain = {{p}};
+            out.push_back(v);
+          }
+          pending.clear();
+          k = r;
+        }
       }
+      if (out.empty()) return std::nullopt;
       return out;
     }
     if (!negp) return std::nullopt;
-    auto until = find(Sym::until);
-    if (!until) until = find(Sym::before);
-    if (!until) return std::nullopt;
-    auto release = prop_after(*until + 1);
-    if (!release) return std::nullopt;
-    std::vector<std::string> avoided;
-    if (*until > *negp) {
-      avoided = props_in(*negp, *until);
-    } else {
-      // "until you reach b, do not go to a"
-      avoided = props_in(*negp, items_.size());
-    }
+    if (!has(Sym::until) && !has(Sym::before)) return std::nullopt;
+    // Every "x until/before y" pair: "do not visit b before a or c before b".
     std::vector<Construction> out;
-    for (const auto& p : avoided) {
-      if (p == *release) continue;
-      Construction c;
-      c.kind = Construction::Kind::avoid_until;
-      c.a = p;
-      c.b = *release;
-      out.push_back(c);
+    std::vector<std::string> pending;
+    bool any_marker = false;
+    for (std::size_t k = 0; k < items_.size(); ++k) {
+      const Sym s = items_[k].sym;
+      if (s == Sym::prop) {
+        if (std::find(pending.begin(), pending.end(), items_[k].prop) == pending.end())
+          pending.push_back(items_[k].prop);
+      } else if (s == Sym::until || s == Sym::before) {
+        auto release = prop_after(k + 1);
+        if (!release) break;
+        any_marker = true;
+        if (pending.empty() && k < *negp) {
+          // "until you reach b, do not go to a"
+          pending = props_in(*negp, items_.size());
+        }
+        for (const auto& p : pending) {
+          if (p == *release) continue;
+          Construction c;
+          c.kind = Construction::Kind::avoid_until;
+          c.a = p;
+          c.b = *release;
+          out.push_back(c);
+        }
+        pending.clear();
+        // Skip the release itself.
+        while (k + 1 < items_.size() && items_[k + 1].sym != Sym::prop) ++k;
+        ++k;
+      }
     }
-    if (out.empty()) return std::nullopt;
+    if (!any_marker || out.empty()) return std::nullopt;
     return out;
   }
 
@@ -578,6 +694,7 @@ class StatementReader {
     bool positive_before = false;
     for (std::size_t k = 0; k < items_.size(); ++k) {
       const Sym s = items_[k].sym;
+      if (s == Sym::then && k > 0 && items_[k - 1].sym == Sym::only) positive_before = true;
       if (s == Sym::then || s == Sym::after || s == Sym::before || s == Sym::until) {
         if (!segs.back().props.empty()) segs.push_back({});
         segs.back().link = s == Sym::until ? Sym::before : s;
@@ -743,7 +860,7 @@ inline void ground_slots(std::vector<Item>& items, const std::vector<std::string
     std::optional<Sym> prev;
     for (std::size_t j = k; j-- > 0;) {
       const Sym s = items[j].sym;
-      if (s == Sym::article || s == Sym::place_noun || s == Sym::filler) continue;
+      if (s == Sym::article || s == Sym::place_noun) continue;
       prev = s;
       break;
     }
@@ -765,6 +882,13 @@ inline void ground_slots(std::vector<Item>& items, const std::vector<std::string
         *next == Sym::times || *next == Sym::at_least || *next == Sym::at_most ||
         *next == Sym::exactly || *next == Sym::repeat || *next == Sym::immediately;
     // Only the last word of a noun phrase is a name: "go to the garage", "then the garage."
+    // Adverbs (-ly) and participles (-ed, -ing) are never names.
+    const std::string& last = items[end - 1].text;
+    auto ends_with = [&last](std::string_view suf) {
+      return last.size() > suf.size() + 2 &&
+             last.compare(last.size() - suf.size(), suf.size(), suf) == 0;
+    };
+    if (ends_with("ly") || ends_with("ed") || ends_with("ing")) continue;
     if (!((verb_slot || list_slot) && next_is_boundary)) continue;
     if (!vocabulary.empty()) {
       std::string words;
