@@ -207,3 +207,22 @@ TEST_CASE("Simplify: deep formulas do not recurse", "[ltl][simplify]") {
   }
   CHECK(L::simplify(f) == g);
 }
+
+TEST_CASE("Simplify: wide alternations of & and | stay cheap", "[ltl][simplify]") {
+  // 4096 propositions under 12 alternating levels of & and |, each under F or X: the
+  // syntactic checks are bounded, so this takes milliseconds, not the age of the universe.
+  std::vector<Formula> level;
+  for (int i = 0; i < 4096; ++i) level.push_back(Formula::ap("q" + std::to_string(i)));
+  for (int depth = 0; level.size() > 1; ++depth) {
+    std::vector<Formula> next_level;
+    for (std::size_t i = 0; i + 1 < level.size(); i += 2) {
+      const Formula pair = depth % 2 == 0 ? (level[i] & level[i + 1]) : (level[i] | level[i + 1]);
+      next_level.push_back(depth % 3 == 0 ? L::finally(pair) : L::next(pair));
+    }
+    level = std::move(next_level);
+  }
+  const Formula f = level[0];
+  const Formula s = L::simplify(f);
+  CHECK(s.tree_size() <= f.tree_size());
+  CHECK(L::simplify(s) == s);
+}

@@ -41,7 +41,8 @@
 /// Syntactic implication (for the absorption rules) knows: `f => f`, `0 => f`, `f => 1`,
 /// `f => F g` if `f => g` (or `f = F h`, `h => g`), `G f => g` if `f => g`, `f => g U h`
 /// and `f => g W h` if `f => h`, `X f => X g` (also `X[!] f => X g`, `X[!] f => X[!] g`)
-/// if `f => g`, and the boolean cases of `&` and `|`.
+/// if `f => g`, and the boolean cases of `&` and `|`. It gives up (answers "not known")
+/// after a bounded number of steps.
 ///
 /// Left out because they are FALSE on finite traces (the tests show a counterexample for
 /// each): `X F f = F X f` (`F X f` is always true in LTLf), `X f U X g = X(f U g)` with
@@ -90,39 +91,41 @@ bool implies_syntactically(Formula f, Formula g);
 
 namespace detail {
 
-inline constexpr int simplify_depth_limit = 12;
+/// The syntactic checks below give up ("not known") after this many steps per question, so
+/// their cost is bounded whatever the formula (they would otherwise be exponential in the
+/// nesting of `&`/`|`), and so is their recursion.
+inline constexpr int syntactic_check_budget = 256;
 
-inline bool true_at_end(Formula f, int depth = 0);
+inline bool true_at_end(Formula f, int& budget);
 
 /// Does `f` fail at the last position of every trace? (Syntactic; false = not known.)
-inline bool false_at_end(Formula f, int depth = 0) {
-  if (depth > simplify_depth_limit) return false;
-  const int d = depth + 1;
+inline bool false_at_end(Formula f, int& budget) {
+  if (--budget < 0) return false;
   switch (f.op()) {
     case Op::ff:
     case Op::strong_next:
       return true;
     case Op::negation:
-      return true_at_end(f[0], d);
+      return true_at_end(f[0], budget);
     case Op::finally:
     case Op::globally:
-      return false_at_end(f[0], d);
+      return false_at_end(f[0], budget);
     case Op::until:
     case Op::release:
-      return false_at_end(f[1], d);
+      return false_at_end(f[1], budget);
     case Op::weak_until:
-      return false_at_end(f[0], d) && false_at_end(f[1], d);
+      return false_at_end(f[0], budget) && false_at_end(f[1], budget);
     case Op::strong_release:
-      return false_at_end(f[0], d) || false_at_end(f[1], d);
+      return false_at_end(f[0], budget) || false_at_end(f[1], budget);
     case Op::implication:
-      return true_at_end(f[0], d) && false_at_end(f[1], d);
+      return true_at_end(f[0], budget) && false_at_end(f[1], budget);
     case Op::conjunction:
       for (Formula k : f.children())
-        if (false_at_end(k, d)) return true;
+        if (false_at_end(k, budget)) return true;
       return false;
     case Op::disjunction:
       for (Formula k : f.children())
-        if (!false_at_end(k, d)) return false;
+        if (!false_at_end(k, budget)) return false;
       return true;
     default:
       return false;
@@ -130,82 +133,81 @@ inline bool false_at_end(Formula f, int depth = 0) {
 }
 
 /// Does `f` hold at the last position of every trace? (Syntactic; false = not known.)
-inline bool true_at_end(Formula f, int depth) {
-  if (depth > simplify_depth_limit) return false;
-  const int d = depth + 1;
+inline bool true_at_end(Formula f, int& budget) {
+  if (--budget < 0) return false;
   switch (f.op()) {
     case Op::tt:
     case Op::next:
       return true;
     case Op::negation:
-      return false_at_end(f[0], d);
+      return false_at_end(f[0], budget);
     case Op::finally:
     case Op::globally:
-      return true_at_end(f[0], d);
+      return true_at_end(f[0], budget);
     case Op::until:
     case Op::release:
-      return true_at_end(f[1], d);
+      return true_at_end(f[1], budget);
     case Op::weak_until:
-      return true_at_end(f[0], d) || true_at_end(f[1], d);
+      return true_at_end(f[0], budget) || true_at_end(f[1], budget);
     case Op::strong_release:
-      return true_at_end(f[0], d) && true_at_end(f[1], d);
+      return true_at_end(f[0], budget) && true_at_end(f[1], budget);
     case Op::implication:
-      return false_at_end(f[0], d) || true_at_end(f[1], d);
+      return false_at_end(f[0], budget) || true_at_end(f[1], budget);
     case Op::conjunction:
       for (Formula k : f.children())
-        if (!true_at_end(k, d)) return false;
+        if (!true_at_end(k, budget)) return false;
       return true;
     case Op::disjunction:
       for (Formula k : f.children())
-        if (true_at_end(k, d)) return true;
+        if (true_at_end(k, budget)) return true;
       return false;
     default:
       return false;
   }
 }
 
-inline bool implies(Formula f, Formula g, int depth) {
+inline bool implies(Formula f, Formula g, int& budget) {
   if (f == g || f.is_ff() || g.is_tt()) return true;
-  if (depth > simplify_depth_limit) return false;
-  const int d = depth + 1;
+  if (--budget < 0) return false;
   // Boolean structure first: f = f1 | f2 needs both; g = g1 & g2 needs both.
   if (f.op() == Op::disjunction) {
     for (Formula k : f.children())
-      if (!implies(k, g, d)) return false;
+      if (!implies(k, g, budget)) return false;
     return true;
   }
   if (g.op() == Op::conjunction) {
     for (Formula k : g.children())
-      if (!implies(f, k, d)) return false;
+      if (!implies(f, k, budget)) return false;
     return true;
   }
   if (g.op() == Op::disjunction) {
     for (Formula k : g.children())
-      if (implies(f, k, d)) return true;
+      if (implies(f, k, budget)) return true;
   }
   if (f.op() == Op::conjunction) {
     for (Formula k : f.children())
-      if (implies(k, g, d)) return true;
+      if (implies(k, g, budget)) return true;
   }
   switch (g.op()) {
     case Op::finally:
-      if (implies(f, g[0], d)) return true;
-      if (f.op() == Op::finally && implies(f[0], g[0], d)) return true;
+      if (implies(f, g[0], budget)) return true;
+      if (f.op() == Op::finally && implies(f[0], g[0], budget)) return true;
       break;
     case Op::until:
     case Op::weak_until:
-      if (implies(f, g[1], d)) return true;
+      if (implies(f, g[1], budget)) return true;
       break;
     case Op::next:
-      if ((f.op() == Op::next || f.op() == Op::strong_next) && implies(f[0], g[0], d)) return true;
+      if ((f.op() == Op::next || f.op() == Op::strong_next) && implies(f[0], g[0], budget))
+        return true;
       break;
     case Op::strong_next:
-      if (f.op() == Op::strong_next && implies(f[0], g[0], d)) return true;
+      if (f.op() == Op::strong_next && implies(f[0], g[0], budget)) return true;
       break;
     default:
       break;
   }
-  if (f.op() == Op::globally && implies(f[0], g, d)) return true;
+  if (f.op() == Op::globally && implies(f[0], g, budget)) return true;
   return false;
 }
 
@@ -270,7 +272,8 @@ inline Formula absorb(Formula f) {
     for (std::size_t j = 0; j < kids.size() && !redundant; ++j) {
       if (j == i) continue;
       // In &: drop kids[i] if another operand implies it. In |: if it implies another.
-      redundant = is_and ? implies(kids[j], kids[i], 0) : implies(kids[i], kids[j], 0);
+      int budget = syntactic_check_budget;
+      redundant = is_and ? implies(kids[j], kids[i], budget) : implies(kids[i], kids[j], budget);
     }
     if (redundant) {
       kids.erase(kids.begin() + static_cast<std::ptrdiff_t>(i));
@@ -351,11 +354,13 @@ inline Formula rule_alternation(Formula f) {
 }
 
 inline Formula rule_eventually_true_at_end(Formula f) {
-  return true_at_end(f[0]) ? Formula::tt() : f;
+  int budget = syntactic_check_budget;
+  return true_at_end(f[0], budget) ? Formula::tt() : f;
 }
 
 inline Formula rule_always_false_at_end(Formula f) {
-  return false_at_end(f[0]) ? Formula::ff() : f;
+  int budget = syntactic_check_budget;
+  return false_at_end(f[0], budget) ? Formula::ff() : f;
 }
 
 inline Formula rule_strong_next_until(Formula f) {
@@ -498,7 +503,10 @@ class Simplifier {
 
 inline std::span<const SimplificationRule> simplification_rules() { return detail::rule_table(); }
 
-inline bool implies_syntactically(Formula f, Formula g) { return detail::implies(f, g, 0); }
+inline bool implies_syntactically(Formula f, Formula g) {
+  int budget = detail::syntactic_check_budget;
+  return detail::implies(f, g, budget);
+}
 
 inline Formula simplify(Formula f) { return detail::Simplifier().run(f); }
 
