@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -49,6 +50,24 @@ struct MapfProblem {
   /// Cells no agent may enter, by cell index (empty: none). A goal may not be forbidden;
   /// an agent may start on a forbidden cell only to leave it.
   std::vector<std::uint8_t> forbidden;
+  /// Per-agent forbidden cells: when not empty, one mask per
+  /// agent (an empty mask: none), used instead of `forbidden`.
+  std::vector<std::vector<std::uint8_t>> agent_forbidden;
+  /// Per-agent speed in (0, 1] (empty: all 1). An agent of speed
+  /// s may move between steps t and t + 1 only when floor((t0 + t + 1) s) > floor((t0 + t) s),
+  /// t0 = `time_offset`; it waits at the other steps.
+  std::vector<double> speeds;
+  std::size_t time_offset = 0;
+  /// The forbidden mask of agent `i`.
+  const std::vector<std::uint8_t>& forbidden_of(std::size_t i) const {
+    return agent_forbidden.empty() ? forbidden : agent_forbidden[i];
+  }
+  /// May agent `i` move between steps t and t + 1?
+  bool may_move(std::size_t i, std::size_t t) const {
+    if (speeds.empty() || speeds[i] >= 1.0) return true;
+    const auto a = static_cast<double>(time_offset + t);
+    return std::floor((a + 1.0) * speeds[i]) > std::floor(a * speeds[i]);
+  }
 };
 
 enum class MapfStatus { solved, invalid, unreachable, budget_exhausted };
@@ -345,6 +364,15 @@ inline std::optional<std::pair<MapfStatus, std::string>> check_problem(const Gri
   if (!p.forbidden.empty() && p.forbidden.size() != grid.size())
     return R{MapfStatus::invalid, "the forbidden mask has " + std::to_string(p.forbidden.size()) +
                                       " cells, the grid " + std::to_string(grid.size())};
+  if (!p.agent_forbidden.empty() && p.agent_forbidden.size() != p.starts.size())
+    return R{MapfStatus::invalid, "one forbidden mask per agent is needed"};
+  for (const auto& m : p.agent_forbidden)
+    if (!m.empty() && m.size() != grid.size())
+      return R{MapfStatus::invalid, "a per-agent forbidden mask has the wrong size"};
+  if (!p.speeds.empty() && p.speeds.size() != p.starts.size())
+    return R{MapfStatus::invalid, "one speed per agent is needed"};
+  for (double sp : p.speeds)
+    if (!(sp > 0.0 && sp <= 1.0)) return R{MapfStatus::invalid, "speeds must be in (0, 1]"};
   std::unordered_map<std::size_t, std::size_t> start_of;
   std::unordered_map<std::size_t, std::size_t> goal_of;
   for (std::size_t i = 0; i < p.starts.size(); ++i) {
@@ -363,16 +391,17 @@ inline std::optional<std::pair<MapfStatus, std::string>> check_problem(const Gri
     if (auto [it, fresh] = goal_of.emplace(grid.index(p.goals[i]), i); !fresh)
       return R{MapfStatus::invalid, who + " and " + detail::agent_name(it->second) +
                                         " have the same goal " + to_string(p.goals[i])};
-    if (!p.forbidden.empty() && p.forbidden[grid.index(p.goals[i])] != 0)
+    if (!p.forbidden_of(i).empty() && p.forbidden_of(i)[grid.index(p.goals[i])] != 0)
       return R{MapfStatus::unreachable,
                who + ": goal " + to_string(p.goals[i]) + " is in a forbidden region"};
   }
   // Reachability: one BFS per goal, over free, non-forbidden cells; a start on a forbidden
   // cell may step out of it.
   for (std::size_t i = 0; i < p.starts.size(); ++i) {
-    DistanceField d(grid, p.goals[i], &p.forbidden);
+    const auto& mask = p.forbidden_of(i);
+    DistanceField d(grid, p.goals[i], &mask);
     bool ok = d.reachable(p.starts[i]);
-    if (!ok && !p.forbidden.empty() && p.forbidden[grid.index(p.starts[i])] != 0) {
+    if (!ok && !mask.empty() && mask[grid.index(p.starts[i])] != 0) {
       std::array<std::size_t, 4> nb{};
       const std::size_t n = grid.neighbors(grid.index(p.starts[i]), nb);
       for (std::size_t k = 0; k < n && !ok; ++k) ok = d.at(nb[k]) < DistanceField::unreachable;
@@ -400,9 +429,11 @@ inline std::optional<std::string> validate_solution(const Grid& grid, const Mapf
       if (!grid.free(path[t])) return who + ": on an obstacle at step " + std::to_string(t);
       if (t > 0 && !adjacent_or_same(path[t - 1], path[t]))
         return who + ": jumps at step " + std::to_string(t);
-      if (t > 0 && path[t] != path[t - 1] && !p.forbidden.empty() &&
-          p.forbidden[grid.index(path[t])] != 0)
+      if (t > 0 && path[t] != path[t - 1] && !p.forbidden_of(i).empty() &&
+          p.forbidden_of(i)[grid.index(path[t])] != 0)
         return who + ": enters a forbidden cell at step " + std::to_string(t);
+      if (t > 0 && path[t] != path[t - 1] && !p.may_move(i, t - 1))
+        return who + ": moves faster than its speed at step " + std::to_string(t);
     }
   }
   std::unordered_map<std::size_t, std::size_t> where;
@@ -443,10 +474,10 @@ inline MapfResult solve_prioritized(const Grid& grid, const MapfProblem& problem
   std::vector<std::uint32_t> start(n);
   std::vector<std::uint32_t> goal(n);
   for (std::size_t i = 0; i < n; ++i) {
-    h.push_back(std::make_unique<DistanceField>(grid, problem.goals[i], &problem.forbidden));
+    h.push_back(std::make_unique<DistanceField>(grid, problem.goals[i], &problem.forbidden_of(i)));
     start[i] = static_cast<std::uint32_t>(grid.index(problem.starts[i]));
     goal[i] = static_cast<std::uint32_t>(grid.index(problem.goals[i]));
-    // A start on a forbidden cell has no BFS value; its heuristic is taken as 0 there.
+    // A start on a forbidden cell has no BFS value; it counts 1 in the bound.
     result.lower_bound += static_cast<std::size_t>(
         h[i]->reachable(problem.starts[i]) ? h[i]->at(problem.starts[i]) : 1);
   }
@@ -478,6 +509,7 @@ inline MapfResult solve_prioritized(const Grid& grid, const MapfProblem& problem
         break;
       }
       auto blocked = [&](std::uint32_t u, std::uint32_t v, std::uint32_t t) {
+        if (u != v && !problem.may_move(a, t)) return true;
         if (table.occupant(v, t + 1) != detail::none) return true;
         if (u != v) {
           const std::uint32_t other = table.occupant(v, t);
@@ -490,7 +522,7 @@ inline MapfResult solve_prioritized(const Grid& grid, const MapfProblem& problem
           d0 < DistanceField::unreachable ? static_cast<std::uint32_t>(d0) : span;
       const std::uint32_t max_t = std::max(rest_from, table.horizon()) + dist + span + 64;
       const auto end =
-          detail::space_time_astar(grid, start[a], goal[a], *h[a], problem.forbidden, blocked,
+          detail::space_time_astar(grid, start[a], goal[a], *h[a], problem.forbidden_of(a), blocked,
                                    rest_from, max_t, options.max_expansions, deadline, found);
       if (end == detail::SearchEnd::found) {
         paths[a] = found;
@@ -539,7 +571,7 @@ inline MapfResult solve_cbs(const Grid& grid, const MapfProblem& problem,
   std::vector<std::uint32_t> start(n);
   std::vector<std::uint32_t> goal(n);
   for (std::size_t i = 0; i < n; ++i) {
-    h.push_back(std::make_unique<DistanceField>(grid, problem.goals[i], &problem.forbidden));
+    h.push_back(std::make_unique<DistanceField>(grid, problem.goals[i], &problem.forbidden_of(i)));
     start[i] = static_cast<std::uint32_t>(grid.index(problem.starts[i]));
     goal[i] = static_cast<std::uint32_t>(grid.index(problem.goals[i]));
     result.lower_bound += static_cast<std::size_t>(
@@ -583,6 +615,7 @@ inline MapfResult solve_cbs(const Grid& grid, const MapfProblem& problem,
       }
     }
     auto blocked = [&](std::uint32_t u, std::uint32_t v, std::uint32_t t) {
+      if (u != v && !problem.may_move(a, t)) return true;
       if (!vertex.empty() && vertex.count(static_cast<std::uint64_t>(t + 1) * n_cells + v) != 0)
         return true;
       return !edge.empty() &&
@@ -591,9 +624,9 @@ inline MapfResult solve_cbs(const Grid& grid, const MapfProblem& problem,
     const std::int32_t d0 = h[a]->at(start[a]);
     const std::uint32_t dist =
         d0 < DistanceField::unreachable ? static_cast<std::uint32_t>(d0) : span;
-    const auto end = detail::space_time_astar(grid, start[a], goal[a], *h[a], problem.forbidden,
-                                              blocked, rest_from, latest + dist + span + 64,
-                                              options.max_expansions, deadline, found);
+    const auto end = detail::space_time_astar(
+        grid, start[a], goal[a], *h[a], problem.forbidden_of(a), blocked, rest_from,
+        latest + dist + span + 64, options.max_expansions, deadline, found);
     if (end == detail::SearchEnd::out_of_time) out_of_time = true;
     return end == detail::SearchEnd::found;
   };
