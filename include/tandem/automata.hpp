@@ -4,6 +4,11 @@
 
 #include <tandem/automata/dfa.hpp>
 #include <tandem/automata/distance.hpp>
+#include <tandem/automata/dot.hpp>
+#include <tandem/automata/equivalence.hpp>
 #include <tandem/automata/guard.hpp>
+#include <tandem/automata/hoa.hpp>
+#include <tandem/automata/json.hpp>
 #include <tandem/automata/monitor.hpp>
+#include <tandem/automata/product.hpp>
 #include <tandem/automata/to_dfa.hpp>

@@ -16,6 +16,7 @@
 #include <tandem/automata/monitor.hpp>
 #include <tandem/automata/to_dfa.hpp>
 
+#include "automata/explicit_minimal.hpp"
 #include "support/ltlf_eval.hpp"
 #include "support/random_formula.hpp"
 
@@ -52,40 +53,6 @@ struct LetterMap {
   std::vector<int> bit;
 };
 
-/// The number of classes of an independent explicit Moore minimisation of the complete
-/// automaton (the Dfa plus its sink), enumerating all letters, minus the sink's class.
-std::size_t explicit_minimal_size(const Dfa& dfa) {
-  const std::size_t n = dfa.num_states();
-  const std::size_t sink = n;
-  const Letter letters = Letter{1} << dfa.aps().size();
-  std::vector<std::vector<std::size_t>> succ(n + 1, std::vector<std::size_t>(letters, sink));
-  for (std::size_t s = 0; s < n; ++s)
-    for (Letter l = 0; l < letters; ++l)
-      if (auto t = dfa.successor(s, l)) succ[s][l] = *t;
-  std::vector<std::size_t> cls(n + 1);
-  for (std::size_t s = 0; s <= n; ++s) cls[s] = s < n && dfa.accepting(s) ? 1U : 0U;
-  std::size_t count = 0;
-  for (;;) {
-    std::map<std::vector<std::size_t>, std::size_t> ids;
-    std::vector<std::size_t> next(n + 1);
-    for (std::size_t s = 0; s <= n; ++s) {
-      std::vector<std::size_t> key{cls[s]};
-      for (Letter l = 0; l < letters; ++l) key.push_back(cls[succ[s][l]]);
-      next[s] = ids.emplace(key, ids.size()).first->second;
-    }
-    if (ids.size() == count) break;
-    count = ids.size();
-    cls = next;
-  }
-  // Classes reachable from the initial state, without the sink's class, minus nothing else:
-  // every Dfa state is reachable by construction.
-  std::vector<bool> used(count, false);
-  for (std::size_t s = 0; s < n; ++s) used[cls[s]] = true;
-  std::size_t k = 0;
-  for (std::size_t c = 0; c < count; ++c) k += used[c] && c != cls[sink] ? 1U : 0U;
-  return k;
-}
-
 void check_against_evaluator(Formula f, unsigned num_aps, std::size_t max_len,
                              std::mt19937_64& rng) {
   const Dfa dfa = tandem::automata::to_dfa(f);
@@ -111,7 +78,7 @@ void check_against_evaluator(Formula f, unsigned num_aps, std::size_t max_len,
   // Minimal and trim: an independent minimisation finds no smaller automaton, and every
   // state can reach acceptance.
   const bool empty = tandem::automata::is_empty(dfa);
-  REQUIRE(explicit_minimal_size(dfa) == (empty ? 0 : dfa.num_states()));
+  REQUIRE(tandem::testing::explicit_minimal_size(dfa) == (empty ? 0 : dfa.num_states()));
   if (empty) REQUIRE(dfa.num_states() == 1);
   const auto dist = tandem::automata::distance_to_acceptance(dfa);
   if (dfa.num_states() > 1 || dfa.accepting(0) || dfa.num_edges() > 0)
@@ -166,7 +133,7 @@ TEST_CASE("to_dfa: regressions where Spot's compositional translation erred",
       globally(p3) & weak_until(exclusive_or(globally(p3), equiv(p0, globally(p4))), next(p0));
   const Dfa d2 = tandem::automata::to_dfa(f2);
   CHECK(d2.num_states() == 9);
-  CHECK(explicit_minimal_size(d2) == 9);
+  CHECK(tandem::testing::explicit_minimal_size(d2) == 9);
   std::mt19937_64 rng(7);
   check_against_evaluator(f2, 5, 3, rng);
 }

@@ -31,12 +31,14 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include <tandem/automata/detail/bdd.hpp>
+#include <tandem/automata/detail/minimise.hpp>
 #include <tandem/automata/dfa.hpp>
 #include <tandem/config.hpp>
 #include <tandem/ltl/formula.hpp>
@@ -252,8 +254,13 @@ class DfaBuilder {
   Dfa build() {
     explore();
     if (!finite_) cosafe_acceptance();
-    minimise();
-    return finish();
+    TransitionSystem ts = system();
+    std::vector<std::uint32_t> fmemo;
+    if (options_.state_formulas) fmemo.assign(bdd_.size(), none);
+    return minimise(std::move(aps_), ts, [&](std::uint32_t s) -> std::optional<Formula> {
+      if (!options_.state_formulas) return std::nullopt;
+      return to_formula(states_[s].obligation, fmemo);
+    });
   }
 
  private:
@@ -520,60 +527,30 @@ class DfaBuilder {
     for (std::size_t s = 0; s < n; ++s) states_[s].accepting = bad[s] == 0;
   }
 
-  // Moore-style partition refinement with hash-consed signatures.
-  void minimise() {
-    const std::size_t n = states_.size();
-    class_.assign(n, 0);
-    std::size_t classes = 1;
-    {
-      bool any_acc = false;
-      bool any_rej = false;
-      for (std::size_t s = 0; s < n; ++s) {
-        class_[s] = states_[s].accepting ? 1U : 0U;
-        (states_[s].accepting ? any_acc : any_rej) = true;
+  // The exploration as a transition system over propositions, leaves = state indices.
+  TransitionSystem system() {
+    TransitionSystem ts(bdd_.size());
+    for (const StateRec& r : states_) ts.add_state(r.accepting);
+    ts.initial = initial_;
+    ts.dead = 0;
+    std::vector<NodeId> memo(bdd_.size(), none);
+    auto convert = [&](auto&& self, NodeId x) -> NodeId {
+      if (memo[x] != none) return memo[x];
+      NodeId r = 0;
+      if (is_leaf(x)) {
+        r = ts.dd.leaf(leaf_state_.find(x));
+      } else {
+        const BddNode nd = bdd_.node(x);
+        const NodeId lo = self(self, nd.lo);
+        const NodeId hi = self(self, nd.hi);
+        r = ts.dd.mk(nd.var, lo, hi);
       }
-      classes = (any_acc ? 1U : 0U) + (any_rej ? 1U : 0U);
-    }
-    std::vector<std::uint32_t> stamp;
-    std::vector<NodeId> memo;
-    std::uint32_t epoch = 0;
-    std::vector<std::uint32_t> next_class(n);
-    for (;;) {
-      ++epoch;
-      sig_.clear();
-      stamp.assign(bdd_.size(), 0);
-      memo.resize(bdd_.size());
-      sig_root_.assign(n, 0);
-      for (std::size_t s = 0; s < n; ++s)
-        sig_root_[s] = relabel(states_[s].delta, stamp, memo, epoch);
-      std::unordered_map<std::uint64_t, std::uint32_t> ids;
-      ids.reserve(n * 2);
-      for (std::size_t s = 0; s < n; ++s) {
-        const std::uint64_t key = (std::uint64_t{class_[s]} << 32U) | sig_root_[s];
-        auto [it, inserted] = ids.emplace(key, static_cast<std::uint32_t>(ids.size()));
-        next_class[s] = it->second;
-      }
-      if (ids.size() == classes) break;  // stable: sig_ leaves name the classes in class_
-      classes = ids.size();
-      class_.swap(next_class);
-    }
-  }
-
-  NodeId relabel(NodeId x, std::vector<std::uint32_t>& stamp, std::vector<NodeId>& memo,
-                 std::uint32_t epoch) {
-    if (stamp[x] == epoch) return memo[x];
-    NodeId r = 0;
-    if (is_leaf(x)) {
-      r = sig_.leaf(class_[leaf_state_.find(x)]);
-    } else {
-      const BddNode nd = bdd_.node(x);
-      const NodeId lo = relabel(nd.lo, stamp, memo, epoch);
-      const NodeId hi = relabel(nd.hi, stamp, memo, epoch);
-      r = sig_.mk(nd.var, lo, hi);
-    }
-    stamp[x] = epoch;
-    memo[x] = r;
-    return r;
+      memo[x] = r;
+      return r;
+    };
+    for (std::size_t s = 0; s < states_.size(); ++s)
+      ts.roots[s] = convert(convert, states_[s].delta);
+    return ts;
   }
 
   Formula to_formula(NodeId s, std::vector<std::uint32_t>& memo) {
@@ -603,68 +580,6 @@ class DfaBuilder {
     return r;
   }
 
-  Dfa finish() {
-    const std::uint32_t sink_class = class_[0];
-    if (class_[initial_] == sink_class) return Dfa(aps_, DfaGraph(1), 0);
-    // Number the classes breadth-first from the initial state's class.
-    std::vector<std::uint32_t> rep_of(states_.size(), none);  // class ids are < #states
-    for (std::uint32_t s = 0; s < states_.size(); ++s)
-      if (rep_of[class_[s]] == none) rep_of[class_[s]] = s;
-    std::vector<std::uint32_t> number(rep_of.size(), none);
-    std::vector<std::uint32_t> order;  // class ids by new number
-    number[class_[initial_]] = 0;
-    order.push_back(class_[initial_]);
-    SymbolicTransitions t;
-    std::vector<std::uint32_t> copied(sig_.size(), none);
-    std::vector<NodeId> stack;
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      // Discover the targets of this class in diagram order (depth-first, low first).
-      stack.push_back(sig_root_[rep_of[order[k]]]);
-      while (!stack.empty()) {
-        const NodeId x = stack.back();
-        stack.pop_back();
-        if (sig_.is_leaf(x)) {
-          const std::uint32_t c = sig_.value(x);
-          if (c != sink_class && number[c] == none) {
-            number[c] = static_cast<std::uint32_t>(order.size());
-            order.push_back(c);
-          }
-          continue;
-        }
-        stack.push_back(sig_.hi(x));
-        stack.push_back(sig_.lo(x));
-      }
-    }
-    // Copy the signature diagrams with leaves renumbered.
-    std::function<std::uint32_t(NodeId)> copy = [&](NodeId x) -> std::uint32_t {
-      if (copied[x] != none) return copied[x];
-      SymbolicTransitions::Node node{};
-      if (sig_.is_leaf(x)) {
-        const std::uint32_t c = sig_.value(x);
-        node = {SymbolicTransitions::leaf_var,
-                c == sink_class ? SymbolicTransitions::no_state : number[c], 0};
-      } else {
-        const std::uint32_t lo = copy(sig_.lo(x));
-        const std::uint32_t hi = copy(sig_.hi(x));
-        node = {sig_.var(x), lo, hi};
-      }
-      copied[x] = static_cast<std::uint32_t>(t.nodes.size());
-      t.nodes.push_back(node);
-      return copied[x];
-    };
-    std::vector<DfaState> states(order.size());
-    std::vector<std::uint32_t> fmemo;
-    if (options_.state_formulas) fmemo.assign(bdd_.size(), none);
-    t.roots.resize(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      const StateRec& r = states_[rep_of[order[k]]];
-      t.roots[k] = copy(sig_root_[rep_of[order[k]]]);
-      states[k].accepting = r.accepting;
-      if (options_.state_formulas) states[k].formula = to_formula(r.obligation, fmemo);
-    }
-    return Dfa(std::move(aps_), std::move(states), std::move(t), 0);
-  }
-
   Formula root_;
   bool finite_;
   const DfaOptions& options_;
@@ -682,9 +597,6 @@ class DfaBuilder {
   U32Map leaf_state_{16};
   std::vector<char> visited_;
   std::uint32_t initial_ = 0;
-  std::vector<std::uint32_t> class_;
-  Mtbdd sig_{64};
-  std::vector<NodeId> sig_root_;
   std::vector<Formula> formula_pool_;
 };
 

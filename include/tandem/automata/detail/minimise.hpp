@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// \file Partition refinement on symbolic transitions (internal): from a deterministic
+/// transition system kept as multi-terminal decision diagrams to the minimal Dfa.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <tandem/automata/detail/bdd.hpp>
+#include <tandem/automata/dfa.hpp>
+#include <tandem/ltl/formula.hpp>
+
+namespace tandem::automata::detail {
+
+/// A complete deterministic automaton: `roots[s]` is a diagram over the propositions whose
+/// leaves are target states. `dead` is a state with the empty language (non-accepting,
+/// looping on itself); it need not be reachable.
+struct TransitionSystem {
+  explicit TransitionSystem(std::size_t expected_nodes = 64) : dd(expected_nodes) {}
+  Mtbdd dd;
+  std::vector<NodeId> roots;
+  std::vector<char> accepting;
+  std::uint32_t initial = 0;
+  std::uint32_t dead = 0;
+
+  std::uint32_t add_state(bool acc) {
+    roots.push_back(0);
+    accepting.push_back(acc ? 1 : 0);
+    return static_cast<std::uint32_t>(roots.size() - 1);
+  }
+};
+
+/// The minimal Dfa of the system's language: Moore refinement on hash-consed signatures
+/// (the diagram of a state with each leaf replaced by the class of its target), the class
+/// of `dead` dropped, states numbered breadth-first from the initial one.
+/// `formula_of(s)` gives the formula of representative state s (or nullopt). The
+/// initial state is made non-accepting first (the empty word is not in any language).
+template <class FormulaOf>
+Dfa minimise(std::vector<std::string> aps, TransitionSystem& ts, FormulaOf&& formula_of) {
+  constexpr std::uint32_t none = 0xffffffffU;
+  if (ts.accepting[ts.initial] != 0) {
+    // The empty word is never accepted: start from a non-accepting copy of the initial
+    // state, so that the result is the canonical minimal automaton.
+    const std::uint32_t fresh = ts.add_state(false);
+    ts.roots[fresh] = ts.roots[ts.initial];
+    ts.initial = fresh;
+  }
+  const std::size_t n = ts.roots.size();
+  std::vector<std::uint32_t> cls(n, 0);
+  std::size_t classes = 0;
+  {
+    bool seen[2] = {false, false};
+    for (std::size_t s = 0; s < n; ++s) {
+      cls[s] = ts.accepting[s] != 0 ? 1U : 0U;
+      seen[cls[s]] = true;
+    }
+    classes = (seen[0] ? 1U : 0U) + (seen[1] ? 1U : 0U);
+  }
+  Mtbdd sig(ts.dd.size() + 16);
+  std::vector<NodeId> sig_root(n, 0);
+  std::vector<std::uint32_t> stamp(ts.dd.size(), 0);
+  std::vector<NodeId> memo(ts.dd.size(), 0);
+  std::vector<std::uint32_t> next(n);
+  std::uint32_t epoch = 0;
+  std::unordered_map<std::uint64_t, std::uint32_t> ids;
+  // relabel: the node with leaves replaced by classes (recursion depth <= #propositions).
+  auto relabel = [&](auto&& self, NodeId x) -> NodeId {
+    if (stamp[x] == epoch) return memo[x];
+    NodeId r = 0;
+    const BddNode nd = ts.dd.node(x);
+    if (nd.var == terminal_var) {
+      r = sig.leaf(cls[nd.lo]);
+    } else {
+      const NodeId lo = self(self, nd.lo);
+      const NodeId hi = self(self, nd.hi);
+      r = sig.mk(nd.var, lo, hi);
+    }
+    stamp[x] = epoch;
+    memo[x] = r;
+    return r;
+  };
+  for (;;) {
+    ++epoch;
+    sig.clear();
+    for (std::size_t s = 0; s < n; ++s) sig_root[s] = relabel(relabel, ts.roots[s]);
+    ids.clear();
+    ids.reserve(n * 2);
+    for (std::size_t s = 0; s < n; ++s) {
+      const std::uint64_t key = (std::uint64_t{cls[s]} << 32U) | sig_root[s];
+      next[s] = ids.emplace(key, static_cast<std::uint32_t>(ids.size())).first->second;
+    }
+    if (ids.size() == classes) break;  // stable: the leaves of `sig` name the classes in cls
+    classes = ids.size();
+    cls.swap(next);
+  }
+
+  const std::uint32_t dead_class = cls[ts.dead];
+  if (cls[ts.initial] == dead_class) return Dfa(std::move(aps), DfaGraph(1), 0);
+  std::vector<std::uint32_t> rep(n, none);  // class -> a state of it (class ids < n)
+  for (std::uint32_t s = 0; s < n; ++s)
+    if (rep[cls[s]] == none) rep[cls[s]] = s;
+  std::vector<std::uint32_t> number(n, none);
+  std::vector<std::uint32_t> order{cls[ts.initial]};
+  number[cls[ts.initial]] = 0;
+  std::vector<NodeId> stack;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    stack.push_back(sig_root[rep[order[k]]]);
+    while (!stack.empty()) {
+      const NodeId x = stack.back();
+      stack.pop_back();
+      if (sig.is_leaf(x)) {
+        const std::uint32_t c = sig.value(x);
+        if (c != dead_class && number[c] == none) {
+          number[c] = static_cast<std::uint32_t>(order.size());
+          order.push_back(c);
+        }
+        continue;
+      }
+      stack.push_back(sig.hi(x));
+      stack.push_back(sig.lo(x));
+    }
+  }
+  // Copy the signatures with renumbered leaves (children before parents).
+  SymbolicTransitions t;
+  std::vector<std::uint32_t> copied(sig.size(), none);
+  auto copy = [&](auto&& self, NodeId x) -> std::uint32_t {
+    if (copied[x] != none) return copied[x];
+    SymbolicTransitions::Node node{};
+    if (sig.is_leaf(x)) {
+      const std::uint32_t c = sig.value(x);
+      node = {SymbolicTransitions::leaf_var,
+              c == dead_class ? SymbolicTransitions::no_state : number[c], 0};
+    } else {
+      const std::uint32_t lo = self(self, sig.lo(x));
+      const std::uint32_t hi = self(self, sig.hi(x));
+      node = {sig.var(x), lo, hi};
+    }
+    copied[x] = static_cast<std::uint32_t>(t.nodes.size());
+    t.nodes.push_back(node);
+    return copied[x];
+  };
+  std::vector<DfaState> states(order.size());
+  t.roots.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::uint32_t r = rep[order[k]];
+    t.roots[k] = copy(copy, sig_root[r]);
+    states[k].accepting = ts.accepting[r] != 0;
+    states[k].formula = formula_of(r);
+  }
+  return Dfa(std::move(aps), std::move(states), std::move(t), 0);
+}
+
+}  // namespace tandem::automata::detail

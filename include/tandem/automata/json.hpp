@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// \file JSON output of a DFA: propositions, states (acceptance, formula), the initial
+/// state, the accepting states, and edges with their guards as text and as cubes.
+
+#include <cstdio>
+#include <ostream>
+#include <string>
+#include <string_view>
+
+#include <boost/graph/adjacency_list.hpp>
+
+#include <tandem/automata/dfa.hpp>
+#include <tandem/automata/guard.hpp>
+#include <tandem/ltl/print.hpp>
+
+namespace tandem::automata {
+
+/// Write `dfa` as one JSON object. Each cube lists the propositions it requires true and
+/// those it requires false.
+void write_json(std::ostream& out, const Dfa& dfa);
+
+namespace detail {
+
+inline std::string json_string(std::string_view s) {
+  std::string r = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"':
+        r += "\\\"";
+        break;
+      case '\\':
+        r += "\\\\";
+        break;
+      case '\n':
+        r += "\\n";
+        break;
+      case '\t':
+        r += "\\t";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
+          r += buf;
+        } else {
+          r += c;
+        }
+    }
+  }
+  r += '"';
+  return r;
+}
+
+}  // namespace detail
+
+// Implementation
+
+inline void write_json(std::ostream& out, const Dfa& dfa) {
+  const DfaGraph& g = dfa.graph();
+  const auto& aps = dfa.aps();
+  out << "{\"aps\": [";
+  for (std::size_t i = 0; i < aps.size(); ++i)
+    out << (i ? ", " : "") << detail::json_string(aps[i]);
+  out << "],\n \"initial\": " << dfa.initial() << ",\n \"states\": [";
+  for (State s = 0; s < dfa.num_states(); ++s) {
+    out << (s ? ",\n   " : "\n   ") << "{\"id\": " << s
+        << ", \"accepting\": " << (dfa.accepting(s) ? "true" : "false");
+    if (const auto& f = dfa.formula(s))
+      out << ", \"formula\": " << detail::json_string(ltl::to_string(*f));
+    out << '}';
+  }
+  out << "],\n \"accepting\": [";
+  bool first = true;
+  for (State s = 0; s < dfa.num_states(); ++s) {
+    if (!dfa.accepting(s)) continue;
+    out << (first ? "" : ", ") << s;
+    first = false;
+  }
+  out << "],\n \"edges\": [";
+  first = true;
+  for (State s = 0; s < dfa.num_states(); ++s) {
+    for (auto e : boost::make_iterator_range(boost::out_edges(s, g))) {
+      const Guard& guard = g[e].guard;
+      out << (first ? "\n   " : ",\n   ") << "{\"source\": " << s
+          << ", \"target\": " << boost::target(e, g)
+          << ", \"guard\": " << detail::json_string(to_string(guard, aps)) << ", \"cubes\": [";
+      first = false;
+      for (std::size_t k = 0; k < guard.cubes().size(); ++k) {
+        const Cube& c = guard.cubes()[k];
+        out << (k ? ", " : "") << "{\"true\": [";
+        bool f1 = true;
+        for (std::size_t i = 0; i < aps.size(); ++i)
+          if (((c.care >> i) & 1U) != 0 && ((c.value >> i) & 1U) != 0) {
+            out << (f1 ? "" : ", ") << detail::json_string(aps[i]);
+            f1 = false;
+          }
+        out << "], \"false\": [";
+        f1 = true;
+        for (std::size_t i = 0; i < aps.size(); ++i)
+          if (((c.care >> i) & 1U) != 0 && ((c.value >> i) & 1U) == 0) {
+            out << (f1 ? "" : ", ") << detail::json_string(aps[i]);
+            f1 = false;
+          }
+        out << "]}";
+      }
+      out << "]}";
+    }
+  }
+  out << "]}\n";
+}
+
+}  // namespace tandem::automata
