@@ -144,7 +144,7 @@ inline PreferenceClause read_preference_clause(const std::vector<Item>& items) {
     // "a will be done", "a is mine"; "a needs to be done by you".
     robot = you && !me && first_index(Sym::you) > first_index(Sym::done) &&
             items[*first_index(Sym::you) - 1].text != "for";
-  } else if (me && (like || doing || done || has(Sym::modal))) {
+  } else if (me && (like || doing || done || touch || has(Sym::modal))) {
     robot = neg;  // "I'll do a" -> robot must not; "I won't do a" -> robot does
   } else if (you && (doing || like || has(Sym::modal) || done)) {
     robot = !neg;  // "you do a"; "you shouldn't do a"
