@@ -1,0 +1,1 @@
+tandem_add_benchmark(bench_parse main.cpp)
