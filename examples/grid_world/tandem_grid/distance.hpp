@@ -13,12 +13,13 @@
 #include <limits>
 #include <memory>
 #include <optional>
-#include <tandem_grid/grid.hpp>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "grid.hpp"
 
 namespace tandem::grid {
 

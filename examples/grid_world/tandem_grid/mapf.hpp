@@ -33,12 +33,13 @@
 #include <queue>
 #include <random>
 #include <string>
-#include <tandem_grid/distance.hpp>
-#include <tandem_grid/grid.hpp>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
 #include <vector>
+
+#include "distance.hpp"
+#include "grid.hpp"
 
 namespace tandem::grid {
 

@@ -11,12 +11,13 @@
 
 #include <cstddef>
 #include <string>
-#include <tandem_grid/grid.hpp>
-#include <tandem_grid/scenario.hpp>
-#include <tandem_grid/simulate.hpp>
 #include <vector>
 
 #include <boost/json.hpp>
+
+#include "grid.hpp"
+#include "scenario.hpp"
+#include "simulate.hpp"
 
 namespace tandem::grid {
 

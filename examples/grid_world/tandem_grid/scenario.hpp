@@ -43,7 +43,7 @@
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
-#include <tandem_grid/grid.hpp>
+#include "grid.hpp"
 
 namespace tandem::grid {
 

@@ -34,15 +34,16 @@
 #include <optional>
 #include <ostream>
 #include <string>
-#include <tandem_grid/distance.hpp>
-#include <tandem_grid/grid.hpp>
-#include <tandem_grid/mapf.hpp>
-#include <tandem_grid/world.hpp>
 #include <utility>
 #include <vector>
 
 #include <tandem/automata/dfa.hpp>
 #include <tandem/plan/plan.hpp>
+
+#include "distance.hpp"
+#include "grid.hpp"
+#include "mapf.hpp"
+#include "world.hpp"
 
 namespace tandem::grid {
 

@@ -16,13 +16,14 @@
 #include <memory>
 #include <string>
 #include <string_view>
-#include <tandem_grid/distance.hpp>
-#include <tandem_grid/grid.hpp>
-#include <tandem_grid/scenario.hpp>
 #include <utility>
 #include <vector>
 
 #include <tandem/plan/concepts.hpp>
+
+#include "distance.hpp"
+#include "grid.hpp"
+#include "scenario.hpp"
 
 namespace tandem::grid {
 
