@@ -9,4 +9,6 @@ if(llm_client_test_sources)
   target_include_directories(llm_client_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)
   target_link_libraries(llm_client_tests PRIVATE Boost::json OpenSSL::SSL OpenSSL::Crypto
     Threads::Threads)
+  # translate_cli_test.cpp runs `tandem translate --llm` with the client compiled in.
+  target_compile_definitions(llm_client_tests PRIVATE TANDEM_HAS_LLM_CLIENT=1)
 endif()
