@@ -163,8 +163,8 @@ inline Dfa::Dfa(std::vector<std::string> aps, DfaGraph graph, State initial)
                 std::to_string(aps.size()));
   const std::size_t n = boost::num_vertices(graph);
   if (initial >= n)
-    throw Error("Dfa: the initial state " + std::to_string(initial) + " is not one of its " +
-                std::to_string(n) + " states");
+    throw Error(std::string("Dfa: the initial state ") + std::to_string(initial) +
+                " is not one of its " + std::to_string(n) + " states");
   data_->aps = std::move(aps);
   data_->initial = initial;
   data_->states.reserve(n);
@@ -174,7 +174,7 @@ inline Dfa::Dfa(std::vector<std::string> aps, DfaGraph graph, State initial)
     for (auto e : boost::make_iterator_range(boost::out_edges(s, graph))) {
       const Guard& g = graph[e].guard;
       if (!(seen & g).is_false())
-        throw Error("Dfa: the edges leaving state " + std::to_string(s) +
+        throw Error(std::string("Dfa: the edges leaving state ") + std::to_string(s) +
                     " overlap (the automaton would not be deterministic)");
       seen = seen | g;
     }

@@ -198,7 +198,12 @@ inline std::string to_string(const Cube& c, std::span<const std::string> names) 
     const auto i = static_cast<std::size_t>(std::countr_zero(rest));
     if (!s.empty()) s += " & ";
     if (((c.value >> i) & 1U) == 0) s += '!';
-    s += i < names.size() ? names[i] : "p" + std::to_string(i);
+    if (i < names.size()) {
+      s += names[i];
+    } else {
+      s += 'p';
+      s += std::to_string(i);
+    }
   }
   return s;
 }

@@ -222,7 +222,7 @@ inline std::vector<std::string> merge_propositions(const std::vector<std::string
     if (!found) merged.push_back(name);
   }
   if (merged.size() > max_propositions)
-    throw Error("the two automata have " + std::to_string(merged.size()) +
+    throw Error(std::string("the two automata have ") + std::to_string(merged.size()) +
                 " propositions together; at most 64 are supported");
   return merged;
 }

@@ -71,7 +71,7 @@ struct DfaOptions {
 class StateBudgetExceeded : public Error {
  public:
   StateBudgetExceeded(std::size_t budget, std::size_t formula_size)
-      : Error("the automaton needs more than " + std::to_string(budget) +
+      : Error(std::string("the automaton needs more than ") + std::to_string(budget) +
               " states (the state budget) for a formula of size " + std::to_string(formula_size) +
               "; raise max_states or simplify the formula"),
         budget_(budget),
@@ -106,7 +106,7 @@ class NotCosafe : public Error {
 class TooManyPropositions : public Error {
  public:
   explicit TooManyPropositions(std::size_t count)
-      : Error("the formula has " + std::to_string(count) +
+      : Error(std::string("the formula has ") + std::to_string(count) +
               " atomic propositions; automata support at most 64") {}
 };
 
