@@ -401,7 +401,7 @@ inline Lexicon make_lexicon(bool preference) {
             "in a loop",
             "without ceasing"},
            S::repeat);
-      many({"until", "till", "til", "unless", "up until", "up till", "before reaching"}, S::until);
+      many({"until", "till", "til", "unless", "up until", "up till"}, S::until);
       add("before reaching", {S::before, S::visit});
       many({"before", "prior to", "ahead of", "earlier than", "in advance of", "previous to",
             "preceding", "beforehand"},

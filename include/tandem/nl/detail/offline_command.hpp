@@ -201,6 +201,11 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
           break;
         }
       if (has_prop && next && *next == Sym::then) continue;
+      // "go to a, then... b": a sentence does not end on a connective.
+      const auto lh = last_heavy();
+      if (lh && (*lh == Sym::then || *lh == Sym::and_ || *lh == Sym::or_ || *lh == Sym::after ||
+                 *lh == Sym::before || *lh == Sym::until))
+        continue;
       flush();
       continue;
     }
@@ -856,7 +861,7 @@ inline ltl::Formula compose(const std::vector<Construction>& cs) {
 inline void ground_slots(std::vector<Item>& items, const std::vector<std::string>& vocabulary,
                          std::string_view text) {
   for (std::size_t k = 0; k < items.size(); ++k) {
-    if (items[k].sym != Sym::word) continue;
+    if (items[k].sym != Sym::word && items[k].sym != Sym::place_noun) continue;
     std::optional<Sym> prev;
     for (std::size_t j = k; j-- > 0;) {
       const Sym s = items[j].sym;
@@ -865,7 +870,8 @@ inline void ground_slots(std::vector<Item>& items, const std::vector<std::string
       break;
     }
     std::size_t end = k;
-    while (end < items.size() && items[end].sym == Sym::word) ++end;
+    while (end < items.size() && (items[end].sym == Sym::word || items[end].sym == Sym::place_noun))
+      ++end;
     const std::optional<Sym> next =
         end < items.size() ? std::optional<Sym>(items[end].sym) : std::nullopt;
     const bool verb_slot =

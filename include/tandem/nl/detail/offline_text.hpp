@@ -197,6 +197,10 @@ inline std::vector<Item> lex_text(std::string_view text, const std::vector<std::
   std::vector<Name> names;
   for (const auto& v : vocabulary) {
     auto ws = name_words(v);
+    // Also the name as one lower-case word ("DeskA" written "deska").
+    std::vector<std::string> plain;
+    for (auto& w : split_words(v)) plain.push_back(w.text);
+    if (!plain.empty() && plain != ws) names.push_back({std::move(plain), v});
     if (!ws.empty()) names.push_back({std::move(ws), v});
   }
   std::sort(names.begin(), names.end(),

@@ -1,0 +1,242 @@
+// SPDX-License-Identifier: MIT
+/// \file Tests of the embedded offline translator: constructions, grounding, refusals,
+/// preferences, robustness, and held-out paraphrases (checked by meaning with the
+/// brute-force LTLf evaluator).
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include <tandem/ltl/aps.hpp>
+#include <tandem/ltl/parse.hpp>
+#include <tandem/ltl/print.hpp>
+#include <tandem/nl/offline_translator.hpp>
+
+#include "support/ltlf_eval.hpp"
+
+namespace {
+
+using tandem::ltl::Formula;
+using tandem::nl::OfflineTranslator;
+using tandem::nl::TextKind;
+using tandem::nl::TranslationError;
+
+const std::vector<std::string> placeholders = {"a", "b", "c", "d", "e", "h"};
+
+/// Same meaning on every trace up to a length bound (about 2^16 traces).
+bool same_meaning(Formula f, Formula g) {
+  std::vector<std::string> aps = tandem::ltl::atomic_propositions(f);
+  for (const auto& p : tandem::ltl::atomic_propositions(g))
+    if (std::find(aps.begin(), aps.end(), p) == aps.end()) aps.push_back(p);
+  std::size_t len = 1;
+  while (len < 7 && (len + 1) * aps.size() <= 16) ++len;
+  tandem::testing::LtlfEvaluator ev(aps);
+  bool same = true;
+  tandem::testing::for_each_trace(static_cast<unsigned>(aps.size()), len,
+                                  [&](const tandem::testing::Trace& t) {
+                                    if (same && ev.holds(f, t) != ev.holds(g, t)) same = false;
+                                  });
+  return same;
+}
+
+std::vector<std::pair<std::string, std::string>> read_tsv(const std::string& name) {
+  std::ifstream in(std::string(TANDEM_TEST_DATA) + "/" + name);
+  std::vector<std::pair<std::string, std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto tab = line.find('\t');
+    if (tab == std::string::npos) continue;
+    rows.emplace_back(line.substr(0, tab), line.substr(tab + 1));
+  }
+  return rows;
+}
+
+Formula command(const std::string& text, const std::vector<std::string>& vocab = placeholders) {
+  return OfflineTranslator{}.command(text, vocab);
+}
+
+Formula preference(const std::string& text, const std::vector<std::string>& vocab = placeholders) {
+  return OfflineTranslator{}.preference(text, vocab);
+}
+
+Formula f(const std::string& text) { return tandem::ltl::parse(text); }
+
+}  // namespace
+
+TEST_CASE("Offline: models the Translator concept", "[nl][offline]") {
+  STATIC_REQUIRE(tandem::nl::Translator<OfflineTranslator>);
+  OfflineTranslator t;
+  const Formula g = t.translate({"go to a, then b", TextKind::command, {"a", "b"}});
+  CHECK(same_meaning(g, f("F(a & F b)")));
+}
+
+TEST_CASE("Offline: every construction of the development set", "[nl][offline][grammar]") {
+  const auto rows = read_tsv("commands_dev.tsv");
+  REQUIRE(rows.size() > 100);
+  for (const auto& [text, expected] : rows) {
+    INFO(text << "  (want " << expected << ")");
+    Formula got = command(text);
+    INFO("got " << tandem::ltl::to_string(got));
+    CHECK(same_meaning(got, f(expected)));
+  }
+}
+
+TEST_CASE("Offline: one construction each, spelled out", "[nl][offline][grammar]") {
+  CHECK(same_meaning(command("visit a"), f("F a")));
+  CHECK(same_meaning(command("go to a and b"), f("F a & F b")));
+  CHECK(same_meaning(command("go to a, then b, and finally c"), f("F(a & F(b & F c))")));
+  CHECK(same_meaning(command("go to b after a"), f("F(a & F b)")));
+  CHECK(same_meaning(command("visit a before b"), f("(!b U a) & F b")));
+  CHECK(same_meaning(command("never go to a"), f("G !a")));
+  CHECK(same_meaning(command("keep visiting a"), f("G F a")));
+  CHECK(same_meaning(command("visit a at least twice"), f("F(a & (a U (!a & F a)))")));
+  CHECK(same_meaning(command("visit a at most once"), f("!F(a & (a U (!a & F a)))")));
+  CHECK(same_meaning(command("visit a exactly once"), f("F a & !F(a & (a U (!a & F a)))")));
+  CHECK(same_meaning(command("whenever you see a, go to b"), f("G(a -> F b)")));
+  CHECK(same_meaning(command("go to b immediately after a"), f("G(a -> X b)")));
+  CHECK(same_meaning(command("once you visit a, never go to b"), f("G(a -> X G !b)")));
+  CHECK(same_meaning(command("stay at a until b"), f("a U b")));
+  CHECK(same_meaning(command("do not go to a until b"), f("!a U b")));
+  CHECK(same_meaning(command("do not visit c until b, do not visit b until a"),
+                     f("(!b U a) & (!c U b) & F c")));
+  CHECK(same_meaning(command("visit a only once and do not visit b until you visit a"),
+                     f("(!b U a) & F b & (!a U (a U (!a U b)))")));
+  CHECK(same_meaning(command("visit a right before b and b right after a"), f("G(a <-> X b)")));
+  CHECK(same_meaning(command("go to a while avoiding b"), f("F a & G !b")));
+}
+
+TEST_CASE("Offline: names of the vocabulary are grounded as words", "[nl][offline][grounding]") {
+  const std::vector<std::string> vocab = {"room1", "room2", "desk_a", "kitchen", "vacuum"};
+  CHECK(command("go to room 1", vocab) == f("F room1"));
+  CHECK(command("Go to Room1!", vocab) == f("F room1"));
+  CHECK(command("visit desk a, then the kitchen", vocab) == f("F(desk_a & F kitchen)"));
+  CHECK(command("Visit Desk-A", vocab) == f("F desk_a"));
+  CHECK(command("never enter rooms 1 and 2", vocab) == f("G !room1 & G !room2"));
+  CHECK(preference("I'll do rooms 1 and 2 myself.", vocab) == f("!room1 & !room2"));
+  CHECK(preference("Could you vacuum?", {"vacuum"}) == f("vacuum"));
+  // Camel case and contractions.
+  CHECK(command("don't go to DeskA", {"DeskA"}) == f("G !DeskA"));
+}
+
+TEST_CASE("Offline: an empty vocabulary takes the named places as propositions",
+          "[nl][offline][grounding]") {
+  CHECK(command("go to the kitchen, then the garage", {}) == f("F(kitchen & F garage)"));
+  CHECK(command("never enter the server room", {}) == f("G !server_room"));
+}
+
+TEST_CASE("Offline: a place that is not in the vocabulary is refused with where it is",
+          "[nl][offline][errors]") {
+  const std::vector<std::string> vocab = {"room1", "kitchen"};
+  try {
+    command("go to the kitchen and then to the garage", vocab);
+    FAIL("no error");
+  } catch (const TranslationError& e) {
+    const std::string what = e.what();
+    CHECK(what.find("\"garage\"") != std::string::npos);
+    CHECK(what.find("column 35") != std::string::npos);
+    CHECK(what.find("room1, kitchen") != std::string::npos);
+    CHECK(e.text() == "go to the kitchen and then to the garage");
+  }
+  CHECK_THROWS_AS(command("visit the attic", vocab), TranslationError);
+  CHECK_THROWS_WITH(command("please hurry up", vocab),
+                    Catch::Contains("no place or task of the vocabulary"));
+  CHECK_THROWS_WITH(preference("I'll do the laundry", vocab), Catch::Contains("\"laundry\""));
+}
+
+TEST_CASE("Offline: empty, odd and huge texts are errors, never crashes or hangs",
+          "[nl][offline][robustness]") {
+  CHECK_THROWS_WITH(command(""), Catch::Contains("empty"));
+  CHECK_THROWS_WITH(command("   \n\t "), Catch::Contains("empty"));
+  CHECK_THROWS_AS(command("?!?!...,,,;;"), TranslationError);
+  CHECK_THROWS_AS(preference(""), TranslationError);
+  CHECK_THROWS_AS(command("\xff\xfe\x80 \xe2\x82"), TranslationError);
+  CHECK(command("go to a!!! then... b???") == command("go to a, then b"));
+  CHECK(command("GO TO A, THEN B") == command("go to a, then b"));
+  CHECK(command("don\xe2\x80\x99t go to a") == f("G !a"));  // curly apostrophe
+
+  const std::string too_long(tandem::nl::detail::max_offline_text_length + 1, 'x');
+  CHECK_THROWS_WITH(command(too_long), Catch::Contains("too long"));
+
+  // Long but allowed: a sequence of 1,000 steps, translated quickly.
+  std::string many;
+  for (int i = 0; i < 1000; ++i) many += i % 2 ? "then b, " : "then a, ";
+  const auto start = std::chrono::steady_clock::now();
+  const Formula g = command("go to a, " + many + "and finally c");
+  const auto secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  CHECK(secs < 10.0);
+  CHECK(same_meaning(g, f("F(a & F(b & F c))")));
+}
+
+TEST_CASE("Offline: preferences of the paper and the development set", "[nl][offline][pref]") {
+  CHECK(preference("I'll do a") == f("!a"));
+  CHECK(preference("Leave a to me") == f("!a"));
+  CHECK(preference("Don't touch a") == f("!a"));
+  CHECK(preference("c will be done for you") == f("!c"));
+  CHECK(preference("could you do b") == f("b"));
+  CHECK(preference("I hate doing c") == f("c"));
+  CHECK(preference("I'm frustrated with a and need help") == f("a"));
+  CHECK(preference("you do everything except a") == f("!a"));
+  CHECK(preference("I'll handle the rest, you do e and h") == f("e & h"));
+  CHECK(preference("I'll do a, could you do b?") == f("!a & b"));
+  const auto rows = read_tsv("preferences_dev.tsv");
+  REQUIRE(rows.size() > 40);
+  const std::vector<std::string> vocab = {"a", "b", "c", "d", "e", "g"};
+  for (const auto& [text, expected] : rows) {
+    INFO(text << "  (want " << expected << ")");
+    CHECK(preference(text, vocab) == f(expected));
+  }
+}
+
+TEST_CASE("Offline: preference evaluation set (held apart) stays above the goals",
+          "[nl][offline][pref]") {
+  std::ifstream in(std::string(TANDEM_TEST_DATA) + "/preferences_eval.tsv");
+  REQUIRE(in);
+  std::string line;
+  std::size_t right[3] = {0, 0, 0}, total[3] = {0, 0, 0};
+  const std::vector<std::string> vocab = {"a", "b", "c", "d", "e"};
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cols;
+    std::size_t start = 0;
+    for (std::size_t k = 0; k <= line.size(); ++k)
+      if (k == line.size() || line[k] == '\t') {
+        cols.push_back(line.substr(start, k - start));
+        start = k + 1;
+      }
+    REQUIRE(cols.size() == 4);
+    const std::size_t n = cols[0] == "1" ? 1 : 2;
+    ++total[n];
+    try {
+      if (preference(cols[2], vocab) == f(cols[3])) ++right[n];
+    } catch (const TranslationError&) {
+    }
+  }
+  REQUIRE(total[1] > 0);
+  REQUIRE(total[2] > 0);
+  const double single = static_cast<double>(right[1]) / static_cast<double>(total[1]);
+  const double pair = static_cast<double>(right[2]) / static_cast<double>(total[2]);
+  INFO("single-task " << single << ", two-task " << pair);
+  CHECK(single >= 0.90);
+  CHECK(pair >= 0.85);
+}
+
+TEST_CASE("Offline: held-out paraphrases are mostly right", "[nl][offline][heldout]") {
+  const auto rows = read_tsv("commands_heldout.tsv");
+  REQUIRE(rows.size() >= 25);
+  std::size_t right = 0;
+  for (const auto& [text, expected] : rows) {
+    try {
+      if (same_meaning(command(text), f(expected))) ++right;
+    } catch (const TranslationError&) {
+    }
+  }
+  const double accuracy = static_cast<double>(right) / static_cast<double>(rows.size());
+  INFO(right << " of " << rows.size() << " held-out paraphrases right");
+  CHECK(accuracy >= 0.70);
+}
