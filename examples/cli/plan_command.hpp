@@ -159,6 +159,11 @@ inline boost::json::object plan_json(const Planned& p) {
   return o;
 }
 
+inline std::string no_plan_reason(const plan::Plan<grid::Cell>& p) {
+  if (p.failure.rfind("no plan", 0) == 0) return p.failure;
+  return "no plan: " + (p.failure.empty() ? std::string("the planner found none") : p.failure);
+}
+
 inline bool write_file(const std::string& path, const std::string& text, std::ostream& err) {
   std::ofstream f(path, std::ios::binary);
   f << text;
@@ -184,7 +189,7 @@ inline int run_plan_command(const std::vector<std::string>& argv, std::istream&,
   }
   const auto p = plan_detail::make_plan(args, err);
   if (!p.plan) {
-    err << "error: no plan: " << p.plan.failure << "\n";
+    err << "error: " << plan_detail::no_plan_reason(p.plan) << "\n";
     return 1;
   }
   out << boost::json::serialize(plan_detail::plan_json(p)) << "\n";
@@ -211,7 +216,7 @@ inline int run_simulate_command(const std::vector<std::string>& argv, std::istre
   }
   const auto p = plan_detail::make_plan(args, err);
   if (!p.plan) {
-    err << "error: no plan: " << p.plan.failure << "\n";
+    err << "error: " << plan_detail::no_plan_reason(p.plan) << "\n";
     return 1;
   }
   grid::SimulationOptions opts;

@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: MIT
+/// \file bench_simulate: whole runs (greedy planner and motion layer) in the grid world.
+///
+/// Maps: seeded 100x100 random grids (10 % obstacles) and MovingAI
+/// `warehouse-10-20-10-2-1` (161x63). For 10, 30 and 50 robots: 8 target regions (3x3,
+/// seeded) and the task `F(a0 & F a1) & F(a2 & F a3) & F a4 & F a5 & F a6 & F a7` (two
+/// ordered pairs, four visits). Prints the success rate (satisfied runs, every trace
+/// validated: 4-moves, no shared cell, no swap, no obstacle), mean makespan, mean sum of
+/// costs (cells moved by all robots), and wall time (planner, motion, total).
+///
+/// usage: bench_simulate [--seeds N]
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <tandem_grid/grid.hpp>
+#include <tandem_grid/scenario.hpp>
+#include <tandem_grid/simulate.hpp>
+#include <tandem_grid/world.hpp>
+#include <vector>
+
+#include <boost/json/src.hpp>
+
+#include <tandem/automata/to_dfa.hpp>
+#include <tandem/ltl/parse.hpp>
+#include <tandem/plan/planner.hpp>
+
+using namespace tandem;
+using namespace tandem::grid;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+/// A scenario on `g`: 8 regions and `robots` robots at seeded random free cells of the
+/// largest component.
+Scenario make_scenario(const Grid& g, std::size_t robots, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<std::uint8_t> comp;
+  std::size_t best = 0;
+  std::vector<std::uint8_t> seen(g.size(), 0);
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    if (!g.free(i) || seen[i] != 0) continue;
+    auto m = reachable_mask(g, g.cell(i));
+    std::size_t n = 0;
+    for (std::size_t j = 0; j < m.size(); ++j)
+      if (m[j] != 0) {
+        seen[j] = 1;
+        ++n;
+      }
+    if (n > best) {
+      best = n;
+      comp = std::move(m);
+    }
+  }
+  Scenario s;
+  s.source = "bench";
+  s.map = "generated";
+  s.grid = g;
+  std::vector<std::uint8_t> taken(g.size(), 0);
+  for (int k = 0; k < 8; ++k) {
+    while (true) {
+      const Cell c = g.cell(static_cast<std::size_t>(rng() % g.size()));
+      if (comp[g.index(c)] == 0) continue;
+      Rect r{std::max(0, c.x - 1), std::max(0, c.y - 1), std::min(g.width() - 1, c.x + 1),
+             std::min(g.height() - 1, c.y + 1)};
+      bool clash = false;
+      for (int y = r.y0; y <= r.y1; ++y)
+        for (int x = r.x0; x <= r.x1; ++x) clash = clash || taken[g.index(Cell{x, y})] != 0;
+      if (clash) continue;
+      for (int y = r.y0 - 1; y <= r.y1 + 1; ++y)
+        for (int x = r.x0 - 1; x <= r.x1 + 1; ++x)
+          if (g.in_bounds(Cell{x, y})) taken[g.index(Cell{x, y})] = 1;
+      s.regions.push_back({"a" + std::to_string(k), {r}});
+      break;
+    }
+  }
+  while (s.robots.size() < robots) {
+    const Cell c = g.cell(static_cast<std::size_t>(rng() % g.size()));
+    if (comp[g.index(c)] == 0 || taken[g.index(c)] != 0) continue;
+    taken[g.index(c)] = 1;
+    s.robots.push_back({"r" + std::to_string(s.robots.size() + 1), c, 1.0});
+  }
+  s.task = "F(a0 & F a1) & F(a2 & F a3) & F a4 & F a5 & F a6 & F a7";
+  s.task_formula = ltl::parse(*s.task);
+  return s;
+}
+
+/// Independent validity of a run: 4-moves, no shared cell, no swap, no obstacle.
+bool valid(const Grid& g, const SimulationResult& r) {
+  for (std::size_t t = 0; t < r.steps.size(); ++t) {
+    const auto& p = r.steps[t].positions;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!g.free(p[i])) return false;
+      for (std::size_t j = i + 1; j < p.size(); ++j)
+        if (p[i] == p[j]) return false;
+      if (t == 0) continue;
+      const auto& q = r.steps[t - 1].positions;
+      if (!adjacent_or_same(q[i], p[i])) return false;
+      for (std::size_t j = 0; j < p.size(); ++j)
+        if (j != i && p[i] != q[i] && q[j] == p[i] && p[j] == q[i]) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int seeds = 5;
+  for (int i = 1; i + 1 < argc; i += 2)
+    if (std::string(argv[i]) == "--seeds") seeds = std::atoi(argv[i + 1]);
+  struct MapKind {
+    std::string name;
+    std::vector<Grid> grids;
+  };
+  std::vector<MapKind> kinds;
+  kinds.push_back({"100x100 10% random", {}});
+  for (int s = 1; s <= seeds; ++s)
+    kinds.back().grids.push_back(random_grid(100, 100, 0.10, static_cast<std::uint64_t>(s)));
+  const auto warehouse =
+      std::filesystem::path(TANDEM_SHARED_DATA) / "maps" / "warehouse-10-20-10-2-1.map";
+  if (std::filesystem::exists(warehouse)) {
+    kinds.push_back({"warehouse-10-20-10-2-1", {}});
+    for (int s = 1; s <= seeds; ++s) kinds.back().grids.push_back(load_movingai_map(warehouse));
+  } else {
+    std::printf("(no %s: warehouse rows skipped)\n", warehouse.string().c_str());
+  }
+  std::printf("%-24s %6s %8s %10s %10s %10s %10s %10s %10s\n", "map", "robots", "success",
+              "makespan", "soc", "plan_ms", "motion_ms", "total_ms", "max_ms");
+  for (const MapKind& kind : kinds)
+    for (std::size_t robots : {std::size_t{10}, std::size_t{30}, std::size_t{50}}) {
+      std::size_t ok = 0;
+      double makespan = 0, soc = 0, plan_ms = 0, motion_ms = 0, total_ms = 0, max_ms = 0;
+      for (std::size_t k = 0; k < kind.grids.size(); ++k) {
+        const auto t0 = Clock::now();
+        const Scenario s = make_scenario(kind.grids[k], robots, 1000 * (k + 1) + robots);
+        const GridWorld world(s);
+        const automata::Dfa dfa = automata::to_dfa(*s.task_formula);
+        plan::Planner planner(world);
+        const auto t1 = Clock::now();
+        const plan::Plan<Cell> p = planner.plan(dfa, plan::Greedy{});
+        const double pm = ms_since(t1);
+        SimulationResult r;
+        double mm = 0;
+        if (p) {
+          const auto t2 = Clock::now();
+          r = simulate(world, dfa, p);
+          mm = ms_since(t2);
+        }
+        const double all = ms_since(t0);
+        if (p && r.satisfied && valid(s.grid, r)) {
+          ++ok;
+          makespan += static_cast<double>(r.makespan);
+          soc += static_cast<double>(r.distance);
+        } else {
+          std::printf("  failed: %s\n", p ? r.failure.c_str() : p.failure.c_str());
+        }
+        plan_ms += pm;
+        motion_ms += mm;
+        total_ms += all;
+        max_ms = std::max(max_ms, all);
+      }
+      const double n = static_cast<double>(kind.grids.size());
+      const double good = ok == 0 ? 1.0 : static_cast<double>(ok);
+      std::printf("%-24s %6zu %4zu/%-3zu %10.1f %10.1f %10.1f %10.1f %10.1f %10.1f\n",
+                  kind.name.c_str(), robots, ok, kind.grids.size(), makespan / good, soc / good,
+                  plan_ms / n, motion_ms / n, total_ms / n, max_ms);
+      std::fflush(stdout);
+    }
+  std::printf(
+      "\n8 target regions per run; makespan and soc (cells moved by all robots) are means over "
+      "the satisfied runs; times are means per run.\nGoals: 100 %% success; 30 robots with 8 "
+      "targets under 2 s; 50 robots under 5 s.\n");
+  return 0;
+}
