@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// \file `GraphWorld`: a World over a road map (a Boost.Graph with Dijkstra distances), with
+/// \file `GraphWorld`: a World over a road map (a Boost.Graph, Dijkstra distances), with
 /// named places, agents, targets and regions, for users who already have a map.
 ///
 /// Places are the graph's vertices (`std::size_t`). Roads are undirected and have a
@@ -11,10 +11,13 @@
 /// region (their two ends excepted).
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
+#include <queue>
 #include <set>
 #include <string>
 #include <string_view>
@@ -22,8 +25,6 @@
 #include <vector>
 
 #include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/dijkstra_shortest_paths.hpp>
-#include <boost/graph/filtered_graph.hpp>
 
 #include <tandem/plan/concepts.hpp>
 #include <tandem/plan/plan.hpp>
@@ -107,6 +108,8 @@ class GraphWorld {
   std::map<std::string, std::set<Place>, std::less<>> regions_;
   std::vector<std::vector<std::string>> regions_of_;  // per place, sorted
   mutable std::map<std::pair<Place, std::vector<std::string>>, std::vector<double>> cache_;
+  mutable std::vector<std::size_t> csr_offsets_, csr_targets_;
+  mutable std::vector<double> csr_lengths_;
 };
 
 // Implementation
@@ -129,6 +132,7 @@ inline void GraphWorld::add_road(Place a, Place b, double length) {
     throw PlanError("GraphWorld: add_road: a road needs a finite length >= 0");
   boost::add_edge(a, b, length, graph_);
   cache_.clear();
+  csr_offsets_.clear();
 }
 
 inline std::optional<GraphWorld::Place> GraphWorld::place(std::string_view name) const {
@@ -208,15 +212,40 @@ inline const std::vector<double>& GraphWorld::table(Place to,
     for (Place p : r->second) banned[p] = 1;
   }
   banned[to] = 0;
+  // Dijkstra on a compressed copy of the roads (built once per change of the map).
+  if (csr_offsets_.size() != n + 1) {
+    csr_offsets_.assign(n + 1, 0);
+    for (Place v = 0; v < n; ++v)
+      csr_offsets_[v + 1] = csr_offsets_[v] + boost::out_degree(v, graph_);
+    csr_targets_.resize(csr_offsets_[n]);
+    csr_lengths_.resize(csr_offsets_[n]);
+    for (Place v = 0; v < n; ++v) {
+      std::size_t k = csr_offsets_[v];
+      for (auto [e, end] = boost::out_edges(v, graph_); e != end; ++e, ++k) {
+        csr_targets_[k] = boost::target(*e, graph_);
+        csr_lengths_[k] = boost::get(boost::edge_weight, graph_, *e);
+      }
+    }
+  }
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  auto keep = [&banned](Place v) { return banned[v] == 0; };
-  boost::filtered_graph<Graph, boost::keep_all, std::function<bool(Place)>> g(
-      graph_, boost::keep_all{}, std::function<bool(Place)>(keep));
-  boost::dijkstra_shortest_paths(
-      g, to,
-      boost::distance_map(
-          boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, g)))
-          .distance_inf(std::numeric_limits<double>::infinity()));
+  using Item = std::pair<double, Place>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  dist[to] = 0.0;
+  heap.push({0.0, to});
+  while (!heap.empty()) {
+    const auto [d, v] = heap.top();
+    heap.pop();
+    if (d > dist[v]) continue;
+    for (std::size_t k = csr_offsets_[v]; k < csr_offsets_[v + 1]; ++k) {
+      const Place u = csr_targets_[k];
+      if (banned[u]) continue;
+      const double nd = d + csr_lengths_[k];
+      if (nd < dist[u]) {
+        dist[u] = nd;
+        heap.push({nd, u});
+      }
+    }
+  }
   // A banned place is still a possible start: one road out of it.
   for (Place v = 0; v < n; ++v) {
     if (!banned[v]) continue;

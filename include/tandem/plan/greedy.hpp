@@ -22,6 +22,9 @@ namespace tandem::plan {
 /// The paper's Algorithm 1.
 struct Greedy {
   std::size_t max_steps = 0;  ///< 0: a bound from the DFA sizes
+  /// Past this many candidate transitions in a state, only the inclusion-minimal ones
+  /// (0: all); large products of sequences have thousands.
+  std::size_t max_candidates = 64;
 };
 
 namespace detail {
@@ -66,7 +69,7 @@ Plan<typename W::Place> run(const Engine<W>& e, typename Engine<W>::Node node, c
       std::optional<typename Engine<W>::Step> step;
       PlanStep<Place> ps;
     } best;
-    for (Mask set : e.candidates(node.q)) {
+    for (Mask set : e.candidates(node.q, options.max_candidates)) {
       for (const auto& choice : e.joint_assignments(node, set)) {
         auto step = e.evaluate(node, set, choice);
         if (!step || step->post == step->pre) continue;

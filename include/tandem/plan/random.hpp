@@ -20,6 +20,9 @@ namespace tandem::plan {
 struct Random {
   std::uint64_t seed = 1;
   std::size_t max_steps = 0;  ///< 0: a bound from the DFA sizes
+  /// Past this many candidate transitions in a state, only the inclusion-minimal ones
+  /// (0: all); large products of sequences have thousands.
+  std::size_t max_candidates = 64;
 };
 
 namespace detail {
@@ -54,7 +57,7 @@ Plan<typename W::Place> run(const Engine<W>& e, typename Engine<W>::Node node, c
     const std::size_t here = e.distance(node.q);
     const Mask avoid = e.waiting_forbidden(node.q);
     std::vector<Step> fresh, closer;
-    for (Mask set : e.candidates(node.q)) {
+    for (Mask set : e.candidates(node.q, options.max_candidates)) {
       for (int attempt = 0; attempt < 4; ++attempt) {
         std::vector<Choice> choice;
         std::vector<char> used(e.agent_count(), 0);

@@ -66,10 +66,52 @@ void visit_plan(V& v, const P& plan) {
 /// One component's view of the global propositions.
 struct ComponentInfo {
   const automata::Dfa* dfa = nullptr;
-  std::vector<int> local_bit;            // global bit -> local ap index, or -1
-  std::vector<std::size_t> distance;     // relaxed number of events to acceptance
-  std::vector<Mask> forbidden;           // per state: global bits whose truth leads to the sink
-  std::vector<std::vector<Mask>> cubes;  // per state: positive parts of out-edge cubes (global)
+  std::vector<int> local_bit;                // global bit -> local ap index, or -1
+  std::vector<std::size_t> global_of_local;  // local ap index -> global bit
+  std::vector<std::size_t> distance;         // relaxed number of events to acceptance
+  // Filled on first use, per state (large DFAs are mostly never visited).
+  mutable std::vector<char> known;
+  mutable std::vector<Mask> forbidden;           // global bits whose truth leads to the sink
+  mutable std::vector<std::vector<Mask>> cubes;  // positive parts of out-edge cubes (global)
+
+  automata::Letter local(Mask m) const {
+    automata::Letter l = 0;
+    for (; m != 0; m &= m - 1) {
+      const int b = local_bit[static_cast<std::size_t>(std::countr_zero(m))];
+      if (b >= 0) l |= automata::Letter{1} << b;
+    }
+    return l;
+  }
+  Mask global(automata::Letter l) const {
+    Mask m = 0;
+    for (; l != 0; l &= l - 1)
+      m |= Mask{1} << global_of_local[static_cast<std::size_t>(std::countr_zero(l))];
+    return m;
+  }
+  void fill(std::size_t s, std::size_t props) const {
+    if (known[s]) return;
+    known[s] = 1;
+    for (std::size_t b = 0; b < props; ++b) {
+      automata::Letter l = 0;
+      if (local_bit[b] >= 0) l = automata::Letter{1} << local_bit[b];
+      if (!dfa->successor(s, l)) forbidden[s] |= Mask{1} << b;
+    }
+    std::set<Mask> seen;
+    const auto& g = dfa->graph();
+    for (auto [e, end] = boost::out_edges(s, g); e != end; ++e)
+      for (const auto& cube : g[*e].guard.cubes()) {
+        const Mask pos = global(cube.value);
+        if (seen.insert(pos).second) cubes[s].push_back(pos);
+      }
+  }
+  Mask forbidden_at(std::size_t s, std::size_t props) const {
+    fill(s, props);
+    return forbidden[s];
+  }
+  const std::vector<Mask>& cubes_at(std::size_t s, std::size_t props) const {
+    fill(s, props);
+    return cubes[s];
+  }
 };
 
 template <class W>
@@ -123,7 +165,8 @@ class Engine {
   /// The propositions whose truth may be met while waiting at `q` (its idle chain).
   Mask waiting_forbidden(const std::vector<std::size_t>& q) const;
   /// Candidate proposition sets at `q` (positive parts of guard cubes, assignable, non-empty).
-  std::vector<Mask> candidates(const std::vector<std::size_t>& q) const;
+  /// With `at_most`, when there are more than that many, only the inclusion-minimal ones.
+  std::vector<Mask> candidates(const std::vector<std::size_t>& q, std::size_t at_most = 0) const;
 
   bool allowed(const Node& n, std::size_t prop, std::size_t agent) const;
   /// Travel of `agent` from `site` to target `t` of `prop`, keeping out of `avoid`.
@@ -234,35 +277,20 @@ Engine<W>::Engine(const W& world, const Mission& mission, const Preferences& pre
     for (std::size_t i = 0; i < agent_count_; ++i)
       can_do_[b][i] = world.can_do(i, names_[b]) ? 1 : 0;
   }
-  // Components: local bits, forbidden sets, cubes.
+  // Components: local bits; the edges with their cubes' positive parts, over global bits.
   for (const auto& c : mission.components()) {
     ComponentInfo info;
     info.dfa = c.dfa.get();
     const auto& aps = c.dfa->aps();
     info.local_bit.assign(n, -1);
-    for (std::size_t k = 0; k < aps.size(); ++k)
+    for (std::size_t k = 0; k < aps.size(); ++k) {
       info.local_bit[bit_of_.at(aps[k])] = static_cast<int>(k);
+      info.global_of_local.push_back(bit_of_.at(aps[k]));
+    }
     const std::size_t states = c.dfa->num_states();
+    info.known.assign(states, 0);
     info.forbidden.assign(states, 0);
     info.cubes.assign(states, {});
-    const auto& g = c.dfa->graph();
-    for (std::size_t s = 0; s < states; ++s) {
-      for (std::size_t b = 0; b < n; ++b) {
-        automata::Letter l = 0;
-        if (info.local_bit[b] >= 0) l = automata::Letter{1} << info.local_bit[b];
-        if (!c.dfa->successor(s, l)) info.forbidden[s] |= Mask{1} << b;
-      }
-      std::set<Mask> seen;
-      for (auto [e, end] = boost::out_edges(s, g); e != end; ++e) {
-        for (const auto& cube : g[*e].guard.cubes()) {
-          Mask pos = 0;
-          for (std::size_t b = 0; b < n; ++b)
-            if (info.local_bit[b] >= 0 && ((cube.value >> info.local_bit[b]) & 1U) != 0)
-              pos |= Mask{1} << b;
-          if (seen.insert(pos).second) info.cubes[s].push_back(pos);
-        }
-      }
-    }
     comps_.push_back(std::move(info));
   }
   check_preferences(prefs);
@@ -318,8 +346,10 @@ void Engine<W>::check_preferences(const Preferences& prefs) {
     bool usable = false;
     for (const auto& c : comps_) {
       if (c.local_bit[b] < 0) continue;
-      for (const auto& cubes : c.cubes)
-        for (Mask m : cubes) usable = usable || (m & bit) != 0;
+      const auto& g = c.dfa->graph();
+      const automata::Letter lb = automata::Letter{1} << c.local_bit[b];
+      for (auto [e, end] = boost::edges(g); e != end && !usable; ++e)
+        for (const auto& cube : g[*e].guard.cubes()) usable = usable || (cube.value & lb) != 0;
     }
     if (!usable)
       throw PreferenceError("preference '" + lit + "' contradicts the task: the task never lets '" +
@@ -352,26 +382,9 @@ std::vector<std::size_t> Engine<W>::relaxed_distance(const ComponentInfo& c, Mas
   // 0-1 BFS backwards: an edge costs one event when its cube needs a proposition, none when
   // the idle letter takes it; only cubes whose propositions can all be made true count.
   const std::size_t states = c.dfa->num_states();
-  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> rev(states);
+  // The graph is bidirectional: walk the in-edges, weighing each on the fly.
   const auto& g = c.dfa->graph();
-  for (std::size_t s = 0; s < states; ++s) {
-    for (auto [e, end] = boost::out_edges(s, g); e != end; ++e) {
-      const std::size_t t = boost::target(*e, g);
-      std::size_t w = unreachable;
-      for (const auto& cube : g[*e].guard.cubes()) {
-        Mask pos = 0;
-        bool ok = true;
-        for (std::size_t k = 0; k < c.dfa->aps().size(); ++k) {
-          if (((cube.value >> k) & 1U) == 0) continue;
-          auto it = bit_of_.find(c.dfa->aps()[k]);
-          pos |= Mask{1} << it->second;
-        }
-        if ((pos & ~usable) != 0) ok = false;
-        if (ok) w = std::min<std::size_t>(w, pos == 0 ? 0 : 1);
-      }
-      if (w != unreachable && t != s) rev[t].push_back({s, w});
-    }
-  }
+  const automata::Letter usable_local = c.local(usable);
   std::vector<std::size_t> d(states, unreachable);
   std::deque<std::size_t> dq;
   for (std::size_t s = 0; s < states; ++s)
@@ -382,14 +395,19 @@ std::vector<std::size_t> Engine<W>::relaxed_distance(const ComponentInfo& c, Mas
   while (!dq.empty()) {
     const std::size_t t = dq.front();
     dq.pop_front();
-    for (auto [s, w] : rev[t]) {
-      if (d[t] + w < d[s]) {
-        d[s] = d[t] + w;
-        if (w == 0)
-          dq.push_front(s);
-        else
-          dq.push_back(s);
-      }
+    for (auto [e, end] = boost::in_edges(t, g); e != end; ++e) {
+      const std::size_t s = boost::source(*e, g);
+      if (s == t || d[s] <= d[t]) continue;
+      std::size_t w = unreachable;
+      for (const auto& cube : g[*e].guard.cubes())
+        if ((cube.value & ~usable_local) == 0)
+          w = std::min<std::size_t>(w, cube.value == 0 ? 0 : 1);
+      if (w == unreachable || d[t] + w >= d[s]) continue;
+      d[s] = d[t] + w;
+      if (w == 0)
+        dq.push_front(s);
+      else
+        dq.push_back(s);
     }
   }
   return d;
@@ -433,7 +451,7 @@ std::optional<std::vector<std::size_t>> Engine<W>::successor(const std::vector<s
 template <class W>
 Mask Engine<W>::forbidden(const std::vector<std::size_t>& q) const {
   Mask m = 0;
-  for (std::size_t j = 0; j < comps_.size(); ++j) m |= comps_[j].forbidden[q[j]];
+  for (std::size_t j = 0; j < comps_.size(); ++j) m |= comps_[j].forbidden_at(q[j], names_.size());
   return m;
 }
 
@@ -452,17 +470,19 @@ template <class W>
 Mask Engine<W>::waiting_forbidden(const std::vector<std::size_t>& q) const {
   Mask m = 0;
   for (std::size_t j = 0; j < comps_.size(); ++j)
-    for (std::size_t s : idle_chain_component(j, q[j])) m |= comps_[j].forbidden[s];
+    for (std::size_t s : idle_chain_component(j, q[j]))
+      m |= comps_[j].forbidden_at(s, names_.size());
   return m;
 }
 
 template <class W>
-std::vector<Mask> Engine<W>::candidates(const std::vector<std::size_t>& q) const {
+std::vector<Mask> Engine<W>::candidates(const std::vector<std::size_t>& q,
+                                        std::size_t at_most) const {
   std::vector<Mask> combos{0};
   for (std::size_t j = 0; j < comps_.size(); ++j) {
     std::set<Mask> options{0};
     for (std::size_t s : idle_chain_component(j, q[j]))
-      for (Mask m : comps_[j].cubes[s])
+      for (Mask m : comps_[j].cubes_at(s, names_.size()))
         if ((m & ~assignable_) == 0) options.insert(m);
     std::vector<Mask> next;
     for (Mask a : combos)
@@ -477,6 +497,15 @@ std::vector<Mask> Engine<W>::candidates(const std::vector<std::size_t>& q) const
   std::vector<Mask> out;
   for (Mask m : combos)
     if (m != 0 && static_cast<std::size_t>(std::popcount(m)) <= agent_count_) out.push_back(m);
+  if (at_most != 0 && out.size() > at_most) {
+    std::vector<Mask> minimal;
+    for (Mask m : out) {
+      bool has_subset = false;
+      for (Mask o : out) has_subset = has_subset || (o != m && (o & m) == o);
+      if (!has_subset) minimal.push_back(m);
+    }
+    out = std::move(minimal);
+  }
   return out;
 }
 

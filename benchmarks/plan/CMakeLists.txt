@@ -1,0 +1,1 @@
+tandem_add_benchmark(bench_plan main.cpp)
