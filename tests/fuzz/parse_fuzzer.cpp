@@ -87,7 +87,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     loose.max_depth = 10 * options.max_depth;
     auto back = tandem::ltl::try_parse(printed, loose);
     check(back && *back.formula == f, "print and parse back gives the same node", text);
-    // A vocabulary of the formula's own propositions accepts it; one without them refuses.
+    // A vocabulary of the formula's own propositions gives the same formula, or refuses a
+    // proposition that the factories simplified away (`T R 1` is `1`), and nothing else.
     std::vector<std::string> names;
     f.traverse([&](Formula g) {
       if (g.is_ap()) names.emplace_back(g.ap_name());
@@ -96,7 +97,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     tandem::ltl::ParseOptions with_vocabulary = options;
     with_vocabulary.vocabulary = names;
     auto v = tandem::ltl::try_parse(text, with_vocabulary);
-    check(v && *v.formula == f, "own vocabulary accepts", text);
+    if (v) {
+      check(*v.formula == f, "own vocabulary gives the same formula", text);
+    } else {
+      check_error(*v.error, text);
+      check(v.error->expected() == "a proposition of the vocabulary",
+            "own vocabulary refuses only a proposition", text);
+    }
     if (!names.empty()) {
       with_vocabulary.vocabulary = std::vector<std::string>{};
       auto w = tandem::ltl::try_parse(text, with_vocabulary);

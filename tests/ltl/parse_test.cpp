@@ -368,6 +368,22 @@ TEST_CASE("Parse: deep nesting gives an error or a result, never a stack overflo
     s.append(999, ')');
     CHECK(parse(s) == a);  // within the limit
   }
+#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
+  {
+    // Whatever max_depth says, parentheses stop at max_paren_nesting (an optimised build
+    // needs about 1 KB of stack per level; -O0 and ASan builds need more, so this runs only
+    // in optimised builds).
+    ParseOptions deep;
+    deep.max_depth = 10 * n;
+    const std::size_t cap = tandem::ltl::detail::grammar::max_paren_nesting;
+    std::string s(n, '(');
+    CHECK(error_of(s, deep).column() == cap + 1);
+    std::string t(cap, '(');
+    t += "a";
+    t.append(cap, ')');
+    CHECK(parse(t, deep) == a);
+  }
+#endif
   {
     std::string s(n, '!');
     CHECK(parse(s + "a") == a);  // an even number of negations cancels

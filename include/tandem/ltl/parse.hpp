@@ -59,8 +59,18 @@
 /// points, what was expected, `pretty()` with a caret). They never recurse on chains of
 /// operators; the infix parser recurses once per level of parentheses, and
 /// `ParseOptions::max_depth` bounds both that and the depth of the formula built
-/// (`Formula::depth()`), so `((((...` 100,000 deep is a quick "nested too deeply" error.
+/// (`Formula::depth()`), so `((((...` 100,000 deep is a quick "nested too deeply" error,
+/// and code that later walks the formula recursively has a bound too. Parentheses cost
+/// about 1 KB of stack per level (optimised; ~5.5 KB at -O0 with ASan) and are capped at
+/// `detail::grammar::max_paren_nesting` (4000) levels whatever max_depth says.
+/// Speed: parsing costs about as much CPU as building the same formulas through the
+/// factories; most of the time is the hash-consing (see benchmarks/parse).
 /// The parsers are reentrant and thread-safe (Formula construction locks its table).
+///
+/// Errors: what() is `LINE:COLUMN: MESSAGE`, e.g. `1:8: unexpected end of input; expected
+/// ')' to close the '(' at 1:2` for `F(a & b`; a missing operand points at the token that
+/// stands there instead (`p1 U U p2` gives column 6, the second `U`), trailing garbage at
+/// its first character (`a b`: column 3), blank input is `1:1: empty input`.
 
 #include <algorithm>
 #include <cstddef>
@@ -81,7 +91,8 @@ struct ParseOptions {
   /// When set, every proposition must be one of these names; others are refused with the
   /// column of the name, the known names and the nearest one as a suggestion.
   std::optional<std::vector<std::string>> vocabulary;
-  /// Nesting limit: levels of parentheses, and the depth of the formula built.
+  /// Nesting limit: levels of parentheses (at most 4000 whatever this says), and the depth
+  /// of the formula built (`Formula::depth()`, e.g. 1001 nested X).
   std::size_t max_depth = 1000;
 };
 

@@ -168,7 +168,8 @@ inline SourceLocation locate(std::string_view text, std::size_t offset) noexcept
   }
   std::size_t line_end = text.find('\n', line_start);
   if (line_end == std::string_view::npos) line_end = text.size();
-  if (line_end > line_start && text[line_end - 1] == '\r') --line_end;
+  // A CRLF line ends before its '\r' (a lone '\r' is no line break, and stays).
+  if (line_end < text.size() && line_end > line_start && text[line_end - 1] == '\r') --line_end;
   loc.source_line = text.substr(line_start, line_end - line_start);
   return loc;
 }

@@ -10,6 +10,7 @@
 /// through parentheses, and it is bounded by `max_depth`; chains of prefix operators and of
 /// binary operators are loops, folded iteratively.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -547,6 +548,12 @@ struct AtomParser : TokenParser<AtomParser> {
 struct primary_class;
 struct formula_class;
 
+/// Parentheses are the grammar's only recursion: each level costs about 1 KB of stack in an
+/// optimised build (about 5.5 KB at -O0 with ASan). Whatever max_depth says, at most this
+/// many levels are accepted, so that no input can overflow an 8 MB stack in an optimised
+/// build (the default max_depth, 1000, also fits an -O0 ASan build).
+inline constexpr std::size_t max_paren_nesting = 4000;
+
 /// `(` formula `)`, with the nesting counted against max_depth.
 struct ParenParser : x3::parser<ParenParser> {
   using attribute_type = x3::unused_type;
@@ -598,13 +605,13 @@ inline const auto formula_def = x3::eps[mark_operands] >> disjunction_level >>
 inline const auto disjunction_level_def = x3::eps[mark_operands] >> xor_level >>
                                           *(disjunction_op > xor_level) >> x3::eps[fold_or];
 inline const auto xor_level_def = conjunction_level >>
-                                  *(xor_op > conjunction_level >> x3::eps[fold_xor]);
+                                  *(xor_op > (conjunction_level >> x3::eps[fold_xor]));
 inline const auto conjunction_level_def = x3::eps[mark_operands] >> temporal_level >>
                                           *(conjunction_op > temporal_level) >> x3::eps[fold_and];
 inline const auto temporal_level_def = x3::eps[mark_operands] >> unary_level >>
                                        *(temporal_op > unary_level) >> x3::eps[fold_right];
-inline const auto unary_level_def =
-    x3::eps[mark_ops] >> *prefix_op > primary >> x3::eps[fold_prefix];
+inline const auto unary_level_def = (x3::eps[mark_ops] >> *prefix_op) >
+                                    (primary >> x3::eps[fold_prefix]);
 inline const auto primary_def = paren | atom;
 
 BOOST_SPIRIT_DEFINE(formula, disjunction_level, xor_level, conjunction_level, temporal_level,
@@ -617,8 +624,9 @@ bool ParenParser::parse(const char*& first, const char* const& last, const Ctx& 
   if (first == last || *first != '(') return false;
   ParseState& st = state_of(ctx);
   const std::size_t open = st.offset(first);
-  if (st.open_parens().size() >= st.max_depth()) {
-    throw parse_errors::nested_too_deeply(st.text(), open, st.max_depth());
+  const std::size_t limit = std::min(st.max_depth(), max_paren_nesting);
+  if (st.open_parens().size() >= limit) {
+    throw parse_errors::nested_too_deeply(st.text(), open, limit);
   }
   st.open_parens().push_back(open);
   ++first;
