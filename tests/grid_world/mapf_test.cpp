@@ -220,7 +220,9 @@ TEST_CASE("MAPF: forbidden cells are never entered", "[grid_world][mapf]") {
   INFO(r.message);
   REQUIRE(r);
   CHECK(independent_check(g, p, r) == "");
-  const MapfResult c = solve_cbs(g, random_problem(g, 6, 11, forbidden));
+  MapfOptions slow;
+  slow.time_budget = std::chrono::milliseconds(30000);  // sanitizer builds are slow
+  const MapfResult c = solve_cbs(g, random_problem(g, 6, 11, forbidden), slow);
   REQUIRE(c);
   CHECK(independent_check(g, random_problem(g, 6, 11, forbidden), c) == "");
 }
@@ -258,8 +260,10 @@ TEST_CASE("MAPF: CBS is optimal and never worse than prioritized planning",
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     const Grid g = random_grid(12, 12, 0.2, seed);
     const MapfProblem p = random_problem(g, 6, seed * 31);
-    const MapfResult c = solve_cbs(g, p);
-    const MapfResult pp = solve_prioritized(g, p);
+    MapfOptions o;
+    o.time_budget = std::chrono::milliseconds(30000);  // sanitizer builds are slow
+    const MapfResult c = solve_cbs(g, p, o);
+    const MapfResult pp = solve_prioritized(g, p, o);
     INFO("seed " << seed << ": " << c.message << " / " << pp.message);
     REQUIRE(c);
     REQUIRE(pp);
