@@ -293,8 +293,7 @@ inline bool structural_less(const Node* a, const Node* b) {
     if (a->tree_size != b->tree_size) return a->tree_size < b->tree_size;
     if (a->op != b->op) return a->op < b->op;
     if (a->arity != b->arity) return a->arity < b->arity;
-    if (a->hash != b->hash) return a->hash < b->hash;
-    // Same shape and hash but different nodes: compare children left to right.
+    // Same size and operator: the first child that differs decides (lexicographic order).
     std::uint32_t i = 0;
     while (i + 1 < a->arity && a->kids[i] == b->kids[i]) ++i;
     a = a->kids[i];
