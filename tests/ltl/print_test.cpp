@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
-/// \file Printers: golden strings in every syntax, quoting, deep formulas.
+/// \file Printers: golden strings in every syntax, quoting, deep formulas, and round trips
+/// through the parsers.
 
+#include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -8,7 +11,11 @@
 #include <catch2/catch.hpp>
 
 #include <tandem/ltl/formula.hpp>
+#include <tandem/ltl/parse.hpp>
 #include <tandem/ltl/print.hpp>
+
+#include "bounded_equivalence.hpp"
+#include "support/random_formula.hpp"
 
 namespace {
 
@@ -16,8 +23,18 @@ using tandem::ltl::Formula;
 using tandem::ltl::Syntax;
 using tandem::ltl::to_string;
 namespace L = tandem::ltl;
+namespace T = tandem::testing;
 
 Formula ap(const char* name) { return Formula::ap(name); }
+
+bool has_strong_next(Formula f) {
+  bool found = false;
+  f.traverse([&](Formula g) {
+    found = found || g.op() == L::Op::strong_next;
+    return found;
+  });
+  return found;
+}
 
 }  // namespace
 
@@ -93,6 +110,7 @@ TEST_CASE("Print: propositions that would not lex back are quoted", "[ltl][print
   CHECK(L::needs_quotes("M"));
   CHECK(L::needs_quotes("V"));
   CHECK(L::needs_quotes("N"));
+  CHECK_FALSE(L::needs_quotes("North"));  // N is an operator only as a whole word
   CHECK(L::needs_quotes("true"));
   CHECK(L::needs_quotes("FALSE"));
   CHECK(L::needs_quotes("xor"));
@@ -149,7 +167,8 @@ TEST_CASE("Print: prefix (LBT) syntax as in the Lang2LTL data", "[ltl][print]") 
   CHECK(to_string(L::until(!a, b), Syntax::prefix) == "U ! a b");
   CHECK(to_string(L::strong_release(a, b), Syntax::prefix) == "M a b");
   CHECK(to_string(L::exclusive_or(a, c), Syntax::prefix) == "^ a c");
-  CHECK(to_string(L::next(a) & L::strong_next(b), Syntax::prefix) == "& X a X[!] b");
+  CHECK(to_string(L::next(a) & L::strong_next(b), Syntax::prefix) == "& X a ! X ! b");
+  CHECK(to_string(L::strong_next(!a), Syntax::prefix) == "! X a");
   CHECK(to_string(Formula::tt(), Syntax::prefix) == "t");
   CHECK(to_string(Formula::ff(), Syntax::prefix) == "f");
   CHECK(to_string(ap("t"), Syntax::prefix) == "\"t\"");
@@ -178,4 +197,131 @@ TEST_CASE("Print: 100,000 nested operators print without recursion", "[ltl][prin
   CHECK(su.size() == 6U * depth + 1U - 2U);
   CHECK(to_string(x, Syntax::prefix).size() == 2U * depth + 1U);
   CHECK(!to_string(u, Syntax::latex).empty());
+}
+
+// Round trips through the parser.
+
+TEST_CASE("Print: Spot and Unicode output parse back to the same node (random formulas)",
+          "[ltl][print][parse][property]") {
+  // Names that need quotes, or look like keywords, or glue in Spot's lexer.
+  T::RandomFormulas gen(4242, std::vector<std::string>{"p0",
+                                                       "desk_a",
+                                                       "Fridge",
+                                                       "desk a",
+                                                       "N",
+                                                       "North",
+                                                       "true",
+                                                       "FALSE",
+                                                       "X2",
+                                                       "U",
+                                                       "Uber",
+                                                       "xor",
+                                                       "a.b",
+                                                       "_x",
+                                                       "say \"hi\\\"",
+                                                       "t",
+                                                       "i",
+                                                       "e",
+                                                       "f",
+                                                       "F",
+                                                       "GoTo",
+                                                       "V",
+                                                       "\xC3\xA9t\xC3\xA9"});
+  int checked = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Formula f = gen(1 + static_cast<unsigned>(i % 20));
+    for (Syntax syntax : {Syntax::spot, Syntax::unicode}) {
+      const std::string text = to_string(f, syntax);
+      INFO(text);
+      const L::ParseResult r = L::try_parse(text);
+      if (!r) FAIL_CHECK(r.error->pretty());
+      if (r) CHECK(*r.formula == f);
+      ++checked;
+    }
+  }
+  CHECK(checked == 6000);
+}
+
+TEST_CASE("Print: prefix output parses back with parse_prefix", "[ltl][print][parse][property]") {
+  T::RandomFormulas gen(77, std::vector<std::string>{"p0", "p1", "p2", "t", "i", "desk a", "F"});
+  T::RandomFormulas equivalent_gen(78, 3);
+  T::TraceTable table(3, 4);
+  for (int i = 0; i < 2000; ++i) {
+    const Formula f = gen(1 + static_cast<unsigned>(i % 20));
+    const std::string text = to_string(f, Syntax::prefix);
+    INFO(text);
+    const L::ParseResult r = L::try_parse_prefix(text);
+    if (!r) FAIL_CHECK(r.error->pretty());
+    // LBT has no strong next: X[!] f prints as ! X ! f, an equivalent formula.
+    if (r && !has_strong_next(f)) CHECK(*r.formula == f);
+    const Formula g = equivalent_gen(1 + static_cast<unsigned>(i % 12));
+    const std::string gtext = to_string(g, Syntax::prefix);
+    INFO(gtext);
+    const Formula back = L::parse_prefix(gtext);
+    CHECK(T::show_trace(table.difference(g, back)) == "none");
+    if (!has_strong_next(g)) CHECK(back == g);
+    table.clear();
+  }
+}
+
+TEST_CASE("Print: golden texts parse back as the table says", "[ltl][print][parse]") {
+  for (const char* text :
+       {"c | a & b", "c & a U b", "F a U b", "!a U b", "a U (b U c)", "(a U b) U c",
+        "a -> (b -> c)", "(a -> b) -> c", "c xor a & b", "c | a xor b", "a xor b xor c", "X[!] a",
+        "X X[!] F G !a", "\"Fridge\" U \"desk a\"", "a M b W c R d", "1", "0", "◇(a ∧ □¬b)",
+        "○a → X[!] b"}) {
+    const Formula f = L::parse(text);
+    INFO(text << "  ->  " << to_string(f));
+    CHECK(L::parse(to_string(f)) == f);
+    CHECK(L::parse(to_string(f, Syntax::unicode)) == f);
+  }
+  // The printed form is the canonical one: minimal parentheses, sorted operands.
+  CHECK(to_string(L::parse("(a & b) | c")) == "c | a & b");
+  CHECK(to_string(L::parse("(F a) U b")) == "F a U b");
+  CHECK(to_string(L::parse("a U b U c")) == "a U (b U c)");
+  CHECK(to_string(L::parse("G(a -> F b)")) == "G(a -> F b)");
+  CHECK(to_string(L::parse("N a")) == "X[!] a");
+  CHECK(to_string(L::parse("\"Fridge\"")) == "\"Fridge\"");
+}
+
+TEST_CASE("Print: 100,000 nested X print and parse back", "[ltl][print][parse]") {
+  Formula f = ap("a");
+  for (int i = 0; i < 100000; ++i) f = (i % 2 == 0) ? L::next(f) : L::strong_next(!f);
+  L::ParseOptions options;
+  options.max_depth = 300000;
+  CHECK(L::parse(to_string(f), options) == f);
+  CHECK(L::parse(to_string(f, Syntax::unicode), options) == f);
+}
+
+TEST_CASE("Print: the Lang2LTL formulas round-trip in every readable syntax",
+          "[ltl][print][parse][data]") {
+  const std::string path = std::string(TANDEM_SHARED_DATA) + "/lang2ltl/lang2ltl_lifted.csv";
+  std::ifstream in(path);
+  if (!in) {
+    WARN("skipped: " << path << " is absent");
+    return;
+  }
+  std::string line;
+  std::getline(in, line);  // header
+  std::set<std::string> formulas;
+  // The ltl_prefix column is the fourth from the end (the utterance may hold commas).
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::size_t end = line.size();
+    for (int k = 0; k < 4 && end != std::string::npos; ++k) {
+      const std::size_t comma = line.rfind(',', end - 1);
+      if (comma == std::string::npos) break;
+      fields.push_back(line.substr(comma + 1, end - comma - 1));
+      end = comma;
+    }
+    if (fields.size() == 4) formulas.insert(fields[3]);
+  }
+  REQUIRE(formulas.size() > 100);
+  for (const std::string& text : formulas) {
+    INFO(text);
+    const Formula f = L::parse_prefix(text);
+    CHECK(L::parse_prefix(to_string(f, Syntax::prefix)) == f);
+    CHECK(L::parse(to_string(f)) == f);
+    CHECK(L::parse(to_string(f, Syntax::unicode)) == f);
+  }
 }

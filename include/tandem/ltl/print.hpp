@@ -23,8 +23,9 @@
 /// (`[a-zA-Z_.][a-zA-Z0-9_.]*`, not a keyword), else in double quotes with `\"` and `\\`
 /// escapes. Quoted are: names with other characters (`"desk a"`), the keywords `true`
 /// `false` `xor` (any case) and `U R W M V X F G N`, and every name that starts with `F`,
-/// `G`, `X` or `N` followed by more characters, because Spot's lexer glues `Fbook` into
-/// `F(book)` (so the proposition `Fridge` prints as `"Fridge"`).
+/// `G` or `X`, because Spot's lexer glues `Fbook` into `F(book)` (so the proposition
+/// `Fridge` prints as `"Fridge"`; `F0` would not need it, but is quoted too). `N` is an
+/// operator only as a whole word, so `North` stays bare.
 ///
 /// **Unicode** (`¬ ∧ ∨ ⊕ → ↔ ○ ◇ □`, `X[!]` for strong next, `true`/`false`) uses the same
 /// table and quoting, and also parses back to the same node.
@@ -35,9 +36,11 @@
 /// For reading only.
 ///
 /// **Prefix** is LBT notation as in the Lang2LTL data: one space between tokens,
-/// `! & | ^ i e X X[!] F G U R W M`, `t`/`f` for the constants, n-ary `&`/`|` as nested
-/// binary operators (`& a & b c`). Propositions that are not plain identifiers, or that
-/// are one of the operator letters, are double-quoted. `parse_prefix` reads it back.
+/// `! & | ^ i e X F G U R W M`, `t`/`f` for the constants, n-ary `&`/`|` as nested binary
+/// operators (`& a & b c`). LBT has no strong next: `X[!] f` prints as `! X ! f`, which is
+/// equivalent (so `parse_prefix` gives back an equivalent formula; without strong next,
+/// the same node). Propositions that are not plain identifiers, or that are an operator
+/// letter or a constant (`t`, `i`, `true`), are double-quoted.
 ///
 /// Printing uses an explicit stack (no recursion: 100,000 nested `X` print fine) and costs
 /// time linear in the length of the output. Shared subformulas are printed once per
@@ -156,11 +159,8 @@ inline void append_quoted(std::string& out, std::string_view name) {
 
 /// Is `name` one of the LBT prefix syntax's operator or constant tokens?
 inline bool is_prefix_keyword(std::string_view name) noexcept {
-  static constexpr std::string_view words[] = {"t", "f", "i", "e", "X", "F",    "G",     "U",
-                                               "R", "W", "M", "V", "N", "true", "false", "xor"};
-  for (std::string_view w : words)
-    if (name == w) return true;
-  return false;
+  if (name.size() == 1) return std::string_view("tfieXFGURWMV").find(name[0]) != name.npos;
+  return iequals(name, "true") || iequals(name, "false");
 }
 
 inline void append_ap(std::string& out, std::string_view name, Syntax syntax) {
@@ -226,13 +226,13 @@ struct PrintItem {
 
 inline void print_prefix(std::string& out, Formula root) {
   static constexpr std::string_view token[op_count] = {
-      "f", "t", "", "!", "X", "X[!]", "F", "G", "^", "i", "e", "U", "R", "W", "M", "&", "|"};
-  // Each item is a node; an n-ary node with k operands prints k-1 operator tokens.
+      "f", "t", "", "!", "X", "! X", "F", "G", "^", "i", "e", "U", "R", "W", "M", "&", "|"};
   struct Item {
-    const Node* node;
+    const Node* node;     ///< null: print `text`
     std::uint32_t first;  ///< for an n-ary node: print operands first..arity-1
+    std::string_view text;
   };
-  std::vector<Item> stack{{root.node(), 0}};
+  std::vector<Item> stack{{root.node(), 0, {}}};
   bool first_token = true;
   while (!stack.empty()) {
     const Item it = stack.back();
@@ -240,6 +240,10 @@ inline void print_prefix(std::string& out, Formula root) {
     if (!first_token) out += ' ';
     first_token = false;
     const Node* n = it.node;
+    if (n == nullptr) {
+      out += it.text;
+      continue;
+    }
     if (n->op == Op::ap) {
       append_ap(out, n->name, Syntax::prefix);
       continue;
@@ -248,14 +252,25 @@ inline void print_prefix(std::string& out, Formula root) {
     if (is_nary(n->op)) {
       // `& k_first rest`: the rest is again an n-ary item unless one operand is left.
       if (it.first + 2 < n->arity) {
-        stack.push_back({n, it.first + 1});
+        stack.push_back({n, it.first + 1, {}});
       } else {
-        stack.push_back({n->kids[it.first + 1], 0});
+        stack.push_back({n->kids[it.first + 1], 0, {}});
       }
-      stack.push_back({n->kids[it.first], 0});
+      stack.push_back({n->kids[it.first], 0, {}});
       continue;
     }
-    for (std::uint32_t i = n->arity; i-- > 0;) stack.push_back({n->kids[i], 0});
+    if (n->op == Op::strong_next) {
+      // LBT has no strong next: X[!] f = ! X ! f (and ! X g for f = !g).
+      const Node* k = n->kids[0];
+      if (k->op == Op::negation) {
+        stack.push_back({k->kids[0], 0, {}});
+      } else {
+        stack.push_back({k, 0, {}});
+        stack.push_back({nullptr, 0, "!"});
+      }
+      continue;
+    }
+    for (std::uint32_t i = n->arity; i-- > 0;) stack.push_back({n->kids[i], 0, {}});
   }
 }
 
@@ -314,8 +329,9 @@ inline bool needs_quotes(std::string_view name) noexcept {
   for (char c : name)
     if (!detail::is_ident_char(c)) return true;
   const char c0 = name[0];
-  if (c0 == 'F' || c0 == 'G' || c0 == 'X' || c0 == 'N') return true;  // F, Fbook, X2, N ...
-  if (name.size() == 1) return c0 == 'U' || c0 == 'R' || c0 == 'W' || c0 == 'M' || c0 == 'V';
+  if (c0 == 'F' || c0 == 'G' || c0 == 'X') return true;  // F, Fbook = F(book), also X2
+  if (name.size() == 1)
+    return c0 == 'U' || c0 == 'R' || c0 == 'W' || c0 == 'M' || c0 == 'V' || c0 == 'N';
   return detail::iequals(name, "true") || detail::iequals(name, "false") ||
          detail::iequals(name, "xor");
 }

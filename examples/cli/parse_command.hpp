@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// \file `tandem parse`: read formulas and print them in the chosen syntax (CLI.md).
+
+#include <cstddef>
+#include <istream>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <tandem/ltl/parse.hpp>
+#include <tandem/ltl/print.hpp>
+
+#include "args.hpp"
+
+namespace tandem::cli {
+
+inline constexpr std::string_view parse_help =
+    R"(usage: tandem parse [--to spot|unicode|latex|prefix] [--from infix|prefix] [FORMULA ...]
+
+Reads formulas from the arguments, or one per line from standard input (blank lines
+are skipped), and prints each in the chosen syntax, one per line.
+
+  --to spot      Spot's syntax (default): parses back to the same formula
+       unicode   ¬ ∧ ∨ → ↔ ○ ◇ □ (also parses back)
+       latex     for math mode: \mathbf{F} (\mathit{a} \land ...)
+       prefix    LBT prefix notation, as in the Lang2LTL data: & F a F b
+  --from infix   Spot's infix syntax, Unicode operators too (default)
+         prefix  LBT prefix notation (! & | i e ^ X F G U R W M, t f)
+
+A formula that does not parse prints to standard error
+  error: LINE:COLUMN: MESSAGE
+then the input line and a caret under the column (LINE is the input line or the
+argument number, both counted from 1); the other inputs are still read, and the exit
+status is then 1. Exit status 2: a usage error.
+
+X is weak next and X[!] strong next (LTLf, as Spot reads it). Names starting with
+F, G or X glue as in Spot (Fbook = F(book)): quote them, "Fridge".
+)";
+
+inline int run_parse_command(const std::vector<std::string>& args, std::istream& in,
+                             std::ostream& out, std::ostream& err) {
+  const Args a(args, {"to", "from"});
+  if (a.flag("help")) {
+    out << parse_help;
+    return 0;
+  }
+  const std::string to = a.choice("to", {"spot", "unicode", "latex", "prefix"}, "spot");
+  const bool from_prefix = a.choice("from", {"infix", "prefix"}, "infix") == "prefix";
+  const ltl::Syntax syntax = to == "unicode"  ? ltl::Syntax::unicode
+                             : to == "latex"  ? ltl::Syntax::latex
+                             : to == "prefix" ? ltl::Syntax::prefix
+                                              : ltl::Syntax::spot;
+  bool failed = false;
+  // `number` is the argument number or the input line, for the error's LINE.
+  auto handle = [&](std::string_view text, std::size_t number) {
+    const ltl::ParseResult r = from_prefix ? ltl::try_parse_prefix(text) : ltl::try_parse(text);
+    if (r) {
+      out << ltl::to_string(*r.formula, syntax) << '\n';
+      return;
+    }
+    failed = true;
+    const ltl::ParseError& e = *r.error;
+    out.flush();  // keep the outputs in input order when both go to one terminal
+    err << "error: " << number << ':' << e.column() << ": " << e.message() << '\n'
+        << e.source_line() << '\n'
+        << e.caret_line() << '\n';
+  };
+  const std::vector<std::string>& formulas = a.positional();
+  if (!formulas.empty()) {
+    for (std::size_t i = 0; i < formulas.size(); ++i) handle(formulas[i], i + 1);
+    return failed ? 1 : 0;
+  }
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t\f\v") == std::string::npos) continue;
+    handle(line, number);
+    out.flush();
+  }
+  return failed ? 1 : 0;
+}
+
+}  // namespace tandem::cli
