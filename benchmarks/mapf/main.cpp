@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -38,6 +39,7 @@ struct Row {
   std::size_t total = 0;
   std::size_t solved = 0;
   std::vector<double> ms;
+  std::vector<double> cpu_ms;
   std::size_t cost = 0;
   std::size_t bound = 0;
 };
@@ -152,8 +154,8 @@ int main(int argc, char** argv) {
   };
   const Method methods[] = {{"prioritized", &solve_prioritized, budget},
                             {"cbs", &solve_cbs, cbs_budget}};
-  std::printf("%-24s %6s %-12s %8s %10s %10s %10s %8s\n", "instances", "robots", "method", "solved",
-              "median_ms", "max_ms", "soc/lb", "gap_%");
+  std::printf("%-24s %6s %-12s %8s %10s %10s %10s %10s %8s\n", "instances", "robots", "method",
+              "solved", "median_ms", "max_ms", "cpu_med_ms", "soc/lb", "gap_%");
   std::size_t invalid = 0;
   std::size_t i = 0;
   while (i < instances.size()) {
@@ -166,7 +168,9 @@ int main(int argc, char** argv) {
       for (std::size_t k = i; k < j; ++k) {
         MapfOptions o;
         o.time_budget = std::chrono::milliseconds(m.budget);
+        const std::clock_t c0 = std::clock();
         const MapfResult r = m.solve(*instances[k].grid, instances[k].problem, o);
+        row.cpu_ms.push_back(1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
         ++row.total;
         row.ms.push_back(r.milliseconds);
         if (!r) continue;
@@ -180,17 +184,19 @@ int main(int argc, char** argv) {
       }
       const double ratio =
           row.bound == 0 ? 0.0 : static_cast<double>(row.cost) / static_cast<double>(row.bound);
-      std::printf("%-24s %6zu %-12s %4zu/%-3zu %10.2f %10.2f %10.4f %8.2f\n",
+      std::printf("%-24s %6zu %-12s %4zu/%-3zu %10.2f %10.2f %10.2f %10.4f %8.2f\n",
                   instances[i].family.c_str(), instances[i].robots, m.name, row.solved, row.total,
-                  median(row.ms), *std::max_element(row.ms.begin(), row.ms.end()), ratio,
-                  row.bound == 0 ? 0.0 : (ratio - 1.0) * 100.0);
+                  median(row.ms), *std::max_element(row.ms.begin(), row.ms.end()),
+                  median(row.cpu_ms), ratio, row.bound == 0 ? 0.0 : (ratio - 1.0) * 100.0);
       std::fflush(stdout);
     }
     i = j;
   }
   std::printf(
       "\nsoc/lb: sum of costs of the solved instances over the sum of single-robot shortest "
-      "paths (a lower bound).\nBudgets: prioritized %ld ms, cbs %ld ms per instance; an "
+      "paths (a lower bound).\nmedian_ms/max_ms: wall clock; cpu_med_ms: process CPU time "
+      "(robust when the machine is shared).\nBudgets: prioritized %ld ms, cbs %ld ms per instance; "
+      "an "
       "unsolved instance counts its whole time.\nAnchors (same machine kind): EECBS ~20 ms for "
       "50 robots on 100x100 (optimal); LaCAM3 first solutions within 60 ms, +0-1.4 %% cost; "
       "libMultiRobotPlanning ECBS (w=1.3) 80-215 ms; its plain CBS hangs on some 10-robot "

@@ -356,8 +356,10 @@ inline std::size_t sum_of_costs(const std::vector<Path>& paths) {
   return total;
 }
 
-inline std::optional<std::pair<MapfStatus, std::string>> check_problem(const Grid& grid,
-                                                                       const MapfProblem& p) {
+namespace detail {
+/// check_problem, keeping the BFS field of every goal in `fields` when not null.
+inline std::optional<std::pair<MapfStatus, std::string>> check_problem(
+    const Grid& grid, const MapfProblem& p, std::vector<std::unique_ptr<DistanceField>>* fields) {
   using R = std::pair<MapfStatus, std::string>;
   if (p.starts.size() != p.goals.size())
     return R{MapfStatus::invalid, std::to_string(p.starts.size()) + " starts but " +
@@ -400,7 +402,9 @@ inline std::optional<std::pair<MapfStatus, std::string>> check_problem(const Gri
   // cell may step out of it.
   for (std::size_t i = 0; i < p.starts.size(); ++i) {
     const auto& mask = p.forbidden_of(i);
-    DistanceField d(grid, p.goals[i], &mask);
+    auto field = std::make_unique<DistanceField>(grid, p.goals[i], &mask);
+    const DistanceField& d = *field;
+    if (fields != nullptr) fields->push_back(std::move(field));
     bool ok = d.reachable(p.starts[i]);
     if (!ok && !mask.empty() && mask[grid.index(p.starts[i])] != 0) {
       std::array<std::size_t, 4> nb{};
@@ -412,6 +416,12 @@ inline std::optional<std::pair<MapfStatus, std::string>> check_problem(const Gri
                                             " cannot be reached from " + to_string(p.starts[i])};
   }
   return std::nullopt;
+}
+}  // namespace detail
+
+inline std::optional<std::pair<MapfStatus, std::string>> check_problem(const Grid& grid,
+                                                                       const MapfProblem& p) {
+  return detail::check_problem(grid, p, nullptr);
 }
 
 inline std::optional<std::string> validate_solution(const Grid& grid, const MapfProblem& p,
@@ -464,18 +474,17 @@ inline MapfResult solve_prioritized(const Grid& grid, const MapfProblem& problem
   const auto began = Clock::now();
   const auto deadline = began + options.time_budget;
   MapfResult result;
-  if (auto bad = check_problem(grid, problem)) {
+  std::vector<std::unique_ptr<DistanceField>> h;
+  if (auto bad = detail::check_problem(grid, problem, &h)) {
     result.status = bad->first;
     result.message = bad->second;
     result.milliseconds = detail::elapsed_ms(began);
     return result;
   }
   const std::size_t n = problem.starts.size();
-  std::vector<std::unique_ptr<DistanceField>> h;
   std::vector<std::uint32_t> start(n);
   std::vector<std::uint32_t> goal(n);
   for (std::size_t i = 0; i < n; ++i) {
-    h.push_back(std::make_unique<DistanceField>(grid, problem.goals[i], &problem.forbidden_of(i)));
     start[i] = static_cast<std::uint32_t>(grid.index(problem.starts[i]));
     goal[i] = static_cast<std::uint32_t>(grid.index(problem.goals[i]));
     // A start on a forbidden cell has no BFS value; it counts 1 in the bound.
@@ -560,7 +569,8 @@ inline MapfResult solve_cbs(const Grid& grid, const MapfProblem& problem,
   const auto began = Clock::now();
   const auto deadline = began + options.time_budget;
   MapfResult result;
-  if (auto bad = check_problem(grid, problem)) {
+  std::vector<std::unique_ptr<DistanceField>> h;
+  if (auto bad = detail::check_problem(grid, problem, &h)) {
     result.status = bad->first;
     result.message = bad->second;
     result.milliseconds = detail::elapsed_ms(began);
@@ -568,11 +578,9 @@ inline MapfResult solve_cbs(const Grid& grid, const MapfProblem& problem,
   }
   const std::size_t n = problem.starts.size();
   const auto n_cells = static_cast<std::uint64_t>(grid.size());
-  std::vector<std::unique_ptr<DistanceField>> h;
   std::vector<std::uint32_t> start(n);
   std::vector<std::uint32_t> goal(n);
   for (std::size_t i = 0; i < n; ++i) {
-    h.push_back(std::make_unique<DistanceField>(grid, problem.goals[i], &problem.forbidden_of(i)));
     start[i] = static_cast<std::uint32_t>(grid.index(problem.starts[i]));
     goal[i] = static_cast<std::uint32_t>(grid.index(problem.goals[i]));
     result.lower_bound += static_cast<std::size_t>(
