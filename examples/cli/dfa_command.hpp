@@ -79,7 +79,8 @@ inline int run_dfa_command(const std::vector<std::string>& argv, std::istream& i
   if (args.flag("help")) {
     out << "usage: tandem dfa [--semantics finite|cosafe] [--to hoa|dot|json|stats] FORMULA\n"
            "\n"
-           "Prints the minimal DFA of FORMULA (or of the first line of standard input).\n"
+           "Prints the minimal DFA of FORMULA (without FORMULA: of each line of standard\n"
+           "input, in turn).\n"
            "The rejecting sink is left out: a letter with no edge is rejected.\n"
         << detail::dfa::options_help()
         << "  --to          hoa (default): HOA v1 as Spot's ltlf2dfa writes it (Inf(0), an edge\n"
@@ -89,28 +90,47 @@ inline int run_dfa_command(const std::vector<std::string>& argv, std::istream& i
   }
   const std::string to = args.choice("to", {"hoa", "dot", "json", "stats"}, "hoa");
   const automata::Semantics sem = detail::dfa::semantics(args);
-  std::string text;
-  if (args.positional().empty()) {
-    if (!std::getline(in, text)) throw UsageError("a formula is needed");
-  } else {
+  const automata::DfaOptions opts = detail::dfa::options(args, err);
+  auto one = [&](const std::string& text, std::size_t line) {
+    const auto f = detail::dfa::read_formula(text, line, err);
+    if (!f) return false;
+    const automata::Dfa dfa = automata::to_dfa(*f, sem, opts);
+    if (to == "stats") {
+      // Every state of the result is reachable and can reach acceptance, except the one
+      // state of an empty language.
+      const bool empty = dfa.num_states() == 1 && !dfa.accepting(0) && dfa.num_edges() == 0;
+      out << "states: " << (empty ? 0 : dfa.num_states()) << " edges: " << dfa.num_edges() << '\n';
+    } else if (to == "hoa") {
+      automata::write_hoa(out, dfa, ltl::to_string(*f));
+    } else if (to == "dot") {
+      automata::write_dot(out, dfa, ltl::to_string(*f));
+    } else {
+      automata::write_json(out, dfa);
+    }
+    return true;
+  };
+  if (!args.positional().empty()) {
+    std::string text;
     for (const auto& p : args.positional()) text += (text.empty() ? "" : " ") + p;
+    return one(text, 1) ? 0 : 1;
   }
-  const auto f = detail::dfa::read_formula(text, 1, err);
-  if (!f) return 1;
-  const automata::Dfa dfa = automata::to_dfa(*f, sem, detail::dfa::options(args, err));
-  if (to == "stats") {
-    // Every state of the result is reachable and can reach acceptance, except the one
-    // state of an empty language.
-    const bool empty = dfa.num_states() == 1 && !dfa.accepting(0) && dfa.num_edges() == 0;
-    out << "states: " << (empty ? 0 : dfa.num_states()) << " edges: " << dfa.num_edges() << '\n';
-  } else if (to == "hoa") {
-    automata::write_hoa(out, dfa, ltl::to_string(*f));
-  } else if (to == "dot") {
-    automata::write_dot(out, dfa, ltl::to_string(*f));
-  } else {
-    automata::write_json(out, dfa);
+  // One formula a line from standard input (blank lines skipped); a bad line is reported
+  // and the others still run.
+  bool ok = true;
+  bool any = false;
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    any = true;
+    try {
+      ok = one(line, number) && ok;
+    } catch (const Error& e) {
+      err << "error: " << number << ": " << e.what() << '\n';
+      ok = false;
+    }
   }
-  return 0;
+  if (!any) throw UsageError("a formula is needed (as an argument, or lines on standard input)");
+  return ok ? 0 : 1;
 }
 
 inline int run_equiv_command(const std::vector<std::string>& argv, std::istream&, std::ostream& out,

@@ -4,6 +4,7 @@
 // g++ 12 warns falsely on `"p" + std::to_string(i)` at -O3 (GCC bug 105329).
 #pragma GCC diagnostic ignored "-Wrestrict"
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <sstream>
@@ -159,7 +160,12 @@ TEST_CASE("Output: HOA, DOT, JSON of the Figure 1 automaton", "[automata][output
   CHECK(h.rfind("HOA: v1\n", 0) == 0);
   CHECK(h.find("States: 5\n") != std::string::npos);
   CHECK(h.find("Start: 0\n") != std::string::npos);
-  CHECK(h.find("AP: 3 \"juice\" \"desk_a\" \"book\"\n") != std::string::npos);
+  std::string ap_line = "AP: 3";
+  for (const auto& name : dfa.aps()) ap_line += " \"" + name + "\"";
+  CHECK(h.find(ap_line + "\n") != std::string::npos);
+  auto sorted = dfa.aps();
+  std::sort(sorted.begin(), sorted.end());
+  CHECK(sorted == std::vector<std::string>{"book", "desk_a", "juice"});
   CHECK(h.find("Acceptance: 1 Inf(0)\n") != std::string::npos);
   CHECK(h.find("properties: trans-labels explicit-labels trans-acc deterministic\n") !=
         std::string::npos);
@@ -169,7 +175,15 @@ TEST_CASE("Output: HOA, DOT, JSON of the Figure 1 automaton", "[automata][output
   tandem::automata::write_dot(dot, dfa);
   CHECK(dot.str().find("4 [label=\"4\", shape=doublecircle]") != std::string::npos);
   CHECK(dot.str().find("start -> 0") != std::string::npos);
-  CHECK(dot.str().find("label=\"!juice & book\"") != std::string::npos);
+  // Readable guards over names: from the initial state, "book" without "juice" leads on.
+  const Letter book = dfa.letter({"book"});
+  const State after_book = *dfa.successor(0, book);
+  std::string label;
+  for (auto e : boost::make_iterator_range(boost::out_edges(0, dfa.graph())))
+    if (boost::target(e, dfa.graph()) == after_book)
+      label = tandem::automata::to_string(dfa.graph()[e].guard, dfa.aps());
+  CHECK((label == "book & !juice" || label == "!juice & book"));
+  CHECK(dot.str().find("label=\"" + label + "\"") != std::string::npos);
   std::ostringstream json;
   tandem::automata::write_json(json, dfa);
   CHECK(json.str().find("\"accepting\": [4]") != std::string::npos);

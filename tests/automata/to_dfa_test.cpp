@@ -13,6 +13,7 @@
 #include <catch2/catch.hpp>
 
 #include <tandem/automata/distance.hpp>
+#include <tandem/automata/equivalence.hpp>
 #include <tandem/automata/monitor.hpp>
 #include <tandem/automata/to_dfa.hpp>
 
@@ -249,4 +250,69 @@ TEST_CASE("Monitor: accepted, possible, violated", "[automata][monitor]") {
   m.reset();
   CHECK(m.verdict() == Verdict::possible);
   CHECK(m.distance() == 1);
+}
+
+TEST_CASE("to_dfa: each state's formula describes the language from that state",
+          "[automata][to_dfa][formulas]") {
+  tandem::testing::RandomFormulas gen(314, 3);
+  for (int i = 0; i < 120; ++i) {
+    const Formula f = gen(2 + static_cast<unsigned>(i % 9));
+    const Dfa dfa = tandem::automata::to_dfa(f);
+    INFO("formula: " << tandem::ltl::to_string(f));
+    for (State s = 0; s < dfa.num_states(); ++s) {
+      REQUIRE(dfa.formula(s).has_value());
+      const Dfa from_s(dfa.aps(), dfa.graph(), s);
+      const Dfa of_formula = tandem::automata::to_dfa(*dfa.formula(s));
+      INFO("state " << s << ": " << tandem::ltl::to_string(*dfa.formula(s)));
+      REQUIRE(tandem::automata::equivalent(from_s, of_formula));
+    }
+  }
+}
+
+TEST_CASE("to_dfa: co-safe good prefixes contain the informative ones and are closed",
+          "[automata][to_dfa][cosafe]") {
+  // Syntactically co-safe formulas in negation normal form. A word whose prefix satisfies
+  // the formula on finite traces with strong next is a good prefix; good prefixes stay
+  // good when extended.
+  tandem::testing::RandomFormulas gen(2718, 3);
+  gen.set_operators({tandem::ltl::Op::next, tandem::ltl::Op::strong_next, tandem::ltl::Op::finally},
+                    {tandem::ltl::Op::conjunction, tandem::ltl::Op::disjunction,
+                     tandem::ltl::Op::until, tandem::ltl::Op::strong_release});
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<Letter> letter(0, 7);
+  for (int i = 0; i < 300; ++i) {
+    const Formula f = gen(1 + static_cast<unsigned>(i % 9));
+    REQUIRE(f.is_syntactic_cosafe());
+    // X as strong next: finite-trace satisfaction is then "informative".
+    auto strong = [](auto&& self, Formula g) -> Formula {
+      if (g.op() == tandem::ltl::Op::next) return strong_next(self(self, g[0]));
+      return g.map([&](Formula k) { return self(self, k); });
+    };
+    const Formula fs = strong(strong, f);
+    const Dfa good = tandem::automata::to_dfa(f, Semantics::cosafe);
+    const Dfa informative = tandem::automata::to_dfa(fs);
+    INFO("formula: " << tandem::ltl::to_string(f));
+    REQUIRE(tandem::automata::is_subset(informative, good));
+    const Dfa x_weak = tandem::automata::to_dfa(f, Semantics::cosafe);
+    REQUIRE(tandem::automata::equivalent(x_weak, tandem::automata::to_dfa(fs, Semantics::cosafe)));
+    tandem::testing::for_each_trace(3, 3, [&](const tandem::testing::Trace& t) {
+      std::vector<Letter> w(t.begin(), t.end());
+      const std::vector<Letter> wg = [&] {
+        std::vector<Letter> r;
+        for (Letter l : w) {
+          std::vector<std::string> on;
+          for (unsigned k = 0; k < 3; ++k)
+            if (((l >> k) & 1U) != 0) on.push_back("p" + std::to_string(k));
+          r.push_back(good.letter(on));
+        }
+        return r;
+      }();
+      if (!good.accepts(wg)) return;
+      std::vector<Letter> longer = wg;
+      for (int k = 0; k < 4; ++k) {
+        longer.push_back(letter(rng) & ((Letter{1} << good.aps().size()) - 1));
+        REQUIRE(good.accepts(longer));
+      }
+    });
+  }
 }

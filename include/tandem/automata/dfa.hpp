@@ -26,6 +26,7 @@
 
 #include <boost/graph/adjacency_list.hpp>
 
+#include <tandem/automata/detail/bdd.hpp>
 #include <tandem/automata/guard.hpp>
 #include <tandem/config.hpp>
 #include <tandem/ltl/formula.hpp>
@@ -68,6 +69,18 @@ struct SymbolicTransitions {
   }
 };
 
+/// The obligations of states as a small BDD over formula atoms (variable i: atoms[i]),
+/// turned into formulas the first time they are asked for. Nodes 0 and 1 are the
+/// terminals; children come before parents.
+struct FormulaRecipe {
+  std::vector<BddNode> nodes;
+  std::vector<ltl::Formula> atoms;
+  std::vector<std::uint32_t> roots;  ///< per state
+};
+
+/// The formula of each root of the recipe (boolean structure read from the BDD).
+std::vector<std::optional<ltl::Formula>> recipe_formulas(const FormulaRecipe& r);
+
 }  // namespace detail
 
 class Dfa {
@@ -78,8 +91,11 @@ class Dfa {
   /// `initial` is not a state, or two edges leaving a state overlap.
   Dfa(std::vector<std::string> aps, DfaGraph graph, State initial);
   /// From symbolic transitions (used by to_dfa).
+  /// From symbolic transitions (used by to_dfa); state formulas made from `recipe` on
+  /// first use when given.
   Dfa(std::vector<std::string> aps, std::vector<DfaState> states,
-      detail::SymbolicTransitions transitions, State initial);
+      detail::SymbolicTransitions transitions, State initial,
+      std::shared_ptr<const detail::FormulaRecipe> recipe = nullptr);
 
   const std::vector<std::string>& aps() const { return data_->aps; }
   std::optional<std::size_t> ap_index(std::string_view name) const {
@@ -101,7 +117,10 @@ class Dfa {
   std::size_t num_edges() const;
   bool accepting(State s) const { return data_->states[s].accepting; }
   /// The formula state s stands for, if it came from one.
-  const std::optional<ltl::Formula>& formula(State s) const { return data_->states[s].formula; }
+  const std::optional<ltl::Formula>& formula(State s) const {
+    ensure_formulas();
+    return data_->states[s].formula;
+  }
   /// out_edges(s, graph()) carry DfaEdge{guard}.
   const DfaGraph& graph() const;
   /// nullopt: the rejecting sink.
@@ -138,7 +157,18 @@ class Dfa {
     std::optional<detail::SymbolicTransitions> symbolic;
     std::once_flag graph_once;
     DfaGraph graph;
+    std::shared_ptr<const detail::FormulaRecipe> recipe;
+    std::once_flag formulas_once;
   };
+
+  void ensure_formulas() const {
+    if (!data_->recipe) return;
+    std::call_once(data_->formulas_once, [this] {
+      auto fs = detail::recipe_formulas(*data_->recipe);
+      for (std::size_t s = 0; s < fs.size() && s < data_->states.size(); ++s)
+        data_->states[s].formula = fs[s];
+    });
+  }
 
   static DfaGraph make_single_state_graph() {
     DfaGraph g;
@@ -184,7 +214,8 @@ inline Dfa::Dfa(std::vector<std::string> aps, DfaGraph graph, State initial)
 }
 
 inline Dfa::Dfa(std::vector<std::string> aps, std::vector<DfaState> states,
-                detail::SymbolicTransitions transitions, State initial)
+                detail::SymbolicTransitions transitions, State initial,
+                std::shared_ptr<const detail::FormulaRecipe> recipe)
     : data_(std::make_shared<Data>()) {
   TANDEM_ASSERT(aps.size() <= max_propositions);
   TANDEM_ASSERT(initial < states.size());
@@ -193,9 +224,11 @@ inline Dfa::Dfa(std::vector<std::string> aps, std::vector<DfaState> states,
   data_->states = std::move(states);
   data_->initial = initial;
   data_->symbolic = std::move(transitions);
+  data_->recipe = std::move(recipe);
 }
 
 inline void Dfa::build_graph_from_symbolic() const {
+  ensure_formulas();
   const detail::SymbolicTransitions& t = *data_->symbolic;
   DfaGraph& g = data_->graph;
   const std::size_t n = data_->states.size();
@@ -294,6 +327,53 @@ inline Guard Dfa::sink_guard(State s) const {
   for (auto e : boost::make_iterator_range(boost::out_edges(s, g))) all = all | g[e].guard;
   return !all;
 }
+
+namespace detail {
+
+inline std::vector<std::optional<ltl::Formula>> recipe_formulas(const FormulaRecipe& r) {
+  using ltl::Formula;
+  // Rebuild the BDD (for the implication tests that keep formulas free of negations).
+  Bdd bdd(r.nodes.size() + 2);
+  std::vector<NodeId> id(r.nodes.size(), bdd_false);
+  if (id.size() > 1) id[1] = bdd_true;
+  for (std::size_t k = 2; k < r.nodes.size(); ++k)
+    id[k] = bdd.mk(r.nodes[k].var, id[r.nodes[k].lo], id[r.nodes[k].hi]);
+  std::vector<std::optional<Formula>> memo(r.nodes.size());
+  auto implies = [&](std::uint32_t a, std::uint32_t b) {
+    return bdd.band(id[a], bdd.bnot(id[b])) == bdd_false;
+  };
+  auto rec = [&](auto&& self, std::uint32_t k) -> Formula {
+    if (k == 0) return Formula::ff();
+    if (k == 1) return Formula::tt();
+    if (memo[k]) return *memo[k];
+    const BddNode n = r.nodes[k];
+    const Formula a = r.atoms[n.var];
+    Formula f;
+    if (n.lo == 0) {
+      f = a & self(self, n.hi);
+    } else if (n.hi == 0) {
+      f = (!a) & self(self, n.lo);
+    } else if (n.lo == 1) {
+      f = (!a) | self(self, n.hi);
+    } else if (n.hi == 1) {
+      f = a | self(self, n.lo);
+    } else if (implies(n.lo, n.hi)) {
+      f = self(self, n.lo) | (a & self(self, n.hi));  // monotone in a
+    } else if (implies(n.hi, n.lo)) {
+      f = self(self, n.hi) | ((!a) & self(self, n.lo));
+    } else {
+      f = (a & self(self, n.hi)) | ((!a) & self(self, n.lo));
+    }
+    memo[k] = f;
+    return f;
+  };
+  std::vector<std::optional<Formula>> out;
+  out.reserve(r.roots.size());
+  for (std::uint32_t root : r.roots) out.emplace_back(rec(rec, root));
+  return out;
+}
+
+}  // namespace detail
 
 inline bool is_empty(const Dfa& dfa) {
   const std::size_t n = dfa.num_states();

@@ -31,6 +31,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -255,12 +256,10 @@ class DfaBuilder {
     explore();
     if (!finite_) cosafe_acceptance();
     TransitionSystem ts = system();
-    std::vector<std::uint32_t> fmemo;
-    if (options_.state_formulas) fmemo.assign(bdd_.size(), none);
-    return minimise(std::move(aps_), ts, [&](std::uint32_t s) -> std::optional<Formula> {
-      if (!options_.state_formulas) return std::nullopt;
-      return to_formula(states_[s].obligation, fmemo);
-    });
+    if (options_.state_formulas)
+      ts.recipe = [this](const std::vector<std::uint32_t>& reps) { return recipe(reps); };
+    return minimise(std::move(aps_), ts,
+                    [](std::uint32_t) { return std::optional<ltl::Formula>{}; });
   }
 
  private:
@@ -553,30 +552,26 @@ class DfaBuilder {
     return ts;
   }
 
-  Formula to_formula(NodeId s, std::vector<std::uint32_t>& memo) {
-    if (s == bdd_true) return Formula::tt();
-    if (s == bdd_false) return Formula::ff();
-    if (memo[s] != none) return formula_pool_[memo[s]];
-    const BddNode n = bdd_.node(s);
-    const Formula a = atoms_[n.var - last_var_ - 1];
-    Formula r;
-    if (n.lo == bdd_false) {
-      r = a & to_formula(n.hi, memo);
-    } else if (n.hi == bdd_false) {
-      r = (!a) & to_formula(n.lo, memo);
-    } else if (n.lo == bdd_true) {
-      r = (!a) | to_formula(n.hi, memo);
-    } else if (n.hi == bdd_true) {
-      r = a | to_formula(n.lo, memo);
-    } else if (bdd_.band(n.lo, bdd_.bnot(n.hi)) == bdd_false) {
-      r = to_formula(n.lo, memo) | (a & to_formula(n.hi, memo));  // monotone in a
-    } else if (bdd_.band(n.hi, bdd_.bnot(n.lo)) == bdd_false) {
-      r = to_formula(n.hi, memo) | ((!a) & to_formula(n.lo, memo));
-    } else {
-      r = (a & to_formula(n.hi, memo)) | ((!a) & to_formula(n.lo, memo));
-    }
-    memo[s] = static_cast<std::uint32_t>(formula_pool_.size());
-    formula_pool_.push_back(r);
+  // The obligations of the representative states, copied into a small BDD for the Dfa to
+  // turn into formulas on demand.
+  std::shared_ptr<const FormulaRecipe> recipe(const std::vector<std::uint32_t>& reps) {
+    auto r = std::make_shared<FormulaRecipe>();
+    r->atoms = atoms_;
+    r->nodes.push_back(BddNode{terminal_var, 0, 0});
+    r->nodes.push_back(BddNode{terminal_var, 1, 1});
+    std::vector<std::uint32_t> copied(bdd_.size(), none);
+    copied[bdd_false] = 0;
+    copied[bdd_true] = 1;
+    auto copy = [&](auto&& self, NodeId x) -> std::uint32_t {
+      if (copied[x] != none) return copied[x];
+      const BddNode n = bdd_.node(x);
+      const std::uint32_t lo = self(self, n.lo);
+      const std::uint32_t hi = self(self, n.hi);
+      copied[x] = static_cast<std::uint32_t>(r->nodes.size());
+      r->nodes.push_back(BddNode{n.var - last_var_ - 1, lo, hi});
+      return copied[x];
+    };
+    for (std::uint32_t s : reps) r->roots.push_back(copy(copy, states_[s].obligation));
     return r;
   }
 
@@ -597,7 +592,6 @@ class DfaBuilder {
   U32Map leaf_state_{16};
   std::vector<char> visited_;
   std::uint32_t initial_ = 0;
-  std::vector<Formula> formula_pool_;
 };
 
 }  // namespace detail

@@ -5,6 +5,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -27,6 +29,9 @@ struct TransitionSystem {
   std::vector<char> accepting;
   std::uint32_t initial = 0;
   std::uint32_t dead = 0;
+  /// When set: the state formulas of the result, made lazily, given the representative
+  /// state of each result state (in result order).
+  std::function<std::shared_ptr<const FormulaRecipe>(const std::vector<std::uint32_t>&)> recipe;
 
   std::uint32_t add_state(bool acc) {
     roots.push_back(0);
@@ -63,31 +68,24 @@ Dfa minimise(std::vector<std::string> aps, TransitionSystem& ts, FormulaOf&& for
   }
   Mtbdd sig(ts.dd.size() + 16);
   std::vector<NodeId> sig_root(n, 0);
-  std::vector<std::uint32_t> stamp(ts.dd.size(), 0);
-  std::vector<NodeId> memo(ts.dd.size(), 0);
+  std::vector<NodeId> sig_of(ts.dd.size(), 0);
   std::vector<std::uint32_t> next(n);
-  std::uint32_t epoch = 0;
   std::unordered_map<std::uint64_t, std::uint32_t> ids;
-  // relabel: the node with leaves replaced by classes (recursion depth <= #propositions).
-  auto relabel = [&](auto&& self, NodeId x) -> NodeId {
-    if (stamp[x] == epoch) return memo[x];
-    NodeId r = 0;
-    const BddNode nd = ts.dd.node(x);
-    if (nd.var == terminal_var) {
-      r = sig.leaf(cls[nd.lo]);
-    } else {
-      const NodeId lo = self(self, nd.lo);
-      const NodeId hi = self(self, nd.hi);
-      r = sig.mk(nd.var, lo, hi);
-    }
-    stamp[x] = epoch;
-    memo[x] = r;
-    return r;
-  };
   for (;;) {
-    ++epoch;
+    // The signature of every node, children first (node ids grow from children to parents):
+    // the node with each leaf replaced by the class of its target.
     sig.clear();
-    for (std::size_t s = 0; s < n; ++s) sig_root[s] = relabel(relabel, ts.roots[s]);
+    const auto& nodes = ts.dd.nodes();
+    for (std::size_t x = 0; x < nodes.size(); ++x) {
+      const BddNode& nd = nodes[x];
+      if (nd.var == terminal_var) {
+        sig_of[x] = sig.leaf(cls[nd.lo]);
+      } else {
+        TANDEM_ASSERT(nd.lo < x && nd.hi < x);
+        sig_of[x] = sig.mk(nd.var, sig_of[nd.lo], sig_of[nd.hi]);
+      }
+    }
+    for (std::size_t s = 0; s < n; ++s) sig_root[s] = sig_of[ts.roots[s]];
     ids.clear();
     ids.reserve(n * 2);
     for (std::size_t s = 0; s < n; ++s) {
@@ -100,7 +98,11 @@ Dfa minimise(std::vector<std::string> aps, TransitionSystem& ts, FormulaOf&& for
   }
 
   const std::uint32_t dead_class = cls[ts.dead];
-  if (cls[ts.initial] == dead_class) return Dfa(std::move(aps), DfaGraph(1), 0);
+  if (cls[ts.initial] == dead_class) {
+    DfaGraph g(1);
+    if (ts.recipe) g[0].formula = ltl::Formula::ff();
+    return Dfa(std::move(aps), std::move(g), 0);
+  }
   std::vector<std::uint32_t> rep(n, none);  // class -> a state of it (class ids < n)
   for (std::uint32_t s = 0; s < n; ++s)
     if (rep[cls[s]] == none) rep[cls[s]] = s;
@@ -145,14 +147,18 @@ Dfa minimise(std::vector<std::string> aps, TransitionSystem& ts, FormulaOf&& for
     return copied[x];
   };
   std::vector<DfaState> states(order.size());
+  std::vector<std::uint32_t> reps(order.size());
   t.roots.resize(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::uint32_t r = rep[order[k]];
+    reps[k] = r;
     t.roots[k] = copy(copy, sig_root[r]);
     states[k].accepting = ts.accepting[r] != 0;
-    states[k].formula = formula_of(r);
+    if (!ts.recipe) states[k].formula = formula_of(r);
   }
-  return Dfa(std::move(aps), std::move(states), std::move(t), 0);
+  std::shared_ptr<const FormulaRecipe> recipe;
+  if (ts.recipe) recipe = ts.recipe(reps);
+  return Dfa(std::move(aps), std::move(states), std::move(t), 0, std::move(recipe));
 }
 
 }  // namespace tandem::automata::detail
