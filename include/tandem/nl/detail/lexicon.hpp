@@ -411,6 +411,32 @@ inline Lexicon make_lexicon(bool preference) {
       add("only after that", {S::only, S::then});
       add("only afterwards", {S::only, S::then});
       add("only later", {S::only, S::then});
+      many({"in any order",
+            "in no particular order",
+            "regardless of order",
+            "any order",
+            "does not matter",
+            "do not matter",
+            "is not important",
+            "no matter the order",
+            "no matter which order",
+            "no matter in which order",
+            "in whatever order",
+            "whatever order",
+            "in any sequence",
+            "order does not matter",
+            "the order does not matter",
+            "order is not important",
+            "in either order",
+            "in random order",
+            "at random",
+            "randomly",
+            "in an arbitrary order",
+            "arbitrarily"},
+           S::filler);
+      many({"hold off on", "hold off", "wait with", "hold back from", "put off", "postpone",
+            "delay", "hold off visiting", "hold off going to"},
+           S::avoid);
       many({"earlier", "sooner", "previously", "prior", "before that", "beforehand"}, S::filler);
       many({"preceded by", "is preceded by", "be preceded by", "come after", "comes after"},
            S::preceded);
@@ -553,7 +579,7 @@ inline Lexicon make_lexicon(bool preference) {
       add("twice", {S::number}, 2);
       add("thrice", {S::number}, 3);
       many({"times", "time", "visits", "occasions", "rounds", "trips", "instances"}, S::times);
-      many({"only", "solely", "merely", "just once"}, S::only);
+      many({"only", "solely", "merely"}, S::only);
       add("just once", {S::only, S::number}, 1);
       add("only once", {S::only, S::number}, 1);
       many({"each", "every", "all", "both", "all of", "each of", "every one of", "all of them",

@@ -140,6 +140,16 @@ inline bool is_subordinator(Sym s) {
 /// once"); rewrites items in place.
 inline void resolve_once(std::vector<Item>& items) {
   for (std::size_t k = 0; k < items.size(); ++k) {
+    if (items[k].sym == Sym::number && items[k].text == "only once") {
+      // "visit b, but only once a is visited": "only after".
+      for (std::size_t j = k + 1; j < items.size(); ++j) {
+        if (items[j].sym == Sym::filler) continue;
+        if (items[j].sym == Sym::prop || items[j].sym == Sym::you || items[j].sym == Sym::article)
+          items[k].sym = Sym::after;
+        break;
+      }
+      continue;
+    }
     if (items[k].sym != Sym::number || items[k].text != "once") continue;
     // A count when a count word, only, or a proposition precedes it, or nothing follows.
     std::optional<Sym> prev;
@@ -176,7 +186,9 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
   std::vector<Item> cur;
   bool has_prop = false;
   bool pending_sub = false;
+  bool sub_closed = false;  // the statement's subordinate clause has ended ("once a, b ...")
   auto flush = [&] {
+    sub_closed = false;
     if (!cur.empty()) out.push_back(std::move(cur));
     cur.clear();
     has_prop = false;
@@ -232,9 +244,26 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
         next = s;
         break;
       }
-      if (has_prop && next && starts_clause(*next)) {
+      // "..., and b cannot be visited": a place that is the subject of a negated clause.
+      bool subject_clause = false;
+      if (next && *next == Sym::prop) {
+        std::size_t j = k + 1;
+        while (j < items.size() && items[j].sym != Sym::prop) ++j;
+        for (++j; j < items.size(); ++j) {
+          const Sym t = items[j].sym;
+          if (t == Sym::modal || t == Sym::filler) continue;
+          subject_clause = t == Sym::neg || t == Sym::never || t == Sym::avoid;
+          break;
+        }
+      }
+      const bool cur_has_verb = std::any_of(cur.begin(), cur.end(), [](const Item& i) {
+        return !is_light(i.sym) && i.sym != Sym::prop && i.sym != Sym::and_ &&
+               i.sym != Sym::comma && i.sym != Sym::or_;
+      });
+      if (has_prop && next && (starts_clause(*next) || (subject_clause && cur_has_verb))) {
         if (pending_sub) {
           pending_sub = false;
+          sub_closed = true;
           cur.push_back(it);
           continue;
         }
@@ -244,7 +273,7 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
       cur.push_back(it);
       continue;
     }
-    const bool has_verb = std::any_of(cur.begin(), cur.end(), [](const Item& i) {
+    const bool has_verb = !sub_closed && std::any_of(cur.begin(), cur.end(), [](const Item& i) {
       return !is_light(i.sym) && i.sym != Sym::prop && i.sym != Sym::and_ && i.sym != Sym::comma &&
              i.sym != Sym::or_;
     });
@@ -348,9 +377,15 @@ class StatementReader {
           if (items_[j].sym == Sym::number) return items_[j].value;
         return std::nullopt;
       };
+      // A negation in the same clause: "do not visit a more than once".
       bool negated = false;
-      for (std::size_t j = 0; j < k; ++j)
-        negated = negated || items_[j].sym == Sym::neg || items_[j].sym == Sym::never;
+      for (std::size_t j = k; j-- > 0;) {
+        const Sym t = items_[j].sym;
+        if (t == Sym::neg || t == Sym::never) negated = true;
+        if (negated || t == Sym::comma || t == Sym::and_ || t == Sym::then || t == Sym::but_ ||
+            t == Sym::until || t == Sym::before || t == Sym::after)
+          break;
+      }
       if (s == Sym::at_least || s == Sym::at_most || s == Sym::exactly || s == Sym::more_than ||
           s == Sym::fewer_than) {
         auto n = number_after(k + 1);
@@ -861,11 +896,18 @@ inline ltl::Formula compose(const std::vector<Construction>& cs) {
 inline void ground_slots(std::vector<Item>& items, const std::vector<std::string>& vocabulary,
                          std::string_view text) {
   for (std::size_t k = 0; k < items.size(); ++k) {
-    if (items[k].sym != Sym::word && items[k].sym != Sym::place_noun) continue;
+    // A run of unknown words (with a vocabulary) or of unknown words and place nouns (without
+    // one: "the server room" is the proposition server_room).
+    if (items[k].sym != Sym::word && !(vocabulary.empty() && items[k].sym == Sym::place_noun))
+      continue;
     std::optional<Sym> prev;
+    bool after_article = false;
     for (std::size_t j = k; j-- > 0;) {
       const Sym s = items[j].sym;
-      if (s == Sym::article || s == Sym::place_noun) continue;
+      if (s == Sym::article || s == Sym::place_noun) {
+        after_article = true;
+        continue;
+      }
       prev = s;
       break;
     }
@@ -877,8 +919,10 @@ inline void ground_slots(std::vector<Item>& items, const std::vector<std::string
     const bool verb_slot =
         prev && (*prev == Sym::prep || *prev == Sym::visit || *prev == Sym::avoid ||
                  *prev == Sym::stay || *prev == Sym::leave);
+    // After a connective, a bare unknown word is more likely a verb ("and return"): with a
+    // vocabulary it is a name only after an article ("and the garage").
     const bool list_slot =
-        prev &&
+        prev && (vocabulary.empty() || after_article) &&
         (*prev == Sym::then || *prev == Sym::and_ || *prev == Sym::comma || *prev == Sym::until ||
          *prev == Sym::before || *prev == Sym::after || *prev == Sym::or_);
     const bool next_is_boundary =
