@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <deque>
 #include <random>
 #include <string>
@@ -128,6 +129,18 @@ void populate(Grid& g, std::uint64_t seed, std::size_t robots, const Pattern& p)
   }
 }
 
+// A task name "t<sequence>_<position>" (built with snprintf: g++ 12 -O3 misreports
+// -Wrestrict on chained string concatenation).
+std::string task_name(std::size_t sequence, std::size_t position) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "t%zu_%zu", sequence, position);
+  return buf;
+}
+
+double cpu_ms_since(std::clock_t c0) {
+  return 1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+}
+
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -206,18 +219,18 @@ int main(int argc, char** argv) {
 
   std::printf(
       "Claim 2: greedy planning time (ms, mean of %zu grids; cold: the grid's Dijkstra tables are\n"
-      "computed in the run, warm: a second run on the same world; to_dfa: the DFA, built once)\n",
+      "computed in the run, warm: a second run on the same world; to_dfa: the DFA, built once;\n"
+      "cpu: this process's CPU time, robust to a loaded machine)\n",
       quick ? std::size_t{1} : std::size_t{3});
   std::printf("tasks: k parallel sequences of 5 (F(t1 & F(t2 & ...)) & ...), k = tasks / 5\n\n");
-  std::printf("%6s %6s %8s %10s %12s %12s %10s\n", "robots", "tasks", "states", "to_dfa ms",
-              "cold ms", "warm ms", "makespan");
+  std::printf("%6s %6s %8s %10s %10s %10s %10s %10s %9s\n", "robots", "tasks", "states",
+              "to_dfa ms", "cold wall", "cold cpu", "warm wall", "warm cpu", "makespan");
   for (std::size_t tasks : {std::size_t{5}, std::size_t{10}, std::size_t{20}}) {
     std::vector<std::string> names;
     ltl::Formula f = ltl::Formula::tt();
     for (std::size_t s = 0; s < tasks / 5; ++s) {
       std::vector<std::string> seq;
-      for (std::size_t k = 0; k < 5; ++k)
-        seq.push_back("t" + std::to_string(s) + "_" + std::to_string(k));
+      for (std::size_t k = 0; k < 5; ++k) seq.push_back(task_name(s, k));
       names.insert(names.end(), seq.begin(), seq.end());
       f = f & sequence(seq);
     }
@@ -229,23 +242,28 @@ int main(int argc, char** argv) {
     for (std::size_t robots :
          {std::size_t{2}, std::size_t{5}, std::size_t{10}, std::size_t{20}, std::size_t{50}}) {
       const std::size_t reps = quick ? 1 : 3;
-      double cold = 0, warm = 0, makespan = 0;
+      double cold = 0, warm = 0, cold_cpu = 0, warm_cpu = 0, makespan = 0;
       for (std::uint64_t seed = 1; seed <= reps; ++seed) {
         Grid g = make_grid(seed + 100, 15);
         populate(g, seed, robots, pat);
         plan::Planner planner(g.world);
         auto t0 = std::chrono::steady_clock::now();
+        auto c0 = std::clock();
         const auto p = planner.plan(dfa, plan::Greedy{});
         cold += ms_since(t0);
+        cold_cpu += cpu_ms_since(c0);
         t0 = std::chrono::steady_clock::now();
+        c0 = std::clock();
         const auto p2 = planner.plan(dfa, plan::Greedy{});
         warm += ms_since(t0);
+        warm_cpu += cpu_ms_since(c0);
         if (!p || !p2) std::printf("  (no plan: %s)\n", p.failure.c_str());
         makespan += p.makespan;
       }
       const double dr = static_cast<double>(reps);
-      std::printf("%6zu %6zu %8zu %10.1f %12.2f %12.2f %10.1f\n", robots, tasks, dfa.num_states(),
-                  dfa_ms, cold / dr, warm / dr, makespan / dr);
+      std::printf("%6zu %6zu %8zu %10.1f %10.2f %10.2f %10.2f %10.2f %9.1f\n", robots, tasks,
+                  dfa.num_states(), dfa_ms, cold / dr, cold_cpu / dr, warm / dr, warm_cpu / dr,
+                  makespan / dr);
       std::fflush(stdout);
     }
   }

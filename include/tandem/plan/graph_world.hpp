@@ -99,6 +99,14 @@ class GraphWorld {
       throw PlanError(std::string("GraphWorld: ") + what + ": no place " + std::to_string(p));
   }
   const std::vector<double>& table(Place to, const std::vector<std::string>& avoid) const;
+  void note_length(double length) {
+    if (!any_road_)
+      uniform_length_ = length;
+    else if (uniform_length_ && *uniform_length_ != length)
+      uniform_length_.reset();
+    any_road_ = true;
+  }
+  void dijkstra(Place to, const std::vector<char>& banned, std::vector<double>& dist) const;
 
   Graph graph_;
   std::vector<std::string> names_;
@@ -108,6 +116,8 @@ class GraphWorld {
   std::map<std::string, std::set<Place>, std::less<>> regions_;
   std::vector<std::vector<std::string>> regions_of_;  // per place, sorted
   mutable std::map<std::pair<Place, std::vector<std::string>>, std::vector<double>> cache_;
+  std::optional<double> uniform_length_;  // set while every road has this length
+  bool any_road_ = false;
   mutable std::vector<std::size_t> csr_offsets_, csr_targets_;
   mutable std::vector<double> csr_lengths_;
 };
@@ -131,6 +141,7 @@ inline void GraphWorld::add_road(Place a, Place b, double length) {
   if (!(length >= 0.0) || !std::isfinite(length))
     throw PlanError("GraphWorld: add_road: a road needs a finite length >= 0");
   boost::add_edge(a, b, length, graph_);
+  note_length(length);
   cache_.clear();
   csr_offsets_.clear();
 }
@@ -228,23 +239,22 @@ inline const std::vector<double>& GraphWorld::table(Place to,
     }
   }
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  using Item = std::pair<double, Place>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
-  dist[to] = 0.0;
-  heap.push({0.0, to});
-  while (!heap.empty()) {
-    const auto [d, v] = heap.top();
-    heap.pop();
-    if (d > dist[v]) continue;
-    for (std::size_t k = csr_offsets_[v]; k < csr_offsets_[v + 1]; ++k) {
-      const Place u = csr_targets_[k];
-      if (banned[u]) continue;
-      const double nd = d + csr_lengths_[k];
-      if (nd < dist[u]) {
-        dist[u] = nd;
-        heap.push({nd, u});
+  if (uniform_length_ && *uniform_length_ > 0.0) {
+    // Every road has the same length (a grid): breadth-first search gives the same distances.
+    const double len = *uniform_length_;
+    std::vector<Place> queue{to};
+    dist[to] = 0.0;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const Place v = queue[head];
+      for (std::size_t k = csr_offsets_[v]; k < csr_offsets_[v + 1]; ++k) {
+        const Place u = csr_targets_[k];
+        if (banned[u] || std::isfinite(dist[u])) continue;
+        dist[u] = dist[v] + len;
+        queue.push_back(u);
       }
     }
+  } else {
+    dijkstra(to, banned, dist);
   }
   // A banned place is still a possible start: one road out of it.
   for (Place v = 0; v < n; ++v) {
@@ -272,6 +282,28 @@ inline double GraphWorld::travel_cost(std::size_t i, Place from, Place to,
   return distance(from, to, avoid) / agents_.at(i).speed;
 }
 
+inline void GraphWorld::dijkstra(Place to, const std::vector<char>& banned,
+                                 std::vector<double>& dist) const {
+  using Item = std::pair<double, Place>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  dist[to] = 0.0;
+  heap.push({0.0, to});
+  while (!heap.empty()) {
+    const auto [d, v] = heap.top();
+    heap.pop();
+    if (d > dist[v]) continue;
+    for (std::size_t k = csr_offsets_[v]; k < csr_offsets_[v + 1]; ++k) {
+      const Place u = csr_targets_[k];
+      if (banned[u]) continue;
+      const double nd = d + csr_lengths_[k];
+      if (nd < dist[u]) {
+        dist[u] = nd;
+        heap.push({nd, u});
+      }
+    }
+  }
+}
+
 template <class Blocked>
 GraphWorld GraphWorld::grid(std::size_t width, std::size_t height, Blocked blocked) {
   GraphWorld w;
@@ -280,8 +312,8 @@ GraphWorld GraphWorld::grid(std::size_t width, std::size_t height, Blocked block
     for (std::size_t x = 0; x < width; ++x) {
       if (blocked(x, y)) continue;
       const Place p = y * width + x;
-      if (x + 1 < width && !blocked(x + 1, y)) boost::add_edge(p, p + 1, 1.0, w.graph_);
-      if (y + 1 < height && !blocked(x, y + 1)) boost::add_edge(p, p + width, 1.0, w.graph_);
+      if (x + 1 < width && !blocked(x + 1, y)) w.add_road(p, p + 1, 1.0);
+      if (y + 1 < height && !blocked(x, y + 1)) w.add_road(p, p + width, 1.0);
     }
   return w;
 }
