@@ -11,3 +11,5 @@ target_compile_definitions(tandem_llm_client INTERFACE TANDEM_HAS_LLM_CLIENT=1)
 
 tandem_add_program(llm_translate main.cpp)
 target_link_libraries(llm_translate PRIVATE tandem_llm_client)
+add_test(NAME llm_translate_help COMMAND llm_translate --help)
+set_tests_properties(llm_translate_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: llm_translate")

@@ -69,6 +69,8 @@ struct ClientOptions {
   std::chrono::milliseconds max_retry_after{30'000};
   bool retry_on_timeout = false;
   bool verify_tls = true;  ///< check the server's certificate and host name (HTTPS)
+  /// Extra trusted certificates (PEM), beside the system's (a private CA, a test server).
+  std::string ca_certificates_pem;
   /// The request field that carries `ChatRequest::grammar` (llama.cpp: "grammar").
   std::string grammar_field = "grammar";
   std::size_t max_response_bytes = 64U << 20U;
@@ -378,11 +380,20 @@ inline nl::ChatResponse OpenAiClient::attempt(const std::string& body) {
 
   net::ssl::context ctx(net::ssl::context::tls_client);
   ctx.set_default_verify_paths();
+  if (!options_.ca_certificates_pem.empty()) {
+    beast::error_code cec;
+    ctx.add_certificate_authority(
+        net::buffer(options_.ca_certificates_pem.data(), options_.ca_certificates_pem.size()), cec);
+    if (cec) throw nl::LlmError("the extra CA certificates do not load: " + cec.message());
+  }
   ctx.set_verify_mode(options_.verify_tls ? net::ssl::verify_peer : net::ssl::verify_none);
   beast::ssl_stream<beast::tcp_stream> stream(ioc, ctx);
-  // SSL_set_tlsext_host_name, without the macro's C cast.
-  if (SSL_ctrl(stream.native_handle(), SSL_CTRL_SET_TLSEXT_HOSTNAME, TLSEXT_NAMETYPE_host_name,
-               const_cast<char*>(url_.host.c_str())) != 1)
+  // Server Name Indication for a host name (not for an IP address): SSL_set_tlsext_host_name,
+  // without the macro's C cast.
+  beast::error_code not_ip;
+  net::ip::make_address(url_.host, not_ip);
+  if (not_ip && SSL_ctrl(stream.native_handle(), SSL_CTRL_SET_TLSEXT_HOSTNAME,
+                         TLSEXT_NAMETYPE_host_name, const_cast<char*>(url_.host.c_str())) != 1)
     throw nl::LlmError("cannot set the TLS server name " + url_.host);
   if (options_.verify_tls) stream.set_verify_callback(net::ssl::host_name_verification(url_.host));
   beast::get_lowest_layer(stream).expires_at(deadline);

@@ -423,3 +423,55 @@ TEST_CASE("LLM client: options are checked", "[llm_client]") {
   o.timeout = 0ms;
   CHECK_THROWS_AS(OpenAiClient(o), tandem::Error);
 }
+
+TEST_CASE("LLM client: HTTPS with certificate checks", "[llm_client][https]") {
+  static const tandem::test::Certificate cert =
+      tandem::test::self_signed_certificate("IP:127.0.0.1");
+  SECTION("a certificate the client trusts, for the host it asked for") {
+    TestServer server({answer(ok_body)}, &cert);
+    ClientOptions o = fast_options(server);
+    o.ca_certificates_pem = cert.cert_pem;
+    o.api_key = "sekret";
+    OpenAiClient client(o);
+    CHECK(client.url().tls());
+    CHECK(client.complete(simple_request()).text == "F(a & F b)");
+    REQUIRE(server.requests().size() == 1);
+    CHECK(server.requests()[0].header("authorization") == "Bearer sekret");
+  }
+  SECTION("streaming over TLS") {
+    TestServer server({[](Connection& c) {
+                        c.write(stream_headers(true));
+                        c.write(http_chunk(delta_event("G !c")));
+                        c.write(http_chunk("data: [DONE]\n\n"));
+                        c.write(http_chunk(""));
+                      }},
+                      &cert);
+    ClientOptions o = fast_options(server);
+    o.ca_certificates_pem = cert.cert_pem;
+    o.stream = true;
+    OpenAiClient client(o);
+    CHECK(client.complete(simple_request()).text == "G !c");
+  }
+  SECTION("an untrusted certificate is refused, not retried") {
+    TestServer server({answer(ok_body)}, &cert);
+    OpenAiClient client(fast_options(server));
+    CHECK_THROWS_WITH(client.complete(simple_request()), Contains("TLS handshake"));
+    CHECK(server.connections() == 0);
+  }
+  SECTION("a certificate for another host is refused") {
+    static const tandem::test::Certificate other =
+        tandem::test::self_signed_certificate("DNS:model.example.org");
+    TestServer server({answer(ok_body)}, &other);
+    ClientOptions o = fast_options(server);
+    o.ca_certificates_pem = other.cert_pem;
+    OpenAiClient client(o);
+    CHECK_THROWS_WITH(client.complete(simple_request()), Contains("TLS handshake"));
+  }
+  SECTION("verify_tls = false accepts any certificate") {
+    TestServer server({answer(ok_body)}, &cert);
+    ClientOptions o = fast_options(server);
+    o.verify_tls = false;
+    OpenAiClient client(o);
+    CHECK(client.complete(simple_request()).text == "F(a & F b)");
+  }
+}

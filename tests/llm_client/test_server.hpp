@@ -5,7 +5,8 @@
 ///
 /// Connection i is answered by `script[min(i, script.size() - 1)]`, which gets the parsed
 /// request and writes raw bytes (so it can send chunked bodies, split lines, garbage, or
-/// nothing at all). Only loopback; every wait is bounded.
+/// nothing at all). Only loopback; every wait is bounded. With a certificate the server
+/// speaks HTTPS (TLS over the same sockets).
 
 #include <algorithm>
 #include <atomic>
@@ -13,7 +14,10 @@
 #include <chrono>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <mutex>
+#include <openssl/pem.h>
+#include <openssl/x509v3.h>
 #include <poll.h>
 #include <string>
 #include <string_view>
@@ -24,6 +28,7 @@
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/read.hpp>
 #include <boost/asio/read_until.hpp>
+#include <boost/asio/ssl.hpp>
 #include <boost/asio/streambuf.hpp>
 #include <boost/asio/write.hpp>
 
@@ -45,17 +50,24 @@ struct HttpRequest {
   }
 };
 
+using TlsStream = net::ssl::stream<tcp::socket&>;
+
 class Connection {
  public:
-  Connection(tcp::socket& socket, const HttpRequest& request, const std::atomic<bool>& stopping)
-      : socket_(socket), request_(request), stopping_(stopping) {}
+  Connection(tcp::socket& socket, TlsStream* tls, const HttpRequest& request,
+             const std::atomic<bool>& stopping)
+      : socket_(socket), tls_(tls), request_(request), stopping_(stopping) {}
 
   const HttpRequest& request() const { return request_; }
 
   /// Writes `bytes`; false when the client has gone.
   bool write(std::string_view bytes) {
     boost::system::error_code ec;
-    net::write(socket_, net::buffer(bytes.data(), bytes.size()), ec);
+    if (tls_ != nullptr) {
+      net::write(*tls_, net::buffer(bytes.data(), bytes.size()), ec);
+    } else {
+      net::write(socket_, net::buffer(bytes.data(), bytes.size()), ec);
+    }
     return !ec;
   }
   /// Writes `bytes` in pieces of `piece` bytes, pausing `gap` between them.
@@ -82,6 +94,7 @@ class Connection {
 
  private:
   tcp::socket& socket_;
+  TlsStream* tls_;
   const HttpRequest& request_;
   const std::atomic<bool>& stopping_;
 };
@@ -111,13 +124,67 @@ inline std::string http_chunk(std::string_view data) {
   return size + "\r\n" + std::string(data) + "\r\n";
 }
 
+/// A self-signed certificate (EC P-256, one hour either side of now) and its key, as PEM.
+struct Certificate {
+  std::string cert_pem;
+  std::string key_pem;
+};
+
+inline std::string read_bio(BIO* bio) {
+  std::string out;
+  char buf[4096];
+  int n = 0;
+  while ((n = BIO_read(bio, buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
+  return out;
+}
+
+/// A certificate for `san` (an OpenSSL subjectAltName list such as "IP:127.0.0.1").
+inline Certificate self_signed_certificate(const char* san) {
+  EVP_PKEY* key = EVP_PKEY_Q_keygen(nullptr, nullptr, "EC", "P-256");
+  X509* x = X509_new();
+  X509_set_version(x, 2);
+  ASN1_INTEGER_set(X509_get_serialNumber(x), 1);
+  X509_gmtime_adj(X509_getm_notBefore(x), -3600);
+  X509_gmtime_adj(X509_getm_notAfter(x), 3600);
+  X509_set_pubkey(x, key);
+  X509_NAME* name = X509_get_subject_name(x);
+  X509_NAME_add_entry_by_txt(name, "CN", MBSTRING_ASC,
+                             reinterpret_cast<const unsigned char*>("tandem test"), -1, -1, 0);
+  X509_set_issuer_name(x, name);
+  X509V3_CTX v3;
+  X509V3_set_ctx_nodb(&v3);
+  X509V3_set_ctx(&v3, x, x, nullptr, nullptr, 0);
+  X509_EXTENSION* ext = X509V3_EXT_conf_nid(nullptr, &v3, NID_subject_alt_name, san);
+  X509_add_ext(x, ext, -1);
+  X509_EXTENSION_free(ext);
+  X509_sign(x, key, EVP_sha256());
+  Certificate c;
+  BIO* bio = BIO_new(BIO_s_mem());
+  PEM_write_bio_X509(bio, x);
+  c.cert_pem = read_bio(bio);
+  BIO_free(bio);
+  bio = BIO_new(BIO_s_mem());
+  PEM_write_bio_PrivateKey(bio, key, nullptr, nullptr, 0, nullptr, nullptr);
+  c.key_pem = read_bio(bio);
+  BIO_free(bio);
+  X509_free(x);
+  EVP_PKEY_free(key);
+  return c;
+}
+
 class TestServer {
  public:
   using Handler = std::function<void(Connection&)>;
 
-  explicit TestServer(std::vector<Handler> script)
+  /// A plain HTTP server; with `certificate`, an HTTPS one.
+  explicit TestServer(std::vector<Handler> script, const Certificate* certificate = nullptr)
       : script_(std::move(script)),
         acceptor_(ioc_, tcp::endpoint(net::ip::address_v4::loopback(), 0)) {
+    if (certificate != nullptr) {
+      tls_ = std::make_unique<net::ssl::context>(net::ssl::context::tls_server);
+      tls_->use_certificate(net::buffer(certificate->cert_pem), net::ssl::context::pem);
+      tls_->use_private_key(net::buffer(certificate->key_pem), net::ssl::context::pem);
+    }
     port_ = acceptor_.local_endpoint().port();
     thread_ = std::thread([this] { serve(); });
   }
@@ -134,8 +201,12 @@ class TestServer {
   }
 
   unsigned short port() const { return port_; }
-  std::string url() const { return "http://127.0.0.1:" + std::to_string(port_) + "/v1"; }
+  std::string url() const {
+    return std::string(tls_ ? "https" : "http") + "://127.0.0.1:" + std::to_string(port_) + "/v1";
+  }
   int connections() const { return connections_; }
+  /// TLS handshakes that failed (the client refused the certificate, say).
+  int failed_handshakes() const { return failed_handshakes_; }
   std::vector<HttpRequest> requests() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return requests_;
@@ -149,8 +220,17 @@ class TestServer {
       acceptor_.accept(socket, ec);
       if (stopping_) return;
       if (ec) continue;
+      std::unique_ptr<TlsStream> tls;
+      if (tls_) {
+        tls = std::make_unique<TlsStream>(socket, *tls_);
+        tls->handshake(net::ssl::stream_base::server, ec);
+        if (ec) {
+          ++failed_handshakes_;
+          continue;
+        }
+      }
       HttpRequest request;
-      if (!read_request(socket, request)) continue;
+      if (!(tls ? read_request(*tls, request) : read_request(socket, request))) continue;
       const std::size_t index = static_cast<std::size_t>(connections_.load());
       {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -158,15 +238,17 @@ class TestServer {
       }
       ++connections_;
       if (!script_.empty()) {
-        Connection c(socket, request, stopping_);
+        Connection c(socket, tls.get(), request, stopping_);
         script_[std::min(index, script_.size() - 1)](c);
       }
+      if (tls) tls->shutdown(ec);
       socket.shutdown(tcp::socket::shutdown_both, ec);
       socket.close(ec);
     }
   }
 
-  static bool read_request(tcp::socket& socket, HttpRequest& request) {
+  template <class Stream>
+  static bool read_request(Stream& socket, HttpRequest& request) {
     net::streambuf buf;
     boost::system::error_code ec;
     const std::size_t header_end = net::read_until(socket, buf, "\r\n\r\n", ec);
@@ -210,6 +292,8 @@ class TestServer {
   unsigned short port_ = 0;
   std::atomic<bool> stopping_{false};
   std::atomic<int> connections_{0};
+  std::atomic<int> failed_handshakes_{0};
+  std::unique_ptr<net::ssl::context> tls_;
   mutable std::mutex mutex_;
   std::vector<HttpRequest> requests_;
   std::thread thread_;
