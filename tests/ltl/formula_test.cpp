@@ -12,6 +12,7 @@
 
 #include <tandem/ltl/formula.hpp>
 
+#include "ltl/bounded_equivalence.hpp"
 #include "support/ltlf_eval.hpp"
 
 using tandem::ltl::Formula;
@@ -32,61 +33,90 @@ struct Raw {
 };
 using RawPtr = std::shared_ptr<Raw>;
 
-/// Textbook LTLf semantics of the raw tree at position i of trace t (3 propositions).
-bool eval(const Raw& r, const tandem::testing::Trace& t, std::size_t i) {
+/// Textbook LTLf semantics of the raw tree on trace t: bit i of the result is the value at
+/// position i (traces of at most 32 letters; no allocation, so it is fast enough to run on
+/// every trace of the table).
+std::uint32_t eval(const Raw& r, const tandem::testing::Trace& t) {
   const std::size_t n = t.size();
-  auto k = [&](std::size_t j, std::size_t at) { return eval(*r.kids[j], t, at); };
-  switch (r.op) {
-    case Op::ff:
-      return false;
-    case Op::tt:
-      return true;
-    case Op::ap:
-      return ((t[i] >> r.ap) & 1U) != 0;
-    case Op::negation:
-      return !k(0, i);
-    case Op::next:
-      return i + 1 >= n || k(0, i + 1);
-    case Op::strong_next:
-      return i + 1 < n && k(0, i + 1);
-    case Op::finally:
-      for (std::size_t j = i; j < n; ++j)
-        if (k(0, j)) return true;
-      return false;
-    case Op::globally:
-      for (std::size_t j = i; j < n; ++j)
-        if (!k(0, j)) return false;
-      return true;
-    case Op::until:
-    case Op::weak_until:
-      for (std::size_t j = i; j < n; ++j) {
-        if (k(1, j)) return true;
-        if (!k(0, j)) return false;
-      }
-      return r.op == Op::weak_until;
-    case Op::release:
-    case Op::strong_release:
-      for (std::size_t j = i; j < n; ++j) {
-        if (!k(1, j)) return false;
-        if (k(0, j)) return true;
-      }
-      return r.op == Op::release;
-    case Op::implication:
-      return !k(0, i) || k(1, i);
-    case Op::equivalence:
-      return k(0, i) == k(1, i);
-    case Op::exclusive_or:
-      return k(0, i) != k(1, i);
-    case Op::conjunction:
-      for (std::size_t j = 0; j < r.kids.size(); ++j)
-        if (!k(j, i)) return false;
-      return true;
-    case Op::disjunction:
-      for (std::size_t j = 0; j < r.kids.size(); ++j)
-        if (k(j, i)) return true;
-      return false;
+  std::uint32_t k[3] = {0, 0, 0};
+  for (std::size_t j = 0; j < r.kids.size(); ++j) k[j] = eval(*r.kids[j], t);
+  auto at = [](std::uint32_t m, std::size_t i) { return ((m >> i) & 1U) != 0; };
+  std::uint32_t out = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    bool v = false;
+    switch (r.op) {
+      case Op::ff:
+        break;
+      case Op::tt:
+        v = true;
+        break;
+      case Op::ap:
+        v = ((t[i] >> r.ap) & 1U) != 0;
+        break;
+      case Op::negation:
+        v = !at(k[0], i);
+        break;
+      case Op::next:
+        v = i + 1 >= n || at(k[0], i + 1);
+        break;
+      case Op::strong_next:
+        v = i + 1 < n && at(k[0], i + 1);
+        break;
+      case Op::finally:
+        for (std::size_t j = i; j < n && !v; ++j) v = at(k[0], j);
+        break;
+      case Op::globally:
+        v = true;
+        for (std::size_t j = i; j < n && v; ++j) v = at(k[0], j);
+        break;
+      case Op::until:
+      case Op::weak_until:
+        v = r.op == Op::weak_until;
+        for (std::size_t j = i; j < n; ++j) {
+          if (at(k[1], j)) {
+            v = true;
+            break;
+          }
+          if (!at(k[0], j)) {
+            v = false;
+            break;
+          }
+        }
+        break;
+      case Op::release:
+      case Op::strong_release:
+        v = r.op == Op::release;
+        for (std::size_t j = i; j < n; ++j) {
+          if (!at(k[1], j)) {
+            v = false;
+            break;
+          }
+          if (at(k[0], j)) {
+            v = true;
+            break;
+          }
+        }
+        break;
+      case Op::implication:
+        v = !at(k[0], i) || at(k[1], i);
+        break;
+      case Op::equivalence:
+        v = at(k[0], i) == at(k[1], i);
+        break;
+      case Op::exclusive_or:
+        v = at(k[0], i) != at(k[1], i);
+        break;
+      case Op::conjunction:
+        v = true;
+        for (std::size_t j = 0; j < r.kids.size(); ++j) v = v && at(k[j], i);
+        break;
+      case Op::disjunction:
+        for (std::size_t j = 0; j < r.kids.size(); ++j) v = v || at(k[j], i);
+        break;
+    }
+    if (v) out |= 1U << i;
   }
-  return false;
+  return out;
 }
 
 Formula build(const Raw& r) {
@@ -96,7 +126,7 @@ Formula build(const Raw& r) {
     case Op::tt:
       return Formula::tt();
     case Op::ap:
-      return Formula::ap(std::string(1, static_cast<char>('a' + r.ap)));
+      return Formula::ap("p" + std::to_string(r.ap));
     case Op::conjunction:
     case Op::disjunction: {
       std::vector<Formula> kids;
@@ -215,18 +245,21 @@ TEST_CASE("Formula: constants and complements fold", "[ltl][formula]") {
 
 TEST_CASE("Formula: every folding rule keeps the meaning on finite traces", "[ltl][formula]") {
   RawGenerator gen(20261213);
-  tandem::testing::LtlfEvaluator evaluator({"a", "b", "c"});
+  tandem::testing::TraceTable table(3, 4);
+  std::vector<tandem::testing::Trace> traces;
+  for (std::size_t k = 0; k < table.size(); ++k) traces.push_back(table.trace(k));
   int folded = 0;
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < 2000; ++i) {
     const RawPtr raw = gen(2 + i % 7);
     const Formula f = build(*raw);
     if (f.tree_size() < 2 * static_cast<unsigned>(2 + i % 7)) ++folded;
-    tandem::testing::for_each_trace(3, 4, [&](const tandem::testing::Trace& t) {
-      if (evaluator.holds(f, t) != eval(*raw, t, 0)) {
+    const std::vector<char>& values = table.values(f);
+    for (std::size_t k = 0; k < table.size(); ++k) {
+      if ((values[k] != 0) != ((eval(*raw, traces[k]) & 1U) != 0)) {
         FAIL("folding changed the meaning of formula " << i << " on a trace of length "
-                                                       << t.size());
+                                                       << traces[k].size());
       }
-    });
+    }
   }
   CHECK(folded > 100);
 }

@@ -17,7 +17,7 @@ class RandomFormulas {
  public:
   RandomFormulas(std::uint64_t seed, unsigned num_aps) : rng_(seed) {
     for (unsigned i = 0; i < num_aps; ++i)
-      aps_.push_back(ltl::Formula::ap("p" + std::to_string(i)));
+      aps_.push_back(ltl::Formula::ap(std::string("p").append(std::to_string(i))));
   }
   RandomFormulas(std::uint64_t seed, const std::vector<std::string>& names) : rng_(seed) {
     for (const auto& n : names) aps_.push_back(ltl::Formula::ap(n));
