@@ -24,6 +24,8 @@
 #include <utility>
 #include <vector>
 
+#include <boost/container/small_vector.hpp>
+
 #include <tandem/config.hpp>
 #include <tandem/ltl/detail/node_table.hpp>
 
@@ -306,8 +308,7 @@ inline Formula build_nary(Op op, std::span<const Formula> operands) {
   const bool is_and = op == Op::conjunction;
   const Node* absorbing = is_and ? ff_node() : tt_node();
   const Node* neutral = is_and ? tt_node() : ff_node();
-  std::vector<const Node*> kids;
-  kids.reserve(operands.size() + 4);
+  boost::container::small_vector<const Node*, 8> kids;
   for (Formula f : operands) {
     const Node* n = f.node();
     if (n == absorbing) return Formula::from_node(absorbing);
@@ -366,7 +367,10 @@ inline Formula Formula::unop(Op op, Formula f) {
     default:
       throw Error("Formula::unop: not a unary operator");
   }
-  return Formula(detail::make(op, &n, 1));
+  // Two slots, one used: g++ 12 cannot see that the binary cases of compute_props never run
+  // for a unary node and warns (-Warray-bounds) on a one-element array.
+  const detail::Node* kids[2] = {n, nullptr};
+  return Formula(detail::make(op, kids, 1));
 }
 
 inline Formula Formula::binop(Op op, Formula a, Formula b) {

@@ -98,7 +98,7 @@ inline std::uint64_t structural_hash(Op op, const Node* const* kids, std::uint32
 /// one mutex, so formulas may be built from several threads at once.
 class NodeTable {
  public:
-  NodeTable() { slots_.assign(1U << 12U, nullptr); }
+  NodeTable() { slots_.assign(std::size_t{1} << 14U, Slot{}); }
   NodeTable(const NodeTable&) = delete;
   NodeTable& operator=(const NodeTable&) = delete;
 
@@ -106,25 +106,31 @@ class NodeTable {
   const Node* intern(Op op, const Node* const* kids, std::uint32_t arity, std::string_view name,
                      std::uint8_t props) {
     const std::uint64_t h = structural_hash(op, kids, arity, name);
+    // A slot is 8 bytes: 32 bits of the hash (which also place the slot) and the node's id,
+    // so probing and growing touch no node and the table stays small in the cache.
+    const auto tag = static_cast<std::uint32_t>(h >> 32U);
     std::lock_guard<std::mutex> lock(mutex_);
-    std::size_t mask = slots_.size() - 1;
-    std::size_t i = static_cast<std::size_t>(h) & mask;
-    while (const Node* n = slots_[i]) {
+    const std::size_t mask = slots_.size() - 1;
+    std::size_t i = tag & mask;
+    for (; slots_[i].id_plus_one != 0; i = (i + 1) & mask) {
+      if (slots_[i].tag != tag) continue;
+      const Node* n = nodes_[slots_[i].id_plus_one - 1];
       if (n->hash == h && n->op == op && n->arity == arity && n->name == name &&
           std::equal(kids, kids + arity, n->kids))
         return n;
-      i = (i + 1) & mask;
     }
+    if (nodes_.size() >= 0xffffffffULL) throw Error("the formula table is full (2^32 nodes)");
     Node* n = make_node(op, kids, arity, name, props, h);
-    slots_[i] = n;
-    if (++count_ * 2 > slots_.size()) grow();
+    nodes_.push_back(n);
+    slots_[i] = Slot{tag, static_cast<std::uint32_t>(nodes_.size())};
+    if (nodes_.size() * 2 > slots_.size()) grow();
     return n;
   }
 
   /// Number of distinct nodes built so far.
   std::size_t size() const {
     std::lock_guard<std::mutex> lock(mutex_);
-    return count_;
+    return nodes_.size();
   }
 
  private:
@@ -152,7 +158,7 @@ class NodeTable {
     return new (mem) Node{op,
                           props,
                           arity,
-                          static_cast<std::uint32_t>(count_),
+                          static_cast<std::uint32_t>(nodes_.size()),
                           static_cast<std::uint32_t>(std::min(size, max32)),
                           depth + 1,
                           h,
@@ -162,9 +168,11 @@ class NodeTable {
 
   void* allocate(std::size_t bytes, std::size_t align) {
     std::size_t offset = (used_ + align - 1) & ~(align - 1);
-    if (chunks_.empty() || offset + bytes > chunk_size_) {
-      const std::size_t size = std::max(chunk_size_, bytes);
-      chunks_.push_back(std::make_unique<std::byte[]>(size));
+    if (chunks_.empty() || offset + bytes > chunk_capacity_) {
+      // Chunks double up to 4 MiB and are not zero-filled: every byte is written before use.
+      if (!chunks_.empty() && chunk_capacity_ < max_chunk_size_) chunk_capacity_ *= 2;
+      chunk_capacity_ = std::max(chunk_capacity_, bytes);
+      chunks_.push_back(std::make_unique_for_overwrite<std::byte[]>(chunk_capacity_));
       offset = 0;
     }
     used_ = offset + bytes;
@@ -172,21 +180,27 @@ class NodeTable {
   }
 
   void grow() {
-    std::vector<const Node*> old(slots_.size() * 2, nullptr);
+    std::vector<Slot> old(slots_.size() * 2, Slot{});
     old.swap(slots_);
     const std::size_t mask = slots_.size() - 1;
-    for (const Node* n : old) {
-      if (n == nullptr) continue;
-      std::size_t i = static_cast<std::size_t>(n->hash) & mask;
-      while (slots_[i] != nullptr) i = (i + 1) & mask;
-      slots_[i] = n;
+    for (const Slot& slot : old) {
+      if (slot.id_plus_one == 0) continue;
+      std::size_t i = slot.tag & mask;
+      while (slots_[i].id_plus_one != 0) i = (i + 1) & mask;
+      slots_[i] = slot;
     }
   }
 
-  static constexpr std::size_t chunk_size_ = 1U << 16U;
+  struct Slot {
+    std::uint32_t tag = 0;          ///< the high 32 bits of the node's hash
+    std::uint32_t id_plus_one = 0;  ///< 0: empty
+  };
+
+  static constexpr std::size_t max_chunk_size_ = std::size_t{1} << 22U;
+  std::size_t chunk_capacity_ = std::size_t{1} << 16U;
   mutable std::mutex mutex_;
-  std::vector<const Node*> slots_;
-  std::size_t count_ = 0;
+  std::vector<Slot> slots_;
+  std::vector<const Node*> nodes_;  ///< by id
   std::vector<std::unique_ptr<std::byte[]>> chunks_;
   std::size_t used_ = 0;
 };
