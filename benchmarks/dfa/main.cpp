@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fcntl.h>
 #include <fstream>
 #include <functional>
@@ -22,6 +23,7 @@
 #include <sstream>
 #include <string>
 #include <sys/resource.h>
+#include <sys/time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
@@ -42,8 +44,16 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+/// CPU time of the calling thread (less disturbed than wall time on a shared machine).
+double thread_cpu_seconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
 struct ProcessResult {
   double seconds = 0;
+  double cpu_seconds = 0;  // user + system of the child
   int status = -1;  // exit status; -1: killed (CPU limit), -2: other failure
   std::string out;
 };
@@ -78,8 +88,11 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
     ::_exit(127);
   }
   int status = 0;
-  ::waitpid(pid, &status, 0);
+  rusage usage{};
+  ::wait4(pid, &status, 0, &usage);
   r.seconds = seconds_since(t0);
+  r.cpu_seconds = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                  static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
   if (WIFEXITED(status)) {
     r.status = WEXITSTATUS(status);
   } else {
@@ -164,6 +177,7 @@ std::string mona_cell(const Options& o, const Formula& f, const std::vector<std:
   }
   // The median of 3 runs when quick, one run when slow.
   std::vector<double> times;
+  std::vector<double> cpus;
   std::string states = "?";
   for (int k = 0; k < 3; ++k) {
     const auto r = run_process({tandem::testing::mona_path(), "-q", "-u", "-w", file}, "",
@@ -171,6 +185,7 @@ std::string mona_cell(const Options& o, const Formula& f, const std::vector<std:
     if (r.status == -1) return "timeout (" + std::to_string(o.mona_timeout) + " s CPU)";
     if (r.status != 0) return "out of memory (2 GiB)";
     times.push_back(r.seconds);
+    cpus.push_back(r.cpu_seconds);
     const auto pos = r.out.find("Automaton has ");
     if (pos != std::string::npos) {
       const std::size_t n = std::stoul(r.out.substr(pos + 14));
@@ -180,7 +195,9 @@ std::string mona_cell(const Options& o, const Formula& f, const std::vector<std:
   }
   std::remove(file.c_str());
   std::sort(times.begin(), times.end());
-  return fmt_time(times[times.size() / 2]) + ", " + states;
+  std::sort(cpus.begin(), cpus.end());
+  return fmt_time(times[times.size() / 2]) + " (cpu " + fmt_time(cpus[cpus.size() / 2]) + "), " +
+         states;
 }
 
 void table(const Options& o, const std::string& title, const std::string& anchors,
@@ -220,14 +237,19 @@ void table(const Options& o, const std::string& title, const std::string& anchor
     std::string whole = "no tool";
     if (!o.tool.empty()) {
       std::vector<double> ts;
+      std::vector<double> cs;
       std::string stats;
       for (int k = 0; k < (first > 0.2 ? 1 : 3); ++k) {
         double s = 0;
-        stats = tandem_stats(o, c.f, s);
+        double cpu = 0;
+        stats = tandem_stats(o, c.f, s, cpu);
         ts.push_back(s);
+        cs.push_back(cpu);
       }
       std::sort(ts.begin(), ts.end());
-      whole = fmt_time(ts[ts.size() / 2]) + " (" + stats + ")";
+      std::sort(cs.begin(), cs.end());
+      whole = fmt_time(ts[ts.size() / 2]) + " (cpu " + fmt_time(cs[cs.size() / 2]) + "; " +
+              stats + ")";
     }
     const std::string mona = mona_cell(o, c.f, d.aps());
     std::printf("| %s | %zu | %zu | %s | %s | %s | %s | %s |\n", c.label.c_str(), d.num_states(),
@@ -332,6 +354,7 @@ void random_batch(const Options& o) {
   std::string mona = "skipped";
   if (o.mona && tandem::testing::mona_available()) {
     double total = 0;
+    double total_cpu = 0;
     int timeouts = 0;
     const std::size_t count = o.quick ? 100 : fs.size();
     for (std::size_t k = 0; k < count; ++k) {
@@ -345,9 +368,11 @@ void random_batch(const Options& o) {
                                  o.mona_timeout, std::size_t{2} << 30);
       std::remove(file.c_str());
       total += r.seconds;
+      total_cpu += r.cpu_seconds;
       if (r.status != 0) ++timeouts;
     }
-    mona = fmt_time(total) + " for " + std::to_string(count) + " processes" +
+    mona = fmt_time(total) + " (cpu " + fmt_time(total_cpu) + ") for " + std::to_string(count) +
+           " processes" +
            (timeouts ? " (" + std::to_string(timeouts) + " failed or timed out)" : "");
   }
   std::printf(
@@ -384,12 +409,42 @@ int main(int argc, char** argv) {
   }
   if (!o.tool.empty() && ::access(o.tool.c_str(), X_OK) != 0) o.tool.clear();
   std::printf("# bench_dfa: minimal DFAs, tandem beside MONA and Spot\n");
+  std::printf("In-process: median thread CPU time of to_dfa (and of to_dfa plus the Boost.Graph\n"
+              "edges). Whole process: wall time, and the child's user+system CPU time, which a\n"
+              "loaded machine disturbs less.\n");
   std::printf("tool: %s; MONA: %s; Spot ltlf2dfa: %s; Spot ltl2tgba: %s\n",
               o.tool.empty() ? "not built" : o.tool.c_str(),
               tandem::testing::mona_available() ? tandem::testing::mona_path() : "not installed",
               on_path("ltlf2dfa").value_or("not installed").c_str(),
               on_path("ltl2tgba").value_or("not installed").c_str());
 
+  {
+    // Process start-up on this machine, for scale.
+    std::vector<double> ts;
+    std::vector<double> cs;
+    for (int k = 0; k < 5; ++k) {
+      const auto r = run_process({"/bin/true"}, "", 10, std::size_t{1} << 30);
+      ts.push_back(r.seconds);
+      cs.push_back(r.cpu_seconds);
+    }
+    std::sort(ts.begin(), ts.end());
+    std::sort(cs.begin(), cs.end());
+    std::printf("start-up of /bin/true here: %s wall (cpu %s)\n", fmt_time(ts[2]).c_str(),
+                fmt_time(cs[2]).c_str());
+    if (!o.tool.empty()) {
+      ts.clear();
+      cs.clear();
+      for (int k = 0; k < 5; ++k) {
+        const auto r = run_process({o.tool, "--version"}, "", 10, std::size_t{1} << 30);
+        ts.push_back(r.seconds);
+        cs.push_back(r.cpu_seconds);
+      }
+      std::sort(ts.begin(), ts.end());
+      std::sort(cs.begin(), cs.end());
+      std::printf("start-up of tandem --version: %s wall (cpu %s)\n", fmt_time(ts[2]).c_str(),
+                  fmt_time(cs[2]).c_str());
+    }
+  }
   const Formula fig1 =
       finally(ap("book") & finally(ap("desk_a"))) & finally(ap("juice") & finally(ap("desk_a")));
   table(o, "Figure 1 formula",

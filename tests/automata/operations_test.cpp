@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -196,18 +198,32 @@ TEST_CASE("MONA: random formulas give the same language and state count", "[auto
     return;
   }
   // Batches of formulas in one MONA run each (MONA's start-up dominates single calls).
+  // TANDEM_MONA_FORMULAS=N runs N formulas per proposition count (a longer run).
+  int per_count = 200;
+  if (const char* env = std::getenv("TANDEM_MONA_FORMULAS"))
+    per_count = std::max(1, std::atoi(env));
   std::size_t compared = 0;
   for (unsigned props = 2; props <= 4; ++props) {
     tandem::testing::RandomFormulas gen(4242U + props, props);
     std::vector<Formula> fs;
     std::vector<Dfa> ours;
     std::vector<std::vector<std::string>> aps;
-    for (int i = 0; i < 200; ++i) {
+    for (int i = 0; i < per_count; ++i) {
       fs.push_back(gen(2 + static_cast<unsigned>(i % (props == 4 ? 6 : 8))));
       ours.push_back(tandem::automata::to_dfa(fs.back()));
       aps.push_back(ours.back().aps());
     }
-    const auto mona = tandem::testing::run_mona_batch(fs, aps, 60);
+    std::vector<std::optional<tandem::testing::MonaResult>> mona;
+    for (std::size_t start = 0; start < fs.size(); start += 250) {  // batches of 250
+      const std::size_t end = std::min(fs.size(), start + 250);
+      auto part = tandem::testing::run_mona_batch(
+          std::vector<Formula>(fs.begin() + static_cast<std::ptrdiff_t>(start),
+                               fs.begin() + static_cast<std::ptrdiff_t>(end)),
+          std::vector<std::vector<std::string>>(aps.begin() + static_cast<std::ptrdiff_t>(start),
+                                                aps.begin() + static_cast<std::ptrdiff_t>(end)),
+          120);
+      for (auto& r : part) mona.push_back(std::move(r));
+    }
     for (std::size_t k = 0; k < fs.size(); ++k) {
       INFO("formula: " << tandem::ltl::to_string(fs[k]));
       REQUIRE(mona[k]);

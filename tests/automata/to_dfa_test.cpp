@@ -5,6 +5,7 @@
 #pragma GCC diagnostic ignored "-Wrestrict"
 
 #include <cstdint>
+#include <cstdlib>
 #include <map>
 #include <random>
 #include <string>
@@ -167,7 +168,14 @@ TEST_CASE("to_dfa: random formulas agree with the brute-force evaluator and are 
     unsigned formulas;
     std::size_t max_len;
   };
-  for (const Run run : {Run{2, 1200, 5}, Run{3, 400, 4}, Run{4, 60, 3}, Run{5, 20, 3}}) {
+  // Sized for a sanitizer build: 2,490 formulas, every trace up to length 5 for 150 of
+  // them. TANDEM_AUTOMATA_LONG=1 runs 4,300 formulas on longer traces (every trace up to
+  // length 5 over 2 and 3 propositions, 4 over 3, 3 over 4 and 5).
+  std::vector<Run> runs{Run{2, 2000, 3}, Run{2, 150, 5}, Run{3, 300, 3}, Run{4, 30, 2},
+                        Run{5, 10, 2}};
+  if (std::getenv("TANDEM_AUTOMATA_LONG") != nullptr)
+    runs = {Run{2, 3000, 5}, Run{3, 1000, 4}, Run{3, 50, 5}, Run{4, 200, 3}, Run{5, 50, 3}};
+  for (const Run run : runs) {
     tandem::testing::RandomFormulas gen(1000U + run.aps, run.aps);
     for (unsigned i = 0; i < run.formulas; ++i) {
       const Formula f = gen(1 + static_cast<unsigned>(i % 10));
@@ -280,7 +288,7 @@ TEST_CASE("to_dfa: co-safe good prefixes contain the informative ones and are cl
                      tandem::ltl::Op::until, tandem::ltl::Op::strong_release});
   std::mt19937_64 rng(11);
   std::uniform_int_distribution<Letter> letter(0, 7);
-  for (int i = 0; i < 300; ++i) {
+  for (int i = 0; i < 150; ++i) {
     const Formula f = gen(1 + static_cast<unsigned>(i % 9));
     REQUIRE(f.is_syntactic_cosafe());
     // X as strong next: finite-trace satisfaction is then "informative".

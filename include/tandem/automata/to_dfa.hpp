@@ -571,7 +571,12 @@ class DfaBuilder {
       r->nodes.push_back(BddNode{n.var - last_var_ - 1, lo, hi});
       return copied[x];
     };
-    for (std::uint32_t s : reps) r->roots.push_back(copy(copy, states_[s].obligation));
+    for (std::uint32_t s : reps) {
+      // An index past the explored states is the minimiser's non-accepting copy of the
+      // initial state.
+      const StateRec& rec = s < states_.size() ? states_[s] : states_[initial_];
+      r->roots.push_back(copy(copy, rec.obligation));
+    }
     return r;
   }
 
