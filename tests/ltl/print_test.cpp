@@ -27,15 +27,6 @@ namespace T = tandem::testing;
 
 Formula ap(const char* name) { return Formula::ap(name); }
 
-bool has_strong_next(Formula f) {
-  bool found = false;
-  f.traverse([&](Formula g) {
-    found = found || g.op() == L::Op::strong_next;
-    return found;
-  });
-  return found;
-}
-
 }  // namespace
 
 TEST_CASE("Print: Spot syntax of every operator", "[ltl][print]") {
@@ -167,8 +158,8 @@ TEST_CASE("Print: prefix (LBT) syntax as in the Lang2LTL data", "[ltl][print]") 
   CHECK(to_string(L::until(!a, b), Syntax::prefix) == "U ! a b");
   CHECK(to_string(L::strong_release(a, b), Syntax::prefix) == "M a b");
   CHECK(to_string(L::exclusive_or(a, c), Syntax::prefix) == "^ a c");
-  CHECK(to_string(L::next(a) & L::strong_next(b), Syntax::prefix) == "& X a ! X ! b");
-  CHECK(to_string(L::strong_next(!a), Syntax::prefix) == "! X a");
+  CHECK(to_string(L::next(a) & L::strong_next(b), Syntax::prefix) == "& X a N b");
+  CHECK(to_string(L::strong_next(!a), Syntax::prefix) == "N ! a");
   CHECK(to_string(Formula::tt(), Syntax::prefix) == "t");
   CHECK(to_string(Formula::ff(), Syntax::prefix) == "f");
   CHECK(to_string(ap("t"), Syntax::prefix) == "\"t\"");
@@ -252,14 +243,13 @@ TEST_CASE("Print: prefix output parses back with parse_prefix", "[ltl][print][pa
     INFO(text);
     const L::ParseResult r = L::try_parse_prefix(text);
     if (!r) FAIL_CHECK(r.error->pretty());
-    // LBT has no strong next: X[!] f prints as ! X ! f, an equivalent formula.
-    if (r && !has_strong_next(f)) CHECK(*r.formula == f);
+    if (r) CHECK(*r.formula == f);  // strong next prints as N, which parse_prefix reads
     const Formula g = equivalent_gen(1 + static_cast<unsigned>(i % 12));
     const std::string gtext = to_string(g, Syntax::prefix);
     INFO(gtext);
     const Formula back = L::parse_prefix(gtext);
     CHECK(T::show_trace(table.difference(g, back)) == "none");
-    if (!has_strong_next(g)) CHECK(back == g);
+    CHECK(back == g);
     table.clear();
   }
 }

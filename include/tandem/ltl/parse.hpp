@@ -51,7 +51,7 @@
 ///
 /// ## LBT prefix syntax (`parse_prefix`, the Lang2LTL dataset's `ltl_prefix` column)
 /// Tokens separated by blanks: `!`, `&`, `|`, `i` (implies), `e` (equivalent), `^` (xor),
-/// `X` (weak next), `F`, `G`, `U`, `R`/`V`, `W`, `M`, `t`/`true`, `f`/`false`,
+/// `X` (weak next), `N` (strong next: Tandem's extension, LBT has none), `F`, `G`, `U`, `R`/`V`, `W`, `M`, `t`/`true`, `f`/`false`,
 /// identifiers and `"quoted names"`. `& F a F b` is `F a & F b`.
 ///
 /// ## Errors and limits
@@ -178,6 +178,8 @@ inline std::optional<PrefixToken> prefix_operator(std::string_view t) noexcept {
       return PrefixToken{Op::negation, 1};
     case 'X':
       return PrefixToken{Op::next, 1};
+    case 'N':  // not in LBT, which has no strong next; Tandem's printer writes X[!] as N
+      return PrefixToken{Op::strong_next, 1};
     case 'F':
       return PrefixToken{Op::finally, 1};
     case 'G':

@@ -37,9 +37,9 @@
 ///
 /// **Prefix** is LBT notation as in the Lang2LTL data: one space between tokens,
 /// `! & | ^ i e X F G U R W M`, `t`/`f` for the constants, n-ary `&`/`|` as nested binary
-/// operators (`& a & b c`). LBT has no strong next: `X[!] f` prints as `! X ! f`, which is
-/// equivalent (so `parse_prefix` gives back an equivalent formula; without strong next,
-/// the same node). Propositions that are not plain identifiers, or that are an operator
+/// operators (`& a & b c`). LBT has no strong next: `X[!] f` prints as `N f`, Tandem's
+/// extension that `parse_prefix` reads, so prefix output round-trips to the same node.
+/// Propositions that are not plain identifiers, or that are an operator
 /// letter or a constant (`t`, `i`, `true`), are double-quoted.
 ///
 /// Printing uses an explicit stack (no recursion: 100,000 nested `X` print fine) and costs
@@ -159,7 +159,7 @@ inline void append_quoted(std::string& out, std::string_view name) {
 
 /// Is `name` one of the LBT prefix syntax's operator or constant tokens?
 inline bool is_prefix_keyword(std::string_view name) noexcept {
-  if (name.size() == 1) return std::string_view("tfieXFGURWMV").find(name[0]) != name.npos;
+  if (name.size() == 1) return std::string_view("tfieXNFGURWMV").find(name[0]) != name.npos;
   return iequals(name, "true") || iequals(name, "false");
 }
 
@@ -225,8 +225,8 @@ struct PrintItem {
 };
 
 inline void print_prefix(std::string& out, Formula root) {
-  static constexpr std::string_view token[op_count] = {
-      "f", "t", "", "!", "X", "! X", "F", "G", "^", "i", "e", "U", "R", "W", "M", "&", "|"};
+  static constexpr std::string_view token[op_count] = {"f", "t", "",  "!", "X", "N", "F", "G", "^",
+                                                       "i", "e", "U", "R", "W", "M", "&", "|"};
   struct Item {
     const Node* node;     ///< null: print `text`
     std::uint32_t first;  ///< for an n-ary node: print operands first..arity-1
@@ -257,17 +257,6 @@ inline void print_prefix(std::string& out, Formula root) {
         stack.push_back({n->kids[it.first + 1], 0, {}});
       }
       stack.push_back({n->kids[it.first], 0, {}});
-      continue;
-    }
-    if (n->op == Op::strong_next) {
-      // LBT has no strong next: X[!] f = ! X ! f (and ! X g for f = !g).
-      const Node* k = n->kids[0];
-      if (k->op == Op::negation) {
-        stack.push_back({k->kids[0], 0, {}});
-      } else {
-        stack.push_back({k, 0, {}});
-        stack.push_back({nullptr, 0, "!"});
-      }
       continue;
     }
     for (std::uint32_t i = n->arity; i-- > 0;) stack.push_back({n->kids[i], 0, {}});
