@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <tandem/automata/to_dfa.hpp>
+#include <tandem/ltl/aps.hpp>
 #include <tandem/ltl/formula.hpp>
 #include <tandem/plan.hpp>
 
@@ -91,7 +92,8 @@ std::vector<std::uint64_t> trace_letters(const plan::Plan<Place>& p,
 template <class W>
 std::string plan_problems(const W& world, ltl::Formula task, const plan::Plan<std::size_t>& p,
                           plan::Preferences prefs = {}) {
-  const std::vector<std::string> aps{"a", "b", "c", "d", "e"};
+  const std::vector<std::string> aps = ltl::atomic_propositions(task);
+  if (aps.size() > 64) return "too many propositions for the check";
   LtlfEvaluator eval(aps);
   if (!eval.holds(task, trace_letters(p, aps))) return "the LTLf evaluator rejects the trace";
   double last = p.start_time;

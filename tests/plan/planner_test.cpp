@@ -486,3 +486,76 @@ TEST_CASE("Planner: random formulas either get an accepted plan or a reason",
   }
   CHECK(found > 30);
 }
+
+TEST_CASE("Planner: the paper's scenarios (Figure 1 with a preference, the cleanup)",
+          "[plan][planner][paper]") {
+  // Figure 1: F(book & F desk_a) & F(juice & F desk_a); "I'll get the juice myself."
+  plan::GraphWorld w;
+  const auto hall = w.add_place("hall"), shelf = w.add_place("shelf"),
+             fridge = w.add_place("fridge"), desk = w.add_place("desk");
+  w.add_road(hall, shelf, 4);
+  w.add_road(hall, fridge, 3);
+  w.add_road(hall, desk, 5);
+  w.add_road(shelf, desk, 6);
+  w.add_target("book", shelf, 1);
+  w.add_target("juice", fridge, 1);
+  w.add_target("desk_a", desk);
+  w.add_agent("r1", hall);
+  w.add_agent("r2", fridge);
+  w.add_agent("human", desk, /*human=*/true);
+  const auto task = F(ap("book") & F(ap("desk_a"))) & F(ap("juice") & F(ap("desk_a")));
+  const auto dfa = automata::to_dfa(task);
+  const auto prefs = plan::Preferences::from_formula(!ap("juice"));
+  plan::Planner planner(w, plan::paper_cost(hall));
+  for (int k = 0; k < 3; ++k) {
+    plan::Plan<std::size_t> p;
+    if (k == 0) p = planner.plan(dfa, prefs, plan::Greedy{});
+    if (k == 1) p = planner.plan(dfa, prefs, plan::Random{9});
+    if (k == 2) p = planner.plan(dfa, prefs, plan::Optimal{});
+    REQUIRE(p);
+    CHECK(plan::check_plan(dfa, p));
+    CHECK(testing::plan_problems(w, task, p, prefs) == "");
+    double juice = -1, book = -1, desk_a = -1;
+    for (const auto& s : p.steps)
+      for (const auto& a : s.assignments) {
+        if (a.proposition == "juice") {
+          CHECK(w.agent_name(a.agent) == "human");
+          juice = s.time;
+        }
+        if (a.proposition == "book") {
+          CHECK(!w.is_human(a.agent));
+          book = s.time;
+        }
+        if (a.proposition == "desk_a") desk_a = std::max(desk_a, s.time);
+      }
+    CHECK(juice >= 0);
+    CHECK(book >= 0);
+    CHECK(desk_a >= std::max(juice, book));
+  }
+
+  // The cleanup: vacuum before mop, keep out of rooms 1 and 2 (the human cleans them).
+  plan::GraphWorld office;
+  for (int i = 0; i < 6; ++i) office.add_place("p" + std::to_string(i));
+  office.add_road(0, 1, 1);  // 0 - 1 (room1) - 2: the short way
+  office.add_road(1, 2, 1);
+  office.add_road(0, 3, 3);  // 0 - 3 - 4 - 2: around
+  office.add_road(3, 4, 3);
+  office.add_road(4, 2, 3);
+  office.add_road(2, 5, 2);  // 5 is room2
+  office.add_region("room1", {1});
+  office.add_region("room2", {5});
+  office.add_target("vacuum", 2, 4);
+  office.add_target("mop", 2, 3);
+  office.add_agent("r1", 0);
+  const auto cleanup = F(ap("vacuum") & F(ap("mop"))) & G(!ap("room1")) & G(!ap("room2"));
+  const auto cdfa = automata::to_dfa(cleanup);
+  plan::Planner cp(office);
+  const auto p = cp.plan(cdfa, plan::Optimal{});
+  REQUIRE(p);
+  CHECK(plan::check_plan(cdfa, p));
+  REQUIRE(p.steps.size() == 2);
+  CHECK(p.steps[0].props == std::vector<std::string>{"vacuum"});
+  CHECK(p.steps[0].forbidden == std::vector<std::string>{"room1", "room2"});
+  CHECK(p.steps[0].assignments[0].travel == 9.0);  // around room1
+  CHECK(p.makespan == 9.0 + 4.0 + 3.0);
+}

@@ -11,6 +11,15 @@
 /// not working in, and keep out of the step's `forbidden` propositions (the motion
 /// constraints). A step's time is at least one unit after the previous one, so events never
 /// merge. A plan is correct when the DFA accepts that word (`check_plan`).
+///
+/// What the motion layer must honour: while waiting for a step, no agent enters a region of
+/// the step's `forbidden` propositions (those whose truth alone would send the DFA into its
+/// rejecting sink); travel costs are computed on such paths when the World offers
+/// `travel_cost(i, x, y, avoid)`. An agent that arrives early waits outside its target and
+/// makes its proposition true at the step's time. A region the plan does not name that an
+/// agent crosses on its way is not forbidden, so it cannot violate the task, but it may move
+/// the DFA to a state the plan did not foresee: track the real state with a
+/// `automata::Monitor` and replan from it (`Planner::plan(Situation, ...)`) when it differs.
 
 #include <cmath>
 #include <cstddef>
