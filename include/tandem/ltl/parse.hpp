@@ -281,13 +281,13 @@ inline Formula parse_prefix(std::string_view text, const ParseOptions& options) 
         }
         continue;
       }
-      if (t == "t" || grammar::iequals(t, "true")) {
+      if (t == "t" || detail::iequals(t, "true")) {
         values.push_back(Formula::tt());
-      } else if (t == "f" || grammar::iequals(t, "false")) {
+      } else if (t == "f" || detail::iequals(t, "false")) {
         values.push_back(Formula::ff());
       } else {
-        bool identifier = grammar::is_ident_start(t[0]);
-        for (char c : t) identifier = identifier && grammar::is_ident_char(c);
+        bool identifier = detail::is_ident_start(t[0]);
+        for (char c : t) identifier = identifier && detail::is_ident_char(c);
         if (!identifier) {
           throw errors::unexpected(text, offset(tok), errors::cat({"token `", t, "`"}),
                                    "an LBT operator or a proposition");

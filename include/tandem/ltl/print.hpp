@@ -54,6 +54,7 @@
 #include <string_view>
 #include <vector>
 
+#include <tandem/ltl/detail/lexical.hpp>
 #include <tandem/ltl/formula.hpp>
 
 namespace tandem::ltl {
@@ -131,21 +132,6 @@ inline const InfixSpelling& infix_spelling(Syntax syntax) noexcept {
     default:
       return spot;
   }
-}
-
-inline bool is_ident_start(char c) noexcept {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c == '.';
-}
-inline bool is_ident_char(char c) noexcept { return is_ident_start(c) || (c >= '0' && c <= '9'); }
-
-inline bool iequals(std::string_view a, std::string_view b) noexcept {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    char x = a[i];
-    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
-    if (x != b[i]) return false;
-  }
-  return true;
 }
 
 inline void append_quoted(std::string& out, std::string_view name) {

@@ -21,6 +21,7 @@
 
 #include <boost/spirit/home/x3.hpp>
 
+#include <tandem/ltl/detail/lexical.hpp>
 #include <tandem/ltl/formula.hpp>
 #include <tandem/ltl/parse_error.hpp>
 
@@ -31,11 +32,6 @@ namespace x3 = boost::spirit::x3;
 // ---------------------------------------------------------------------------------------
 // Characters and the skipper
 
-constexpr bool is_ident_start(char c) noexcept {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c == '.';
-}
-constexpr bool is_digit(char c) noexcept { return c >= '0' && c <= '9'; }
-constexpr bool is_ident_char(char c) noexcept { return is_ident_start(c) || is_digit(c); }
 constexpr bool is_blank(char c) noexcept {
   return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
 }
@@ -157,16 +153,6 @@ inline const Spelling* match_spelling(std::span<const Spelling> table, const cha
       return &s;
   }
   return nullptr;
-}
-
-inline bool iequals(std::string_view a, std::string_view b) noexcept {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    char x = a[i];
-    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
-    if (x != b[i]) return false;
-  }
-  return true;
 }
 
 /// Words that are operators, not propositions (`true`/`false` in any case are constants).
