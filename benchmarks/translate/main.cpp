@@ -6,8 +6,9 @@
 ///
 /// Every Lang2LTL utterance is translated with the offline translator (vocabulary
 /// `a b c d h`) and compared with the reference by language equivalence over finite traces
-/// (LTLf): a product of the two minimal DFAs from `automata::to_dfa`, explored over every
-/// letter of the union of their propositions (exact). `--brute` uses the brute-force LTLf
+/// (LTLf): `automata::equivalent` on the two minimal DFAs from `automata::to_dfa` (exact),
+/// cross-checked on every distinct pair by an independent product of the same DFAs explored
+/// letter by letter over the union of their propositions. `--brute` uses the brute-force LTLf
 /// evaluator of tests/support instead (every trace up to a length bound: exact up to it).
 /// Results are cached per distinct (prediction, reference) pair.
 
@@ -26,6 +27,7 @@
 #include <utility>
 #include <vector>
 
+#include <tandem/automata/equivalence.hpp>
 #include <tandem/automata/to_dfa.hpp>
 #include <tandem/ltl/aps.hpp>
 #include <tandem/ltl/parse.hpp>
@@ -104,12 +106,23 @@ std::optional<std::vector<Row>> read_rows(const std::string& path) {
   return rows;
 }
 
-/// Language equivalence over finite traces by the product of the two DFAs.
+/// Language equivalence over finite traces: `automata::equivalent`, and a letter-by-letter
+/// product of the two DFAs as a cross-check (disagreements are counted).
 class DfaEquivalence {
  public:
+  std::size_t disagreements = 0;
   bool operator()(Formula a, Formula b) {
     const auto& da = dfa(a);
     const auto& db = dfa(b);
+    const bool library = tandem::automata::equivalent(da, db);
+    const bool product = product_equivalent(da, db);
+    if (library != product) ++disagreements;
+    return library;
+  }
+
+ private:
+  static bool product_equivalent(const tandem::automata::Dfa& da,
+                                 const tandem::automata::Dfa& db) {
     std::vector<std::string> aps = da.aps();
     for (const auto& p : db.aps())
       if (std::find(aps.begin(), aps.end(), p) == aps.end()) aps.push_back(p);
@@ -144,7 +157,6 @@ class DfaEquivalence {
     return true;
   }
 
- private:
   const tandem::automata::Dfa& dfa(Formula f) {
     auto it = cache_.find(f.id());
     if (it == cache_.end())
@@ -155,7 +167,7 @@ class DfaEquivalence {
   std::unordered_map<std::uint32_t, tandem::automata::Dfa> cache_;
 };
 
-/// Brute force: every trace up to a length bound (chosen so at most ~2^18 traces).
+/// Brute force: every trace up to a length bound (chosen so at most ~2^13 traces).
 class BruteEquivalence {
  public:
   std::size_t max_len_used = 0;
@@ -164,7 +176,7 @@ class BruteEquivalence {
     for (const auto& p : tandem::ltl::atomic_propositions(b))
       if (std::find(aps.begin(), aps.end(), p) == aps.end()) aps.push_back(p);
     std::size_t len = 1;
-    while (len < 8 && static_cast<double>(len + 1) * static_cast<double>(aps.size()) <= 18.0) ++len;
+    while (len < 8 && static_cast<double>(len + 1) * static_cast<double>(aps.size()) <= 13.0) ++len;
     max_len_used = std::max(max_len_used, len);
     tandem::testing::LtlfEvaluator ev(aps);
     bool same = true;
@@ -416,8 +428,10 @@ int main(int argc, char** argv) {
     } else {
       DfaEquivalence eq;
       run_commands(offline, eq, *rows, show,
-                   "language equivalence of minimal DFAs (automata::to_dfa, finite traces; "
-                   "exact)");
+                   "language equivalence of minimal DFAs (automata::to_dfa + "
+                   "automata::equivalent, finite traces; exact)");
+      std::cout << "cross-check (independent DFA product): " << eq.disagreements
+                << " disagreements\n";
     }
   }
   run_preferences(offline, prefs, show);

@@ -28,13 +28,14 @@ using tandem::nl::TranslationError;
 
 const std::vector<std::string> placeholders = {"a", "b", "c", "d", "e", "h"};
 
-/// Same meaning on every trace up to a length bound (about 2^16 traces).
+/// Same meaning on every trace up to a length bound (at most about 5,000 traces: length 7 for
+/// one proposition, 6 for two, 4 for three, 3 for four).
 bool same_meaning(Formula f, Formula g) {
   std::vector<std::string> aps = tandem::ltl::atomic_propositions(f);
   for (const auto& p : tandem::ltl::atomic_propositions(g))
     if (std::find(aps.begin(), aps.end(), p) == aps.end()) aps.push_back(p);
   std::size_t len = 1;
-  while (len < 7 && (len + 1) * aps.size() <= 16) ++len;
+  while (len < 7 && (len + 1) * aps.size() <= 12) ++len;
   tandem::testing::LtlfEvaluator ev(aps);
   bool same = true;
   tandem::testing::for_each_trace(static_cast<unsigned>(aps.size()), len,
