@@ -19,10 +19,11 @@
 #include <random>
 #include <sstream>
 #include <string>
-#include <tandem_grid/distance.hpp>
-#include <tandem_grid/grid.hpp>
-#include <tandem_grid/mapf.hpp>
 #include <vector>
+
+#include "tandem_grid/distance.hpp"
+#include "tandem_grid/grid.hpp"
+#include "tandem_grid/mapf.hpp"
 
 using namespace tandem::grid;
 

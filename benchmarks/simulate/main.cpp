@@ -17,10 +17,6 @@
 #include <filesystem>
 #include <random>
 #include <string>
-#include <tandem_grid/grid.hpp>
-#include <tandem_grid/scenario.hpp>
-#include <tandem_grid/simulate.hpp>
-#include <tandem_grid/world.hpp>
 #include <vector>
 
 #include <boost/json/src.hpp>
@@ -28,6 +24,11 @@
 #include <tandem/automata/to_dfa.hpp>
 #include <tandem/ltl/parse.hpp>
 #include <tandem/plan/planner.hpp>
+
+#include "tandem_grid/grid.hpp"
+#include "tandem_grid/scenario.hpp"
+#include "tandem_grid/simulate.hpp"
+#include "tandem_grid/world.hpp"
 
 using namespace tandem;
 using namespace tandem::grid;

@@ -2,6 +2,8 @@
 file(GLOB grid_world_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(grid_world_test_sources)
   tandem_add_test_suite(grid_world_tests ${grid_world_test_sources})
-  # The grid world's headers (examples/grid_world/tandem_grid/).
-  target_include_directories(grid_world_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/grid_world)
+  # The grid world's headers (examples/grid_world/tandem_grid/) and the tool's plan/simulate
+  # commands (examples/cli/plan_command.hpp), tested in-process.
+  target_include_directories(grid_world_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/grid_world
+    ${PROJECT_SOURCE_DIR}/examples)
 endif()

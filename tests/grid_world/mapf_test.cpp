@@ -1,19 +1,20 @@
 // SPDX-License-Identifier: MIT
 /// \file Grid maps, distance fields and the motion layer (prioritized planning, CBS).
 
+#include "tandem_grid/mapf.hpp"
+
 #include <cstdint>
 #include <deque>
 #include <filesystem>
 #include <random>
 #include <string>
-#include <tandem_grid/distance.hpp>
-#include <tandem_grid/grid.hpp>
-#include <tandem_grid/mapf.hpp>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
 #include "grid_world/path_checker.hpp"
+#include "tandem_grid/distance.hpp"
+#include "tandem_grid/grid.hpp"
 
 using namespace tandem::grid;
 namespace tt = tandem::testing;

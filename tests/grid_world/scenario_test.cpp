@@ -1,14 +1,12 @@
 // SPDX-License-Identifier: MIT
 /// \file Scenario files: what a good one gives, and the field every bad one names.
-///
-/// This TU compiles Boost.JSON (header-only mode) for the whole grid_world_tests program.
+
+#include "tandem_grid/scenario.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <tandem_grid/scenario.hpp>
 
-#include <boost/json/src.hpp>
 #include <catch2/catch.hpp>
 
 #include <tandem/ltl/print.hpp>

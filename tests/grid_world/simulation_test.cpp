@@ -6,10 +6,6 @@
 #include <map>
 #include <random>
 #include <string>
-#include <tandem_grid/render.hpp>
-#include <tandem_grid/scenario.hpp>
-#include <tandem_grid/simulate.hpp>
-#include <tandem_grid/world.hpp>
 #include <vector>
 
 #include <boost/json.hpp>
@@ -20,6 +16,10 @@
 #include <tandem/plan/planner.hpp>
 
 #include "grid_world/trace_checker.hpp"
+#include "tandem_grid/render.hpp"
+#include "tandem_grid/scenario.hpp"
+#include "tandem_grid/simulate.hpp"
+#include "tandem_grid/world.hpp"
 
 using namespace tandem;
 using namespace tandem::grid;
