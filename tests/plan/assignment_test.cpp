@@ -116,7 +116,8 @@ TEST_CASE("Concepts: the archetypes model World and Cost, incomplete worlds do n
   static_assert(plan::detail::HasAvoidingTravelCost<plan::GraphWorld>);
   static_assert(!plan::detail::HasAvoidingTravelCost<testing::WorldArchetype>);
   // The planner runs on the archetypes: it asks for nothing more than the concepts.
-  plan::Planner<testing::WorldArchetype, testing::CostArchetype> planner{testing::WorldArchetype{}};
+  const testing::WorldArchetype world{};
+  plan::Planner<testing::WorldArchetype, testing::CostArchetype> planner{world};
   const auto dfa = automata::to_dfa(ltl::finally(ltl::Formula::ap("p")));
   for (int k = 0; k < 3; ++k) {
     plan::Plan<testing::WorldArchetype::Place> p;

@@ -28,9 +28,10 @@
 namespace tandem::plan {
 
 struct Optimal {
-  std::size_t max_nodes = 200'000;  ///< expansions before the search stops (anytime)
-  double max_seconds = 10.0;        ///< wall-clock budget (anytime)
-  bool seed_with_greedy = true;     ///< start from the greedy plan as the incumbent
+  std::size_t max_nodes = 200'000;        ///< expansions before the search stops (anytime)
+  double max_seconds = 10.0;              ///< wall-clock budget (anytime)
+  bool seed_with_greedy = true;           ///< start from the greedy plan as the incumbent
+  std::size_t max_generated = 4'000'000;  ///< stored search nodes: a memory bound (anytime)
 };
 
 namespace detail {
@@ -133,7 +134,7 @@ Plan<typename W::Place> run(const Engine<W>& e, typename Engine<W>::Node root, c
   while (!open.empty()) {
     const Open top = open.top();
     if (incumbent && !better_than_incumbent(top.f, top.travel)) break;  // nothing better left
-    if (expanded >= options.max_nodes ||
+    if (expanded >= options.max_nodes || nodes.size() >= options.max_generated ||
         ((expanded & 63) == 0 &&
          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >
              options.max_seconds)) {

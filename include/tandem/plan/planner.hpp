@@ -51,7 +51,9 @@ class Planner {
  public:
   using Place = typename W::Place;
 
+  /// The planner keeps a reference to `world`, which must outlive it.
   explicit Planner(const W& world, C cost = C{}) : world_(world), cost_(std::move(cost)) {}
+  explicit Planner(const W&& world, C cost = C{}) = delete;  // would dangle
 
   const W& world() const { return world_; }
   const C& cost() const { return cost_; }
