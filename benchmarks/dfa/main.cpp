@@ -54,7 +54,7 @@ double thread_cpu_seconds() {
 struct ProcessResult {
   double seconds = 0;
   double cpu_seconds = 0;  // user + system of the child
-  int status = -1;  // exit status; -1: killed (CPU limit), -2: other failure
+  int status = -1;         // exit status; -1: killed (CPU limit), -2: other failure
   std::string out;
 };
 
@@ -124,9 +124,9 @@ double median_seconds(Fn&& fn, double budget_s = 0.3, int max_reps = 2001) {
   const auto start = Clock::now();
   while (static_cast<int>(t.size()) < max_reps &&
          (t.size() < 3 || seconds_since(start) < budget_s)) {
-    const auto t0 = Clock::now();
+    const double t0 = thread_cpu_seconds();  // CPU time: less disturbed on a shared machine
     fn();
-    t.push_back(seconds_since(t0));
+    t.push_back(thread_cpu_seconds() - t0);
   }
   std::sort(t.begin(), t.end());
   return t[t.size() / 2];
@@ -159,10 +159,11 @@ struct Case {
 Formula ap(const std::string& name) { return Formula::ap(name); }
 Formula p(int i) { return ap("p" + std::to_string(i)); }
 
-std::string tandem_stats(const Options& o, const Formula& f, double& seconds) {
+std::string tandem_stats(const Options& o, const Formula& f, double& seconds, double& cpu) {
   const auto r = run_process({o.tool, "dfa", "--to", "stats", "--quiet", tandem::ltl::to_string(f)},
                              "", 600, std::size_t{8} << 30);
   seconds = r.seconds;
+  cpu = r.cpu_seconds;
   if (r.status != 0) return "failed";
   return r.out.substr(0, r.out.find('\n'));
 }
@@ -248,8 +249,8 @@ void table(const Options& o, const std::string& title, const std::string& anchor
       }
       std::sort(ts.begin(), ts.end());
       std::sort(cs.begin(), cs.end());
-      whole = fmt_time(ts[ts.size() / 2]) + " (cpu " + fmt_time(cs[cs.size() / 2]) + "; " +
-              stats + ")";
+      whole =
+          fmt_time(ts[ts.size() / 2]) + " (cpu " + fmt_time(cs[cs.size() / 2]) + "; " + stats + ")";
     }
     const std::string mona = mona_cell(o, c.f, d.aps());
     std::printf("| %s | %zu | %zu | %s | %s | %s | %s | %s |\n", c.label.c_str(), d.num_states(),
@@ -409,9 +410,10 @@ int main(int argc, char** argv) {
   }
   if (!o.tool.empty() && ::access(o.tool.c_str(), X_OK) != 0) o.tool.clear();
   std::printf("# bench_dfa: minimal DFAs, tandem beside MONA and Spot\n");
-  std::printf("In-process: median thread CPU time of to_dfa (and of to_dfa plus the Boost.Graph\n"
-              "edges). Whole process: wall time, and the child's user+system CPU time, which a\n"
-              "loaded machine disturbs less.\n");
+  std::printf(
+      "In-process: median thread CPU time of to_dfa (and of to_dfa plus the Boost.Graph\n"
+      "edges). Whole process: wall time, and the child's user+system CPU time, which a\n"
+      "loaded machine disturbs less.\n");
   std::printf("tool: %s; MONA: %s; Spot ltlf2dfa: %s; Spot ltl2tgba: %s\n",
               o.tool.empty() ? "not built" : o.tool.c_str(),
               tandem::testing::mona_available() ? tandem::testing::mona_path() : "not installed",
