@@ -47,7 +47,7 @@ struct GroundingOptions {
   /// Nearest matches are accepted up to this edit distance...
   std::size_t max_distance = 2;
   /// ...and up to this fraction of the expression's normalised length.
-  double max_relative_distance = 0.25;
+  double max_relative_distance = 0.2;
   /// Refuse a nearest match that changes a digit ("room 3" is not `room1`).
   bool digits_must_agree = true;
 };
