@@ -20,7 +20,7 @@ endfunction()
 
 option(TANDEM_HEADER_CHECKS "Compile every public header alone" ON)
 
-foreach(stage IN ITEMS ltl automata plan nl grid_world llm_client demo link static readme)
+foreach(stage IN ITEMS ltl automata plan nl grid_world llm_client demo link compile_fail readme)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()
