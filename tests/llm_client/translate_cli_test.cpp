@@ -2,9 +2,6 @@
 /// \file `tandem translate --llm URL` end to end against a loopback model server: lifting,
 /// retries with the error fed back, the key, the model, the timeout, and the exit status.
 
-// g++ 12 at -O3 reports a false -Warray-bounds inside Formula::unop (formula.hpp).
-#pragma GCC diagnostic ignored "-Warray-bounds"
-
 #include <cstdlib>
 #include <sstream>
 #include <string>

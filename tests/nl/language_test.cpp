@@ -1,9 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// \file Answer extraction, lifting and prompts (no parser needed here).
 
-// g++ 12 at -O3 reports a false -Warray-bounds inside Formula::unop (formula.hpp).
-#pragma GCC diagnostic ignored "-Warray-bounds"
-
 #include <algorithm>
 #include <string>
 #include <vector>
