@@ -187,11 +187,9 @@ std::string mona_cell(const Options& o, const Formula& f, const std::vector<std:
     if (r.status != 0) return "out of memory (2 GiB)";
     times.push_back(r.seconds);
     cpus.push_back(r.cpu_seconds);
-    const auto pos = r.out.find("Automaton has ");
-    if (pos != std::string::npos) {
-      const std::size_t n = std::stoul(r.out.substr(pos + 14));
-      states = std::to_string(n) + " (" + std::to_string(n >= 2 ? n - 2 : 0) + "+dummy+sink)";
-    }
+    if (const auto m = tandem::testing::parse_mona_output(r.out, aps))
+      states = std::to_string(m->mona_states) + " = " + std::to_string(m->minimal_states) +
+               " + dummy" + (m->mona_states > m->minimal_states + 1 ? " + sink" : "");
     if (r.seconds > 0.5) break;
   }
   std::remove(file.c_str());
@@ -342,15 +340,19 @@ void random_batch(const Options& o) {
       for (const Formula& f : fs) out << tandem::ltl::to_string(f) << '\n';
     }
     std::vector<double> ts;
+    std::vector<double> cs;
     for (int k = 0; k < 3; ++k) {
       const auto r =
           run_process({o.tool, "dfa", "--to", "stats", "--quiet"}, file, 600, std::size_t{8} << 30);
       ts.push_back(r.seconds);
+      cs.push_back(r.cpu_seconds);
       if (r.status != 0) whole = "failed";
     }
     std::remove(file.c_str());
     std::sort(ts.begin(), ts.end());
-    if (whole != "failed") whole = fmt_time(ts[1]) + " (one process, formulas on stdin)";
+    std::sort(cs.begin(), cs.end());
+    if (whole != "failed")
+      whole = fmt_time(ts[1]) + " (cpu " + fmt_time(cs[1]) + "; one process, formulas on stdin)";
   }
   std::string mona = "skipped";
   if (o.mona && tandem::testing::mona_available()) {

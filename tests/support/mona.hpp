@@ -205,6 +205,9 @@ inline std::size_t index_of(const std::vector<std::string>& v, const std::string
 
 }  // namespace detail
 
+inline std::optional<MonaResult> parse_mona_output(std::string text,
+                                                   const std::vector<std::string>& aps);
+
 /// Run `mona -q -u -w` on the program in a fresh temporary file, with a CPU-time limit of
 /// `timeout_s` seconds (nullopt on timeout or failure). The whole-process way, one call
 /// per formula.
@@ -221,6 +224,12 @@ inline std::optional<MonaResult> run_mona(ltl::Formula f, const std::vector<std:
                                          status);
   std::remove(file.c_str());
   if (status != 0) return std::nullopt;
+  return parse_mona_output(std::move(text), aps);
+}
+
+/// Read the text `mona -q -u -w` printed (nullopt if it has no automaton).
+inline std::optional<MonaResult> parse_mona_output(std::string text,
+                                                   const std::vector<std::string>& aps) {
   std::istringstream in(text);
   std::string line;
   std::vector<std::size_t> order;  // MONA variable k -> proposition index
