@@ -1,0 +1,23 @@
+# The demo end to end: `tandem demo` runs offline, and its trace passes the same checks as
+# every trace (the grid world's independent checker, tests/grid_world/trace_checker.hpp).
+add_executable(demo_trace_check demo_trace_check.cpp)
+target_link_libraries(demo_trace_check PRIVATE tandem::tandem tandem_warnings)
+target_include_directories(demo_trace_check PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+set_target_properties(demo_trace_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+  ${PROJECT_BINARY_DIR}/tests)
+
+if(TANDEM_BUILD_EXAMPLES)
+  set(demo_out ${CMAKE_CURRENT_BINARY_DIR}/demo-out)
+  add_test(NAME "demo: tandem demo runs end to end" COMMAND tandem_cli demo --out ${demo_out})
+  set_tests_properties("demo: tandem demo runs end to end" PROPERTIES
+    FIXTURES_SETUP tandem_demo_out TIMEOUT 600
+    PASS_REGULAR_EXPRESSION "the task is accomplished at step [0-9]+.*saving:")
+  add_test(NAME "demo: its trace passes the trace checks" COMMAND demo_trace_check ${demo_out})
+  set_tests_properties("demo: its trace passes the trace checks" PROPERTIES
+    FIXTURES_REQUIRED tandem_demo_out PASS_REGULAR_EXPRESSION "demo_trace_check: ok")
+  add_test(NAME "demo: --help" COMMAND tandem_cli demo --help)
+  set_tests_properties("demo: --help" PROPERTIES PASS_REGULAR_EXPRESSION "usage: tandem demo")
+  add_test(NAME "demo: a bad --robots is a usage error" COMMAND tandem_cli demo --robots 0)
+  set_tests_properties("demo: a bad --robots is a usage error" PROPERTIES
+    PASS_REGULAR_EXPRESSION "--robots must be a whole number from 1 to 6")
+endif()
