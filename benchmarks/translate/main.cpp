@@ -2,7 +2,7 @@
 /// \file Translation accuracy: commands (Lang2LTL, scored by meaning) and preferences.
 ///
 /// Usage: bench_translate [--data FILE] [--limit N] [--brute] [--show-errors N]
-///                        [--preferences FILE] [--llm URL]
+///                        [--preferences FILE] [--llm URL [--model NAME]]
 ///
 /// Every Lang2LTL utterance is translated with the offline translator (vocabulary
 /// `a b c d h`) and compared with the reference by language equivalence over finite traces
@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -36,6 +37,13 @@
 #include <tandem/nl/translator.hpp>
 
 #include "support/ltlf_eval.hpp"
+
+#if defined(TANDEM_HAS_LLM_CLIENT) && __has_include(<tandem/nl/llm_translator.hpp>)
+#include <tandem/nl/llm_translator.hpp>
+
+#include "llm_client/openai_client.hpp"
+#define TANDEM_BENCH_LLM 1
+#endif
 
 namespace {
 
@@ -121,8 +129,7 @@ class DfaEquivalence {
   }
 
  private:
-  static bool product_equivalent(const tandem::automata::Dfa& da,
-                                 const tandem::automata::Dfa& db) {
+  static bool product_equivalent(const tandem::automata::Dfa& da, const tandem::automata::Dfa& db) {
     std::vector<std::string> aps = da.aps();
     for (const auto& p : db.aps())
       if (std::find(aps.begin(), aps.end(), p) == aps.end()) aps.push_back(p);
@@ -232,7 +239,7 @@ std::vector<PreferenceCase> read_preferences(const std::string& path) {
 /// Scores every row with translator `t` (any `Translator`).
 template <class T, class Equal>
 int run_commands(T& translator, Equal& equal, const std::vector<Row>& rows, std::size_t show,
-                 const char* method) {
+                 const char* method, const char* who = "offline (this run, no training)") {
   static_assert(tandem::nl::check_translator<T>());
   const std::vector<std::string> vocab = {"a", "b", "c", "d", "h"};
   std::map<std::string, Tally> all, valid, fold4;
@@ -255,6 +262,8 @@ int run_commands(T& translator, Equal& equal, const std::vector<Row>& rows, std:
         ++error_kinds[why.find("is not a name") != std::string::npos ? "a word in a place slot"
                       : why.find("is named") != std::string::npos    ? "no place named"
                                                                      : "other"];
+      } catch (const tandem::Error&) {
+        ++error_kinds["other error (e.g. the model server)"];
       }
     }
     auto rit = references.find(r.reference);
@@ -295,7 +304,7 @@ int run_commands(T& translator, Equal& equal, const std::vector<Row>& rows, std:
   }
   const double secs =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "\nLang2LTL lifted, offline translator, scored by " << method << "\n";
+  std::cout << "\nLang2LTL lifted, scored by " << method << "\n";
   std::cout << "rows " << rows.size() << ", distinct utterances " << translations.size()
             << ", distinct (utterance, reference) pairs " << distinct_pairs.size() << " ("
             << rows.size() - distinct_pairs.size() << " duplicate rows), refused " << errors
@@ -318,7 +327,8 @@ int run_commands(T& translator, Equal& equal, const std::vector<Row>& rows, std:
                "0.79 % (2.45 %)\n"
                "  GPT-4, 3 examples per cell          ~72 %              ~63 %            "
                "~29 % (~30 %)\n"
-               "  offline (this run, no training)     "
+               "  "
+            << who << std::string(36 - std::min<std::size_t>(35, std::strlen(who)), ' ')
             << t_valid.pct() << " (valid rows)   -                " << t_fold4.pct()
             << " (fold 4)\n";
   if (!error_kinds.empty()) {
@@ -347,7 +357,7 @@ void run_preferences(T& translator, const std::string& path, std::size_t show) {
       got = tandem::ltl::to_string(f);
       auto want = tandem::ltl::try_parse(c.expected);
       ok = want && *want.formula == f;
-    } catch (const tandem::nl::TranslationError&) {
+    } catch (const tandem::Error&) {
     }
     by_tasks[c.tasks].add(ok);
     by_structure[c.structure].add(ok);
@@ -378,6 +388,7 @@ int main(int argc, char** argv) {
   std::size_t limit = 0, show = 0;
   bool brute = false;
   std::optional<std::string> llm;
+  std::string model;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -406,12 +417,44 @@ int main(int argc, char** argv) {
     }
   }
   if (llm) {
-    // Hook for the LLM translator: construct `tandem::nl::LlmTranslator<Client>` with the
-    // OpenAI-compatible client of examples/llm_client (link `tandem_llm_client`) and pass
-    // it to run_commands / run_preferences below in place of the offline translator.
-    std::cerr << "bench_translate: --llm is not wired into this benchmark yet (see the hook "
-                 "in benchmarks/translate/main.cpp); running the offline translator only\n";
+#ifdef TANDEM_BENCH_LLM
+    // The same scoring with an LLM behind any OpenAI-compatible server (one request per
+    // distinct utterance: use --limit for a sample).
+    tandem::llm_client::ClientOptions options;
+    options.base_url = *llm;
+    options.model = model;
+    options.timeout = std::chrono::milliseconds(60'000);
+    tandem::nl::LlmTranslator<tandem::llm_client::OpenAiClient> translator{
+        tandem::llm_client::OpenAiClient(options)};
+    try {  // one probe first: a server that is down is one clear error, not 50,000
+      translator.translate({"visit a", tandem::nl::TextKind::command, {"a"}});
+    } catch (const tandem::nl::TranslationError& e) {
+      if (e.reason().rfind("the model server failed", 0) == 0) {
+        std::cerr << "bench_translate: the model server at " << *llm
+                  << " does not answer: " << e.reason() << "\n";
+        return 1;
+      }
+    } catch (const tandem::Error& e) {
+      std::cerr << "bench_translate: the model server at " << *llm
+                << " does not answer: " << e.what() << "\n";
+      return 1;
+    }
+    auto llm_rows = read_rows(data);
+    if (!llm_rows) {
+      std::cout << "Lang2LTL data not found at " << data << ": command benchmark skipped\n";
+    } else {
+      if (limit > 0 && llm_rows->size() > limit) llm_rows->resize(limit);
+      DfaEquivalence eq;
+      run_commands(translator, eq, *llm_rows, show, "language equivalence of minimal DFAs",
+                   "LLM (this run)");
+    }
+    run_preferences(translator, prefs, show);
+    return 0;
+#else
+    std::cerr << "bench_translate: --llm needs the LLM client (configure with "
+                 "TANDEM_BUILD_EXAMPLES=ON so that the tandem_llm_client target exists)\n";
     return 2;
+#endif
   }
   tandem::nl::OfflineTranslator offline;
   auto rows = read_rows(data);
