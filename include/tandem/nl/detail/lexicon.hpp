@@ -7,6 +7,7 @@
 /// the symbols it stands for. Phrases match longest first, so "stay away from" is an
 /// avoidance and "stay" alone is waiting.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
