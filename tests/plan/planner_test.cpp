@@ -183,6 +183,40 @@ TEST_CASE("Planner: forbidden regions are motion constraints and never become tr
   CHECK(!none.failure.empty());
 }
 
+TEST_CASE("Planner: the human works inside a region the robots must avoid",
+          "[plan][planner][avoidance][preferences]") {
+  // CLI.md: a region is true where a robot stands, not the human. The paper's example:
+  // "I'll clean room 1 myself; the robots must not go there".
+  plan::GraphWorld w;
+  const auto hall = w.add_place("hall");
+  const auto room = w.add_place("room1");
+  w.add_road(hall, room, 3);
+  w.add_region("room1", {room});
+  w.add_target("vacuum", room, 2);
+  w.add_agent("r", hall);
+  w.add_agent("human", hall, /*human=*/true);
+  plan::Planner planner(w);
+  const auto dfa = automata::to_dfa(F(ap("vacuum")) & G(!ap("room1")));
+  const auto prefs = plan::Preferences::from_formula(!ap("vacuum"));
+  for (int k = 0; k < 3; ++k) {
+    plan::Plan<std::size_t> p;
+    if (k == 0) p = planner.plan(dfa, prefs, plan::Greedy{});
+    if (k == 1) p = planner.plan(dfa, prefs, plan::Random{5});
+    if (k == 2) p = planner.plan(dfa, prefs, plan::Optimal{});
+    REQUIRE(p);
+    CHECK(plan::check_plan(dfa, p));
+    REQUIRE(p.steps.size() == 1);
+    CHECK(p.steps[0].props == std::vector<std::string>{"vacuum"});
+    CHECK(w.is_human(p.steps[0].assignments.at(0).agent));
+    CHECK(p.makespan == 5.0);
+  }
+  // Without the preference a robot would have to enter room1: no plan, with a reason.
+  const auto robots_only =
+      planner.plan(dfa, plan::Preferences::from_formula(ap("vacuum")), plan::Greedy{});
+  CHECK(!robots_only);
+  CHECK(!robots_only.failure.empty());
+}
+
 namespace {
 
 // An exhaustive planner written independently of the engine, over the same model: each step

@@ -11,26 +11,35 @@
 /// (`std::size_t`, `0 <= i < w.agent_count()`), `p` a proposition name (`std::string_view`),
 /// `x`, `y` values of `W::Place`.
 ///
-/// | expression                 | type / requirement                        | meaning |
-/// |----------------------------|-------------------------------------------|---------|
-/// | `typename W::Place`        | `std::regular`                            | a place an agent can
-/// stand at | | `w.agent_count()`          | convertible to `std::size_t`              | robots and
-/// (optionally) the human | | `w.agent_name(i)`          | convertible to `std::string` | for plans
-/// and messages | | `w.is_human(i)`            | convertible to `bool`                     | the
-/// human does the tasks robots must not do | | `w.start(i)`               | convertible to
-/// `W::Place`                 | where agent `i` is at time 0 | | `w.propositions()`         | input
-/// range of things convertible to `std::string_view` | the world's vocabulary | | `w.targets(p)` |
-/// input range of `Target<W::Place>`-like (`.place`, `.duration`) | where `p` can be made true and
-/// how long the work takes there (0: a visit) | | `w.can_do(i, p)`           | convertible to
-/// `bool`                     | whether agent `i` is able to make `p` true | | `w.travel_cost(i, x,
-/// y)`   | convertible to `double`                   | time for agent `i` to go from `x` to `y`;
-/// `+infinity` when unreachable | | `w.regions_at(x)`          | input range of things convertible
-/// to `std::string_view` | the propositions true while an agent stands at `x` |
+/// | expression               | requirement                        | meaning                       |
+/// |--------------------------|------------------------------------|-------------------------------|
+/// | `typename W::Place`      | `std::regular`                     | a place an agent can stand at |
+/// | `w.agent_count()`        | convertible to `std::size_t`       | robots and (optionally) the   |
+/// |                          |                                    | human                         |
+/// | `w.agent_name(i)`        | convertible to `std::string`       | for plans and messages        |
+/// | `w.is_human(i)`          | convertible to `bool`              | the human does the tasks      |
+/// |                          |                                    | robots must not do            |
+/// | `w.start(i)`             | convertible to `W::Place`          | where agent `i` is at time 0  |
+/// | `w.propositions()`       | input range of names (convertible  | the world's vocabulary        |
+/// |                          | to `std::string_view`)             |                               |
+/// | `w.targets(p)`           | input range of `Target<W::Place>`- | where `p` can be made true,   |
+/// |                          | like values (`.place`, `.duration`)| and the work it takes there   |
+/// |                          |                                    | (0: a visit)                  |
+/// | `w.can_do(i, p)`         | convertible to `bool`              | agent `i` is able to make `p` |
+/// |                          |                                    | true                          |
+/// | `w.travel_cost(i, x, y)` | convertible to `double`            | time for agent `i` from `x`   |
+/// |                          |                                    | to `y`; `+inf` if unreachable |
+/// | `w.regions_at(x)`        | input range of names               | the propositions true while a |
+/// |                          |                                    | robot (not the human) stands  |
+/// |                          |                                    | at `x`                        |
 ///
 /// Optional (used when present, detected with `detail::HasAvoidingTravelCost`):
 ///
-/// | `w.travel_cost(i, x, y, avoid)` | convertible to `double` | as above, on a path that enters no
-/// place whose `regions_at` meets `avoid` (`const std::vector<std::string>&`, sorted) |
+/// | expression                      | requirement             | meaning                        |
+/// |---------------------------------|-------------------------|--------------------------------|
+/// | `w.travel_cost(i, x, y, avoid)` | convertible to `double` | as above, on a path that enters|
+/// |                                 |                         | no place whose `regions_at`    |
+/// |                                 |                         | meets `avoid` (sorted names)   |
 ///
 /// Times and travel costs share one unit: one step of the trace (CLI.md). Travel costs are
 /// non-negative; `travel_cost(i, x, x)` is 0.
@@ -45,10 +54,9 @@
 /// of `tandem/plan/cost_terms.hpp` compose by weights:
 /// `auto cost = 1.0 * makespan() + 0.3 * travel() + 0.1 * remoteness(centre);`
 ///
-/// | expression | type            | meaning |
-/// |------------|-----------------|---------|
-/// | `c(step)`  | convertible to `double` | the score of the joint step; finite for a feasible step
-/// |
+/// | expression | requirement             | meaning                                           |
+/// |------------|-------------------------|---------------------------------------------------|
+/// | `c(step)`  | convertible to `double` | the score of the joint step; finite when feasible |
 ///
 /// Class templates take unconstrained parameters and check these parts one by one in
 /// `static_assert`s so that a failure names the concept and the missing member.

@@ -530,6 +530,7 @@ double Engine<W>::travel(std::size_t agent, std::size_t from_site, std::size_t p
                          Mask avoid) const {
   const std::size_t to = target_site_[prop][t];
   if (from_site == to) return 0.0;
+  if (human_[agent]) avoid = 0;  // regions are true where robots stand: the human goes anywhere
   const TravelKey key{(static_cast<std::uint64_t>(agent) << 40) |
                           (static_cast<std::uint64_t>(from_site) << 20) | to,
                       avoid};
@@ -557,7 +558,8 @@ typename Engine<W>::Best Engine<W>::best_target(const Node& n, std::size_t prop,
   const Mask bit = Mask{1} << prop;
   for (std::size_t t = 0; t < targets_[prop].size(); ++t) {
     // A target inside a region that is forbidden now is of no use.
-    if ((target_letter_[prop][t] & ~bit & avoid) != 0) continue;
+    // (The human makes no region true, so any target serves it.)
+    if (!human_[agent] && (target_letter_[prop][t] & ~bit & avoid) != 0) continue;
     const double tr = travel(agent, n.site[agent], prop, t, avoid | n.since[agent]);
     if (!std::isfinite(tr)) continue;
     const double f = n.ready[agent] + tr + targets_[prop][t].duration;
@@ -585,7 +587,8 @@ std::optional<typename Engine<W>::Step> Engine<W>::evaluate(
     const double arrive = n.ready[c.agent] + tr;
     t_event = std::max(t_event, arrive + targets_[c.prop][c.target].duration);
     s.items.push_back({c.prop, c.agent, c.target, n.ready[c.agent], arrive, tr});
-    s.letter |= target_letter_[c.prop][c.target];
+    // A region is true where a robot stands (CLI.md), not where the human does.
+    s.letter |= human_[c.agent] ? Mask{1} << c.prop : target_letter_[c.prop][c.target];
     s.travel += tr;
   }
   if (seen != set) return std::nullopt;
@@ -649,7 +652,8 @@ typename Engine<W>::Node Engine<W>::root(const Situation<Place>& sit,
   }
   if (sit.team.at_start) {
     Mask l0 = 0;
-    for (std::size_t i = 0; i < agent_count_; ++i) l0 |= site_letter_[n.site[i]];
+    for (std::size_t i = 0; i < agent_count_; ++i)
+      if (!human_[i]) l0 |= site_letter_[n.site[i]];  // the human makes no region true
     start_letter = l0;
     auto q = successor(n.q, l0);
     if (!q) {
