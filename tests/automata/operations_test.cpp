@@ -1,9 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// \file Operations (product, complement, equivalence), output formats, and MONA.
 
-// g++ 12 warns falsely on `"p" + std::to_string(i)` at -O3 (GCC bug 105329).
-#pragma GCC diagnostic ignored "-Wrestrict"
-
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>

@@ -1,9 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// \file to_dfa against the brute-force LTLf evaluator, minimality, regressions, bad input.
 
-// g++ 12 warns falsely on `"p" + std::to_string(i)` at -O3 (GCC bug 105329).
-#pragma GCC diagnostic ignored "-Wrestrict"
-
 #include <cstdint>
 #include <cstdlib>
 #include <map>

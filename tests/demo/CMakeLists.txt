@@ -15,6 +15,16 @@ if(TANDEM_BUILD_EXAMPLES)
   add_test(NAME "demo: its trace passes the trace checks" COMMAND demo_trace_check ${demo_out})
   set_tests_properties("demo: its trace passes the trace checks" PROPERTIES
     FIXTURES_REQUIRED tandem_demo_out PASS_REGULAR_EXPRESSION "demo_trace_check: ok")
+  # The animation and the report in a real browser (grid-world issue): no console error, and
+  # a screenshot of the map (look at it: build/tests/demo/*.png).
+  foreach(page IN ITEMS run report)
+    add_test(NAME "demo: ${page}.html loads in headless Chromium"
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_html_in_chromium.sh ${demo_out}/${page}.html
+        ${CMAKE_CURRENT_BINARY_DIR}/${page}.png)
+    set_tests_properties("demo: ${page}.html loads in headless Chromium" PROPERTIES
+      FIXTURES_REQUIRED tandem_demo_out SKIP_RETURN_CODE 77
+      PASS_REGULAR_EXPRESSION "no console message" RUN_SERIAL TRUE)
+  endforeach()
   add_test(NAME "demo: --help" COMMAND tandem_cli demo --help)
   set_tests_properties("demo: --help" PROPERTIES PASS_REGULAR_EXPRESSION "usage: tandem demo")
   add_test(NAME "demo: a bad --robots is a usage error" COMMAND tandem_cli demo --robots 0)
