@@ -50,12 +50,7 @@
 #include "grid_world/tandem_grid/simulate.hpp"
 #include "grid_world/tandem_grid/world.hpp"
 #include "plan_command.hpp"
-
-#if defined(TANDEM_HAS_LLM_CLIENT)
-#include <tandem/nl/llm_translator.hpp>
-
-#include "llm_client/openai_client.hpp"
-#endif
+#include "translate_command.hpp"
 
 namespace tandem::cli {
 
@@ -460,13 +455,7 @@ inline int run_demo_command(const std::vector<std::string>& argv, std::istream&,
 #endif
   if (url) {
 #if defined(TANDEM_HAS_LLM_CLIENT)
-    llm_client::ClientOptions options;
-    try {
-      options.base_url = llm_client::parse_url(*url).to_string();
-    } catch (const llm_client::UrlError& e) {
-      throw UsageError(std::string("--llm: ") + e.what());
-    }
-    options.model = model;
+    const llm_client::ClientOptions options = llm_client_options(*url, model);
     client.emplace(options);
     llm.emplace(*client);
     translator_name = "the model at " + options.base_url;

@@ -37,6 +37,22 @@
 
 namespace tandem::cli {
 
+#if defined(TANDEM_HAS_LLM_CLIENT)
+/// The HTTP client's options for `--llm URL --model NAME` (a bad URL is a usage error);
+/// shared by every subcommand that can ask a model server.
+inline llm_client::ClientOptions llm_client_options(const std::string& url,
+                                                    const std::string& model) {
+  llm_client::ClientOptions options;
+  try {
+    options.base_url = llm_client::parse_url(url).to_string();
+  } catch (const llm_client::UrlError& e) {
+    throw UsageError(std::string("--llm: ") + e.what());
+  }
+  options.model = model;
+  return options;
+}
+#endif
+
 namespace detail::translate {
 
 inline void usage(std::ostream& out) {
@@ -150,13 +166,7 @@ inline int run_translate_command(const std::vector<std::string>& argv, std::istr
 
   if (url) {
 #if defined(TANDEM_HAS_LLM_CLIENT)
-    llm_client::ClientOptions options;
-    try {
-      options.base_url = llm_client::parse_url(*url).to_string();
-    } catch (const llm_client::UrlError& e) {
-      throw UsageError(std::string("--llm: ") + e.what());
-    }
-    options.model = model;
+    llm_client::ClientOptions options = llm_client_options(*url, model);
     options.timeout = std::chrono::milliseconds(static_cast<long long>(timeout * 1000.0));
     llm_client::OpenAiClient client(options);
     nl::LlmTranslator<llm_client::OpenAiClient&> translator(client);
