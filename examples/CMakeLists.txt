@@ -1,4 +1,4 @@
-foreach(example IN ITEMS grid_world llm_client cli)
+foreach(example IN ITEMS grid_world llm_client cli tour)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${example}/CMakeLists.txt)
     add_subdirectory(${example})
   endif()
