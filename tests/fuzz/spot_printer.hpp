@@ -178,9 +178,11 @@ class SpotPrinter {
         out += s;
         // A letter operator before a digit would glue into a proposition (`F0`).
         const ltl::Formula k = f[0];
-        if (s.back() != ' ' && (s.back() == 'X' || s.back() == 'F' || s.back() == 'G') &&
-            k.is_constant())
-          out += ' ';
+        // Nor may it glue into the constant: F then `alse` reads `False` (found by the fuzzer).
+        const bool letter = s.back() == 'X' || s.back() == 'F' || s.back() == 'G';
+        const bool makes_constant =
+            k.is_ap() && lower(std::string(1, s.back()) + std::string(k.ap_name())) == "false";
+        if (s.back() != ' ' && letter && (k.is_constant() || makes_constant)) out += ' ';
         print(k, 6, out);
         break;
       }
