@@ -247,17 +247,28 @@ inline Dfa product(const Dfa& a, const Dfa& b, Combine how) {
                           [](std::uint32_t) { return std::optional<ltl::Formula>{}; });
 }
 
-inline Dfa complement(const Dfa& a) {
-  std::vector<std::string> aps = a.aps();
-  std::vector<std::uint32_t> vars(aps.size());
+namespace detail {
+
+/// `a`'s states and diagrams, over its own propositions, loaded into `ts` (acceptance
+/// flipped when `flip`); the shared first half of complement and minimize.
+inline Operand load_states(const Dfa& a, TransitionSystem& ts, bool flip) {
+  std::vector<std::uint32_t> vars(a.aps().size());
   for (std::size_t i = 0; i < vars.size(); ++i) vars[i] = static_cast<std::uint32_t>(i);
-  detail::TransitionSystem ts;
-  const detail::Operand op = detail::load(a, vars, ts.dd);
+  Operand op = load(a, vars, ts.dd);
   for (std::size_t s = 0; s < op.roots.size(); ++s) {
-    ts.add_state(op.accepting[s] == 0);  // the sink becomes accepting
+    ts.add_state((op.accepting[s] != 0) != flip);
     ts.roots[s] = op.roots[s];
   }
   ts.initial = op.initial;
+  return op;
+}
+
+}  // namespace detail
+
+inline Dfa complement(const Dfa& a) {
+  std::vector<std::string> aps = a.aps();
+  detail::TransitionSystem ts;
+  detail::load_states(a, ts, /*flip=*/true);  // the sink becomes accepting
   ts.dead = ts.add_state(false);
   ts.roots[ts.dead] = ts.dd.leaf(ts.dead);
   return detail::minimise(std::move(aps), ts,
@@ -266,15 +277,8 @@ inline Dfa complement(const Dfa& a) {
 
 inline Dfa minimize(const Dfa& a) {
   std::vector<std::string> aps = a.aps();
-  std::vector<std::uint32_t> vars(aps.size());
-  for (std::size_t i = 0; i < vars.size(); ++i) vars[i] = static_cast<std::uint32_t>(i);
   detail::TransitionSystem ts;
-  const detail::Operand op = detail::load(a, vars, ts.dd);
-  for (std::size_t s = 0; s < op.roots.size(); ++s) {
-    ts.add_state(op.accepting[s] != 0);
-    ts.roots[s] = op.roots[s];
-  }
-  ts.initial = op.initial;
+  const detail::Operand op = detail::load_states(a, ts, /*flip=*/false);
   ts.dead = op.sink;
   return detail::minimise(std::move(aps), ts, [&](std::uint32_t s) -> std::optional<ltl::Formula> {
     if (s < a.num_states()) return a.formula(s);

@@ -46,8 +46,7 @@ Plan<typename W::Place> run(const Engine<W>& e, typename Engine<W>::Node node, c
   using Choice = typename Engine<W>::Choice;
   SplitMix rng{options.seed};
   std::set<std::vector<std::size_t>> visited{node.q};
-  std::size_t limit = options.max_steps;
-  if (limit == 0) limit = 64 + 8 * (e.prop_count() + 1) * (e.agent_count() + 1);
+  const std::size_t limit = e.step_limit(options.max_steps);
   std::size_t iterations = 0;
   while (!e.accepting(node.q)) {
     if (++iterations > limit) {

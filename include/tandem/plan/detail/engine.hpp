@@ -153,6 +153,11 @@ class Engine {
 
   // --- the model ---
   std::size_t prop_count() const { return names_.size(); }
+  /// The steps a forward strategy may take before it gives up: `requested`, or (0) a bound
+  /// from the numbers of propositions and agents.
+  std::size_t step_limit(std::size_t requested) const {
+    return requested != 0 ? requested : 64 + 8 * (prop_count() + 1) * (agent_count() + 1);
+  }
   const std::string& name(std::size_t bit) const { return names_[bit]; }
   std::size_t agent_count() const { return agent_count_; }
   const W& world() const { return world_; }
