@@ -1,15 +1,24 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// \file The interned formula nodes and the one table that owns them (internal).
+/// \file The interned formula nodes and the one table that owns them
+/// (internal).
 
 #include <algorithm>
+#include <atomic>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <string_view>
 #include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include <tandem/config.hpp>
 
@@ -22,7 +31,8 @@ enum class Op : std::uint8_t {
   ap,              ///< atomic proposition
   negation,        ///< !f
   next,            ///< X f: weak next (true at the last position of a finite trace)
-  strong_next,     ///< X[!] f: strong next (false at the last position); the paper's N
+  strong_next,     ///< X[!] f: strong next (false at the last position); the
+                   ///< paper's N
   finally,         ///< F f
   globally,        ///< G f
   exclusive_or,    ///< f xor g
@@ -63,8 +73,9 @@ enum PropertyBit : std::uint8_t {
   prop_has_next = 1U << 4,  ///< contains X or X[!]
 };
 
-/// An immutable formula node. Nodes are created only by the table below, never freed
-/// while the program runs, and never change: a `const Node*` is a formula's identity.
+/// An immutable formula node. Nodes are created only by the table below, never
+/// freed while the program runs, and never change: a `const Node*` is a
+/// formula's identity.
 struct Node {
   Op op;
   std::uint8_t props;
@@ -94,53 +105,167 @@ inline std::uint64_t structural_hash(Op op, const Node* const* kids, std::uint32
   return h;
 }
 
-/// The program-wide table of interned nodes. Thread-safe: every lookup-or-insert holds
-/// one mutex, so formulas may be built from several threads at once.
+/// Zero-filled memory for the table's big arrays, from the system's pages. On
+/// Linux a region of 2 MiB or more is aligned to 2 MiB and asks for transparent
+/// huge pages, so that filling it costs one page fault per 2 MiB instead of one
+/// per 4 KiB (page faults were a fifth of the time spent building a large set
+/// of formulas). Throws std::bad_alloc.
+inline void* allocate_pages(std::size_t bytes) {
+#if defined(__linux__)
+  constexpr std::size_t huge = std::size_t{1} << 21U;
+  if (bytes >= huge) {
+    const std::size_t length = bytes + huge;
+    void* raw = ::mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (raw == MAP_FAILED) throw std::bad_alloc();
+    const auto start = reinterpret_cast<std::uintptr_t>(raw);
+    const std::uintptr_t aligned = (start + huge - 1) & ~(std::uintptr_t{huge} - 1);
+    if (aligned != start) ::munmap(raw, aligned - start);
+    const std::size_t tail = (start + length) - (aligned + bytes);
+    if (tail != 0) ::munmap(reinterpret_cast<void*>(aligned + bytes), tail);
+    void* p = reinterpret_cast<void*>(aligned);
+    ::madvise(p, bytes, MADV_HUGEPAGE);  // a hint: without it, ordinary pages
+    return p;
+  }
+#endif
+  void* p = std::calloc(bytes, 1);
+  if (p == nullptr) throw std::bad_alloc();
+  return p;
+}
+
+/// Returns memory from allocate_pages.
+inline void free_pages(void* p, std::size_t bytes) noexcept {
+#if defined(__linux__)
+  if (bytes >= (std::size_t{1} << 21U)) {
+    ::munmap(p, bytes);
+    return;
+  }
+#endif
+  std::free(p);
+}
+
+/// A simple lock for the table: one atomic exchange to take it and a store to
+/// release it when uncontended (std::mutex costs two calls and two atomic
+/// operations per lookup); a waiter spins briefly, then sleeps on the futex
+/// (C++20 atomic wait).
+class TableLock {
+ public:
+  void lock() noexcept {
+    std::uint32_t expected = 0;
+    if (state_.compare_exchange_strong(expected, 1, std::memory_order_acquire)) return;
+    lock_slow();
+  }
+  void unlock() noexcept {
+    if (state_.exchange(0, std::memory_order_release) == 2) state_.notify_one();
+  }
+
+ private:
+  void lock_slow() noexcept {
+    for (int i = 0; i < 64; ++i) {
+      std::uint32_t expected = 0;
+      if (state_.load(std::memory_order_relaxed) == 0 &&
+          state_.compare_exchange_weak(expected, 1, std::memory_order_acquire))
+        return;
+    }
+    // 2: locked, and someone may be waiting (the unlocker then wakes one).
+    while (state_.exchange(2, std::memory_order_acquire) != 0) state_.wait(2);
+  }
+  std::atomic<std::uint32_t> state_{0};
+};
+
+/// The program-wide table of interned nodes. Thread-safe: every
+/// lookup-or-insert holds one lock, so formulas may be built from several
+/// threads at once.
 class NodeTable {
  public:
-  NodeTable() { slots_.assign(std::size_t{1} << 14U, Slot{}); }
+  NodeTable() {
+    capacity_ = std::size_t{1} << 14U;
+    slots_ = static_cast<Slot*>(allocate_pages(capacity_ * sizeof(Slot)));
+  }
   NodeTable(const NodeTable&) = delete;
   NodeTable& operator=(const NodeTable&) = delete;
+  ~NodeTable() {
+    free_pages(slots_, capacity_ * sizeof(Slot));
+    for (std::size_t b = 0; b < block_count; ++b) {
+      if (blocks_[b] != nullptr) free_pages(blocks_[b], block_size(b) * sizeof(Node));
+    }
+    for (const Chunk& c : chunks_) free_pages(c.data, c.size);
+  }
 
-  /// The unique node with these fields (children already canonical), created if new.
+  /// The unique node with these fields (children already canonical), created if
+  /// new.
   const Node* intern(Op op, const Node* const* kids, std::uint32_t arity, std::string_view name,
                      std::uint8_t props) {
     const std::uint64_t h = structural_hash(op, kids, arity, name);
-    // A slot is 8 bytes: 32 bits of the hash (which also place the slot) and the node's id,
-    // so probing and growing touch no node and the table stays small in the cache.
+    // A slot is 8 bytes: 32 bits of the hash (which also place the slot) and
+    // the node's id (whose address is computed from it), so probing and growing
+    // touch no node and the table stays small in the cache.
     const auto tag = static_cast<std::uint32_t>(h >> 32U);
-    std::lock_guard<std::mutex> lock(mutex_);
-    const std::size_t mask = slots_.size() - 1;
+    std::lock_guard<TableLock> lock(lock_);
+    const std::size_t mask = capacity_ - 1;
     std::size_t i = tag & mask;
     for (; slots_[i].id_plus_one != 0; i = (i + 1) & mask) {
       if (slots_[i].tag != tag) continue;
-      const Node* n = nodes_[slots_[i].id_plus_one - 1];
-      if (n->hash == h && n->op == op && n->arity == arity && n->name == name &&
-          std::equal(kids, kids + arity, n->kids))
+      const Node* n = node_at(slots_[i].id_plus_one - 1);
+      if (n->hash == h && n->op == op && n->arity == arity && same_kids(kids, n->kids, arity) &&
+          n->name == name)
         return n;
     }
-    if (nodes_.size() >= 0xffffffffULL) throw Error("the formula table is full (2^32 nodes)");
-    Node* n = make_node(op, kids, arity, name, props, h);
-    nodes_.push_back(n);
-    slots_[i] = Slot{tag, static_cast<std::uint32_t>(nodes_.size())};
-    if (nodes_.size() * 2 > slots_.size()) grow();
+    if (count_ >= 0xffffffffULL) throw Error("the formula table is full (2^32 nodes)");
+    const Node* n = make_node(op, kids, arity, name, props, h);
+    ++count_;
+    slots_[i] = Slot{tag, static_cast<std::uint32_t>(count_)};
+    if (count_ * 2 > capacity_) grow();
     return n;
   }
 
   /// Number of distinct nodes built so far.
   std::size_t size() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return nodes_.size();
+    std::lock_guard<TableLock> lock(lock_);
+    return count_;
   }
 
  private:
+  // Nodes are stored by id in blocks that double in size (block b holds 1024 <<
+  // b nodes), so a node's address follows from its id and no index of pointers
+  // is needed.
+  static constexpr std::size_t first_block_bits = 10;
+  static constexpr std::size_t block_count = 33 - first_block_bits;
+  static constexpr std::size_t block_size(std::size_t b) noexcept {
+    return std::size_t{1} << (first_block_bits + b);
+  }
+
+  Node* node_at(std::uint64_t id) const noexcept {
+    const std::uint64_t x = id + block_size(0);
+    const auto b = static_cast<std::size_t>(std::bit_width(x)) - 1 - first_block_bits;
+    return blocks_[b] + (x - block_size(b));
+  }
+
+  static bool same_kids(const Node* const* a, const Node* const* b, std::uint32_t arity) noexcept {
+    for (std::uint32_t i = 0; i < arity; ++i) {
+      if (a[i] != b[i]) return false;
+    }
+    return true;
+  }
+
   Node* make_node(Op op, const Node* const* kids, std::uint32_t arity, std::string_view name,
                   std::uint8_t props, std::uint64_t h) {
-    auto* mem = static_cast<Node*>(allocate(sizeof(Node), alignof(Node)));
+    const std::uint64_t id = count_;
+    const std::uint64_t x = id + block_size(0);
+    const auto b = static_cast<std::size_t>(std::bit_width(x)) - 1 - first_block_bits;
+    if (blocks_[b] == nullptr) {
+      blocks_[b] = static_cast<Node*>(allocate_pages(block_size(b) * sizeof(Node)));
+    }
+    Node* mem = blocks_[b] + (x - block_size(b));
     const Node** k = nullptr;
+    std::uint64_t size = 1;
+    std::uint32_t depth = 0;
     if (arity != 0) {
       k = static_cast<const Node**>(allocate(sizeof(const Node*) * arity, alignof(const Node*)));
-      std::copy(kids, kids + arity, k);
+      for (std::uint32_t i = 0; i < arity; ++i) {
+        k[i] = kids[i];
+        size += kids[i]->tree_size;
+        depth = std::max(depth, kids[i]->depth);
+      }
     }
     std::string_view stored;
     if (!name.empty()) {
@@ -148,17 +273,11 @@ class NodeTable {
       std::memcpy(chars, name.data(), name.size());
       stored = std::string_view(chars, name.size());
     }
-    std::uint64_t size = 1;
-    std::uint32_t depth = 0;
-    for (std::uint32_t i = 0; i < arity; ++i) {
-      size += kids[i]->tree_size;
-      depth = std::max(depth, kids[i]->depth);
-    }
     constexpr std::uint64_t max32 = 0xffffffffULL;
     return new (mem) Node{op,
                           props,
                           arity,
-                          static_cast<std::uint32_t>(nodes_.size()),
+                          static_cast<std::uint32_t>(id),
                           static_cast<std::uint32_t>(std::min(size, max32)),
                           depth + 1,
                           h,
@@ -166,49 +285,64 @@ class NodeTable {
                           stored};
   }
 
+  /// Bump allocation of children arrays and names, in chunks that double up to
+  /// 4 MiB.
   void* allocate(std::size_t bytes, std::size_t align) {
     std::size_t offset = (used_ + align - 1) & ~(align - 1);
-    if (chunks_.empty() || offset + bytes > chunk_capacity_) {
-      // Chunks double up to 4 MiB and are not zero-filled: every byte is written before use.
-      if (!chunks_.empty() && chunk_capacity_ < max_chunk_size_) chunk_capacity_ *= 2;
-      chunk_capacity_ = std::max(chunk_capacity_, bytes);
-      chunks_.push_back(std::make_unique_for_overwrite<std::byte[]>(chunk_capacity_));
+    if (chunks_.empty() || offset + bytes > chunks_.back().size) {
+      std::size_t size = chunks_.empty() ? std::size_t{1} << 16U : chunks_.back().size;
+      if (!chunks_.empty() && size < max_chunk_size_) size *= 2;
+      size = std::max(size, bytes);
+      chunks_.reserve(chunks_.size() + 1);
+      chunks_.push_back(Chunk{static_cast<std::byte*>(allocate_pages(size)), size});
       offset = 0;
     }
     used_ = offset + bytes;
-    return chunks_.back().get() + offset;
+    return chunks_.back().data + offset;
   }
 
   void grow() {
-    std::vector<Slot> old(slots_.size() * 2, Slot{});
-    old.swap(slots_);
-    const std::size_t mask = slots_.size() - 1;
-    for (const Slot& slot : old) {
+    const std::size_t old_capacity = capacity_;
+    Slot* old = slots_;
+    slots_ = static_cast<Slot*>(allocate_pages(old_capacity * 2 * sizeof(Slot)));
+    capacity_ = old_capacity * 2;
+    const std::size_t mask = capacity_ - 1;
+    for (std::size_t j = 0; j < old_capacity; ++j) {
+      const Slot slot = old[j];
       if (slot.id_plus_one == 0) continue;
       std::size_t i = slot.tag & mask;
       while (slots_[i].id_plus_one != 0) i = (i + 1) & mask;
       slots_[i] = slot;
     }
+    free_pages(old, old_capacity * sizeof(Slot));
   }
 
   struct Slot {
-    std::uint32_t tag = 0;          ///< the high 32 bits of the node's hash
-    std::uint32_t id_plus_one = 0;  ///< 0: empty
+    std::uint32_t tag;          ///< the high 32 bits of the node's hash
+    std::uint32_t id_plus_one;  ///< 0: empty (the memory starts zero-filled)
+  };
+  struct Chunk {
+    std::byte* data;
+    std::size_t size;
   };
 
   static constexpr std::size_t max_chunk_size_ = std::size_t{1} << 22U;
-  std::size_t chunk_capacity_ = std::size_t{1} << 16U;
-  mutable std::mutex mutex_;
-  std::vector<Slot> slots_;
-  std::vector<const Node*> nodes_;  ///< by id
-  std::vector<std::unique_ptr<std::byte[]>> chunks_;
+  mutable TableLock lock_;
+  Slot* slots_ = nullptr;
+  std::size_t capacity_ = 0;
+  std::uint64_t count_ = 0;
+  Node* blocks_[block_count] = {};
+  std::vector<Chunk> chunks_;
   std::size_t used_ = 0;
 };
 
-/// The one table of the program (an inline function's local static is unique per program).
+/// The one table of the program (an inline function's local static is unique
+/// per program). It is never destroyed: formulas stay valid in other objects'
+/// destructors at exit, and the exit does not spend time returning memory the
+/// system takes back anyway.
 inline NodeTable& node_table() {
-  static NodeTable table;
-  return table;
+  static NodeTable* const table = new NodeTable;
+  return *table;
 }
 
 }  // namespace detail
