@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -22,7 +23,10 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <sys/mman.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <vector>
 
 #include <tandem/ltl/parse.hpp>
@@ -76,12 +80,48 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
+/// The file's bytes, mapped once (as a parsing tool reads its input: no copy, no line
+/// buffers; the page-cache pages are mapped up front).
+class MappedFile {
+ public:
+  explicit MappedFile(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    struct stat st {};
+    if (fd < 0 || ::fstat(fd, &st) != 0) {
+      std::cerr << "bench_parse: cannot read " << path << "\n";
+      std::exit(1);
+    }
+    size_ = static_cast<std::size_t>(st.st_size);
+    if (size_ != 0) {
+      data_ = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+      if (data_ == MAP_FAILED) {
+        std::cerr << "bench_parse: cannot map " << path << "\n";
+        std::exit(1);
+      }
+    }
+    ::close(fd);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  ~MappedFile() {
+    if (size_ != 0) ::munmap(data_, size_);
+  }
+  std::string_view text() const {
+    return size_ == 0 ? std::string_view()
+                      : std::string_view(static_cast<const char*>(data_), size_);
+  }
+
+ private:
+  void* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
 /// Parses every line of `text` (each must parse); returns the number of formulas.
-std::size_t parse_lines(const std::string& text, Seconds& took) {
+std::size_t parse_lines(std::string_view text, Seconds& took) {
   std::size_t formulas = 0;
   std::size_t checksum = 0;
   const Stopwatch watch;
-  std::string_view rest(text);
+  std::string_view rest = text;
   while (!rest.empty()) {
     const std::size_t nl = rest.find('\n');
     const std::string_view line = rest.substr(0, nl);
@@ -134,7 +174,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--parse-only" && i + 1 < argc) {
-      const std::string text = read_file(argv[i + 1]);
+      const MappedFile mapped(argv[i + 1]);
+      const std::string_view text = mapped.text();
       Seconds took;
       const std::size_t n = parse_lines(text, took);
       std::printf("%zu %zu %.6f %.6f\n", n, text.size(), took.wall, took.cpu);
@@ -165,6 +206,8 @@ int main(int argc, char** argv) {
   }
   const Seconds build = build_watch.elapsed();
   const std::size_t nodes = tandem::ltl::interned_node_count();
+  std::size_t tree_nodes = 0;
+  for (const tandem::ltl::Formula f : formulas) tree_nodes += f.tree_size();
   {
     std::ofstream out(file, std::ios::binary);
 #ifdef TANDEM_BENCH_HAVE_PRINT
@@ -182,9 +225,10 @@ int main(int argc, char** argv) {
 #endif
   std::printf(
       "file: %s\n%zu formulas, %.2f MB (%.1f bytes/formula), printed by %s; "
-      "%zu distinct nodes\n\n",
+      "%zu distinct nodes; tree size %.1f on average after the factories' folding\n\n",
       file.c_str(), count, static_cast<double>(text.size()) / 1e6,
-      static_cast<double>(text.size()) / static_cast<double>(count), printed_by, nodes);
+      static_cast<double>(text.size()) / static_cast<double>(count), printed_by, nodes,
+      static_cast<double>(tree_nodes) / static_cast<double>(count));
 
   header();
   std::printf("| %-46s | %7.3f | %7s | %11.0f | %7.2f | %6.2fx |\n",

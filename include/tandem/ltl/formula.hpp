@@ -12,7 +12,7 @@
 ///    rule holds for LTL over finite traces and over infinite words alike.
 ///
 /// Nodes live for the whole program (an interning arena); memory grows with the number of
-/// distinct subformulas ever built. Construction is thread-safe (one mutex); reading a
+/// distinct subformulas ever built. Construction is thread-safe (one lock); reading a
 /// formula never locks.
 
 #include <cstddef>
@@ -64,7 +64,9 @@ class Formula {
   Children children() const noexcept;
 
   /// The proposition's name (empty unless `is_ap()`).
-  std::string_view ap_name() const noexcept { return node_->name; }
+  std::string_view ap_name() const noexcept {
+    return node_->op == Op::ap ? node_->name : std::string_view();
+  }
   /// Creation index: unique per program, not stable across runs.
   std::uint32_t id() const noexcept { return node_->id; }
   /// Structural hash: the same for the same formula in every run.
@@ -259,7 +261,7 @@ inline std::uint8_t compute_props(Op op, const Node* const* kids, std::uint32_t 
 
 inline const Node* make(Op op, const Node* const* kids, std::uint32_t arity,
                         std::string_view name = {}) {
-  return node_table().intern(op, kids, arity, name, compute_props(op, kids, arity));
+  return node_table().intern(op, kids, arity, name, [&] { return compute_props(op, kids, arity); });
 }
 
 inline const Node* ff_node() {

@@ -141,6 +141,24 @@ inline constexpr Spelling prefix_spellings[] = {
     {"\u25fb", Op::globally},  // ◻
 };
 
+/// The first bytes of a table's spellings, as a 256-bit set.
+struct FirstBytes {
+  std::uint64_t bits[4] = {};
+  constexpr bool has(char c) const noexcept {
+    const auto u = static_cast<unsigned char>(c);
+    return ((bits[u >> 6U] >> (u & 63U)) & 1U) != 0;
+  }
+};
+
+constexpr FirstBytes first_bytes(std::span<const Spelling> table) noexcept {
+  FirstBytes f;
+  for (const Spelling& s : table) {
+    const auto u = static_cast<unsigned char>(s.text[0]);
+    f.bits[u >> 6U] |= std::uint64_t{1} << (u & 63U);
+  }
+  return f;
+}
+
 /// The first spelling of `table` at `p`, or nullptr.
 inline const Spelling* match_spelling(std::span<const Spelling> table, const char* p,
                                       const char* end) noexcept {
@@ -245,7 +263,22 @@ class ParseState {
       }
       if (!known) throw parse_errors::unknown_proposition(text_, offset(p), name, *vocabulary_);
     }
-    operands_.push_back(Formula::ap(name));
+    operands_.push_back(proposition(name));
+  }
+
+  /// `Formula::ap(name)`, through a small per-thread cache of the last propositions seen,
+  /// so that a formula over a few names does not lock the node table for every leaf.
+  /// (Nodes are never freed and are unique, so a cached node stays the right answer.)
+  static Formula proposition(std::string_view name) {
+    constexpr std::size_t size = 64;
+    thread_local const Node* cache[size] = {};
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (char c : name) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+    const Node*& cached = cache[(h ^ (h >> 29U)) & (size - 1)];
+    if (cached != nullptr && cached->name == name) return Formula::from_node(cached);
+    const Formula f = Formula::ap(name);
+    cached = f.node();
+    return f;
   }
 
   void check_depth(Formula f, std::size_t at) const {
@@ -371,7 +404,9 @@ struct TokenParser : x3::parser<Derived> {
 /// A binary operator of one precedence level; pushes it (with its position).
 template <const auto& Table>
 struct BinaryOpParser : TokenParser<BinaryOpParser<Table>> {
+  static constexpr FirstBytes first = first_bytes(Table);
   const char* scan(const char* p, const char* end, ParseState& st) const {
+    if (!first.has(*p)) return nullptr;  // most attempts: no operator of this level here
     const Spelling* s = match_spelling(Table, p, end);
     if (s == nullptr) return nullptr;
     st.ops().push_back(PendingOp{s->op, PrefixForm::plain, false, 0, 0, st.offset(p)});
@@ -419,6 +454,8 @@ struct PrefixOpParser : TokenParser<PrefixOpParser> {
       if (q != end && is_ident_char(*q)) return nullptr;  // `Na`, `North`: propositions
       op.op = Op::strong_next;
     } else {
+      static constexpr FirstBytes first = first_bytes(prefix_spellings);
+      if (!first.has(c)) return nullptr;
       const Spelling* s = match_spelling(prefix_spellings, p, end);
       if (s == nullptr) return nullptr;
       op.op = s->op;

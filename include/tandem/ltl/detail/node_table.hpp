@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// \file The interned formula nodes and the one table that owns them
-/// (internal).
+/// \file The interned formula nodes and the one table that owns them (internal).
 
 #include <algorithm>
 #include <atomic>
@@ -31,8 +30,7 @@ enum class Op : std::uint8_t {
   ap,              ///< atomic proposition
   negation,        ///< !f
   next,            ///< X f: weak next (true at the last position of a finite trace)
-  strong_next,     ///< X[!] f: strong next (false at the last position); the
-                   ///< paper's N
+  strong_next,     ///< X[!] f: strong next (false at the last position); the paper's N
   finally,         ///< F f
   globally,        ///< G f
   exclusive_or,    ///< f xor g
@@ -73,10 +71,10 @@ enum PropertyBit : std::uint8_t {
   prop_has_next = 1U << 4,  ///< contains X or X[!]
 };
 
-/// An immutable formula node. Nodes are created only by the table below, never
-/// freed while the program runs, and never change: a `const Node*` is a
-/// formula's identity.
-struct Node {
+/// An immutable formula node. Nodes are created only by the table below, never freed
+/// while the program runs, and never change: a `const Node*` is a formula's identity.
+/// A node is one cache line, its children included when it has at most two.
+struct alignas(64) Node {
   Op op;
   std::uint8_t props;
   std::uint32_t arity;      ///< number of children
@@ -84,8 +82,11 @@ struct Node {
   std::uint32_t tree_size;  ///< nodes in the formula's tree (saturates at 2^32-1)
   std::uint32_t depth;      ///< 1 for leaves
   std::uint64_t hash;       ///< structural hash: the same for the same formula in every run
-  const Node* const* kids;  ///< `arity` children
-  std::string_view name;    ///< the proposition's name, for Op::ap
+  const Node* const* kids;  ///< `arity` children (`inline_kids` when there are at most 2)
+  union {
+    std::string_view name;       ///< Op::ap: the proposition's name (only then)
+    const Node* inline_kids[2];  ///< arity 1 or 2: the children
+  };
 };
 
 inline constexpr std::uint64_t mix64(std::uint64_t x) noexcept {
@@ -105,48 +106,45 @@ inline std::uint64_t structural_hash(Op op, const Node* const* kids, std::uint32
   return h;
 }
 
-/// Zero-filled memory for the table's big arrays, from the system's pages. On
-/// Linux a region of 2 MiB or more is aligned to 2 MiB and asks for transparent
-/// huge pages, so that filling it costs one page fault per 2 MiB instead of one
-/// per 4 KiB (page faults were a fifth of the time spent building a large set
-/// of formulas). Throws std::bad_alloc.
+/// Zero-filled, page-aligned memory for the table's big arrays, from the system. On Linux
+/// a region of 2 MiB or more is aligned to 2 MiB and asks for transparent huge pages, so
+/// that filling it costs one page fault per 2 MiB instead of one per 4 KiB (page faults
+/// were a fifth of the time spent building a large set of formulas). Throws std::bad_alloc.
 inline void* allocate_pages(std::size_t bytes) {
 #if defined(__linux__)
   constexpr std::size_t huge = std::size_t{1} << 21U;
-  if (bytes >= huge) {
-    const std::size_t length = bytes + huge;
-    void* raw = ::mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-    if (raw == MAP_FAILED) throw std::bad_alloc();
-    const auto start = reinterpret_cast<std::uintptr_t>(raw);
-    const std::uintptr_t aligned = (start + huge - 1) & ~(std::uintptr_t{huge} - 1);
-    if (aligned != start) ::munmap(raw, aligned - start);
-    const std::size_t tail = (start + length) - (aligned + bytes);
-    if (tail != 0) ::munmap(reinterpret_cast<void*>(aligned + bytes), tail);
-    void* p = reinterpret_cast<void*>(aligned);
-    ::madvise(p, bytes, MADV_HUGEPAGE);  // a hint: without it, ordinary pages
-    return p;
-  }
-#endif
-  void* p = std::calloc(bytes, 1);
-  if (p == nullptr) throw std::bad_alloc();
+  const std::size_t length = bytes >= huge ? bytes + huge : bytes;
+  void* raw = ::mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (raw == MAP_FAILED) throw std::bad_alloc();
+  if (bytes < huge) return raw;
+  const auto start = reinterpret_cast<std::uintptr_t>(raw);
+  const std::uintptr_t aligned = (start + huge - 1) & ~(std::uintptr_t{huge} - 1);
+  if (aligned != start) ::munmap(raw, aligned - start);
+  const std::size_t tail = (start + length) - (aligned + bytes);
+  if (tail != 0) ::munmap(reinterpret_cast<void*>(aligned + bytes), tail);
+  void* p = reinterpret_cast<void*>(aligned);
+  ::madvise(p, bytes, MADV_HUGEPAGE);  // a hint: without it, ordinary pages
   return p;
+#else
+  void* p = ::operator new (bytes, std::align_val_t{4096});
+  std::memset(p, 0, bytes);
+  return p;
+#endif
 }
 
 /// Returns memory from allocate_pages.
 inline void free_pages(void* p, std::size_t bytes) noexcept {
 #if defined(__linux__)
-  if (bytes >= (std::size_t{1} << 21U)) {
-    ::munmap(p, bytes);
-    return;
-  }
+  ::munmap(p, bytes);
+#else
+  (void)bytes;
+  ::operator delete (p, std::align_val_t{4096});
 #endif
-  std::free(p);
 }
 
-/// A simple lock for the table: one atomic exchange to take it and a store to
-/// release it when uncontended (std::mutex costs two calls and two atomic
-/// operations per lookup); a waiter spins briefly, then sleeps on the futex
-/// (C++20 atomic wait).
+/// The table's lock: inline, one atomic operation to take it and one to release it when
+/// uncontended (std::mutex adds two calls per lookup); a waiter spins briefly, then sleeps
+/// (C++20 atomic wait, a futex on Linux).
 class TableLock {
  public:
   void lock() noexcept {
@@ -172,9 +170,8 @@ class TableLock {
   std::atomic<std::uint32_t> state_{0};
 };
 
-/// The program-wide table of interned nodes. Thread-safe: every
-/// lookup-or-insert holds one lock, so formulas may be built from several
-/// threads at once.
+/// The program-wide table of interned nodes. Thread-safe: every lookup-or-insert holds
+/// one lock, so formulas may be built from several threads at once.
 class NodeTable {
  public:
   NodeTable() {
@@ -191,14 +188,15 @@ class NodeTable {
     for (const Chunk& c : chunks_) free_pages(c.data, c.size);
   }
 
-  /// The unique node with these fields (children already canonical), created if
-  /// new.
+  /// The unique node with these fields (children already canonical), created if new;
+  /// `props()` gives a new node's cached properties (it is not called for a node found).
+  template <class Props>
   const Node* intern(Op op, const Node* const* kids, std::uint32_t arity, std::string_view name,
-                     std::uint8_t props) {
+                     Props&& props) {
     const std::uint64_t h = structural_hash(op, kids, arity, name);
-    // A slot is 8 bytes: 32 bits of the hash (which also place the slot) and
-    // the node's id (whose address is computed from it), so probing and growing
-    // touch no node and the table stays small in the cache.
+    // A slot is 8 bytes: 32 bits of the hash (which also place the slot) and the node's id
+    // (whose address follows from it), so probing and growing touch no node and the table
+    // stays small in the cache. A node found costs two cache lines: its slot and itself.
     const auto tag = static_cast<std::uint32_t>(h >> 32U);
     std::lock_guard<TableLock> lock(lock_);
     const std::size_t mask = capacity_ - 1;
@@ -207,11 +205,11 @@ class NodeTable {
       if (slots_[i].tag != tag) continue;
       const Node* n = node_at(slots_[i].id_plus_one - 1);
       if (n->hash == h && n->op == op && n->arity == arity && same_kids(kids, n->kids, arity) &&
-          n->name == name)
+          (op != Op::ap || n->name == name))
         return n;
     }
     if (count_ >= 0xffffffffULL) throw Error("the formula table is full (2^32 nodes)");
-    const Node* n = make_node(op, kids, arity, name, props, h);
+    const Node* n = make_node(op, kids, arity, name, props(), h);
     ++count_;
     slots_[i] = Slot{tag, static_cast<std::uint32_t>(count_)};
     if (count_ * 2 > capacity_) grow();
@@ -225,9 +223,8 @@ class NodeTable {
   }
 
  private:
-  // Nodes are stored by id in blocks that double in size (block b holds 1024 <<
-  // b nodes), so a node's address follows from its id and no index of pointers
-  // is needed.
+  // Nodes are stored by id in blocks that double in size (block b holds 1024 << b nodes),
+  // so a node's address follows from its id and no index of pointers is needed.
   static constexpr std::size_t first_block_bits = 10;
   static constexpr std::size_t block_count = 33 - first_block_bits;
   static constexpr std::size_t block_size(std::size_t b) noexcept {
@@ -255,38 +252,36 @@ class NodeTable {
     if (blocks_[b] == nullptr) {
       blocks_[b] = static_cast<Node*>(allocate_pages(block_size(b) * sizeof(Node)));
     }
-    Node* mem = blocks_[b] + (x - block_size(b));
-    const Node** k = nullptr;
-    std::uint64_t size = 1;
-    std::uint32_t depth = 0;
+    Node* n = new (blocks_[b] + (x - block_size(b)))
+        Node{op, props, arity, static_cast<std::uint32_t>(id), 1, 1, h, nullptr, {}};
     if (arity != 0) {
-      k = static_cast<const Node**>(allocate(sizeof(const Node*) * arity, alignof(const Node*)));
+      const Node** k = nullptr;
+      if (arity <= 2) {
+        n->inline_kids[0] = kids[0];  // (assigning the member makes it the union's active one)
+        n->inline_kids[1] = arity == 2 ? kids[1] : nullptr;
+        k = n->inline_kids;
+      } else {
+        k = static_cast<const Node**>(allocate(sizeof(const Node*) * arity, alignof(const Node*)));
+        std::copy(kids, kids + arity, k);
+      }
+      std::uint64_t size = 1;
+      std::uint32_t depth = 0;
       for (std::uint32_t i = 0; i < arity; ++i) {
-        k[i] = kids[i];
         size += kids[i]->tree_size;
         depth = std::max(depth, kids[i]->depth);
       }
-    }
-    std::string_view stored;
-    if (!name.empty()) {
+      n->kids = k;
+      n->tree_size = static_cast<std::uint32_t>(std::min<std::uint64_t>(size, 0xffffffffULL));
+      n->depth = depth + 1;
+    } else if (op == Op::ap) {
       auto* chars = static_cast<char*>(allocate(name.size(), 1));
       std::memcpy(chars, name.data(), name.size());
-      stored = std::string_view(chars, name.size());
+      n->name = std::string_view(chars, name.size());
     }
-    constexpr std::uint64_t max32 = 0xffffffffULL;
-    return new (mem) Node{op,
-                          props,
-                          arity,
-                          static_cast<std::uint32_t>(id),
-                          static_cast<std::uint32_t>(std::min(size, max32)),
-                          depth + 1,
-                          h,
-                          k,
-                          stored};
+    return n;
   }
 
-  /// Bump allocation of children arrays and names, in chunks that double up to
-  /// 4 MiB.
+  /// Bump allocation of long children arrays and names, in chunks that double up to 4 MiB.
   void* allocate(std::size_t bytes, std::size_t align) {
     std::size_t offset = (used_ + align - 1) & ~(align - 1);
     if (chunks_.empty() || offset + bytes > chunks_.back().size) {
@@ -336,10 +331,9 @@ class NodeTable {
   std::size_t used_ = 0;
 };
 
-/// The one table of the program (an inline function's local static is unique
-/// per program). It is never destroyed: formulas stay valid in other objects'
-/// destructors at exit, and the exit does not spend time returning memory the
-/// system takes back anyway.
+/// The one table of the program (an inline function's local static is unique per program).
+/// It is never destroyed: formulas stay valid in other objects' destructors at exit, and
+/// the exit does not spend time returning memory that the system takes back anyway.
 inline NodeTable& node_table() {
   static NodeTable* const table = new NodeTable;
   return *table;
