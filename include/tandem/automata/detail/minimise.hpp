@@ -109,12 +109,16 @@ Dfa minimise(std::vector<std::string> aps, TransitionSystem& ts, FormulaOf&& for
   std::vector<std::uint32_t> number(n, none);
   std::vector<std::uint32_t> order{cls[ts.initial]};
   number[cls[ts.initial]] = 0;
+  // Each node once per state: a diagram is a DAG, its paths can be exponentially many.
   std::vector<NodeId> stack;
-  for (std::size_t k = 0; k < order.size(); ++k) {
+  std::vector<std::uint32_t> visited(sig.size(), none);  // the last k that visited a node
+  for (std::uint32_t k = 0; k < order.size(); ++k) {
     stack.push_back(sig_root[rep[order[k]]]);
     while (!stack.empty()) {
       const NodeId x = stack.back();
       stack.pop_back();
+      if (visited[x] == k) continue;
+      visited[x] = k;
       if (sig.is_leaf(x)) {
         const std::uint32_t c = sig.value(x);
         if (c != dead_class && number[c] == none) {
