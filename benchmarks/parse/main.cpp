@@ -7,6 +7,9 @@
 // Both wall-clock and CPU seconds are shown: the machines are shared, and CPU time is the
 // steadier of the two there. Rates and the "vs Spot" column use CPU time.
 //
+// The fresh child process maps the file (one mmap, no line copies) and parses each line;
+// "whole process" is its CPU time from exec to exit, as for ltlfilt.
+//
 // Usage: bench_parse [--count N] [--file PATH]       (generate, then time)
 //        bench_parse --parse-only PATH               (what the fresh child process runs)
 

@@ -63,8 +63,9 @@
 /// and code that later walks the formula recursively has a bound too. Parentheses cost
 /// about 1 KB of stack per level (optimised; ~5.5 KB at -O0 with ASan) and are capped at
 /// `detail::grammar::max_paren_nesting` (4000) levels whatever max_depth says.
-/// Speed: parsing costs about as much CPU as building the same formulas through the
-/// factories; most of the time is the hash-consing (see benchmarks/parse).
+/// Speed: about 300,000 formulas of tree size 15-25 a second (5 MB/s) into a fresh node
+/// table, whole process included; most of the time is the hash-consing, i.e. cache misses
+/// on the table and the nodes (see benchmarks/parse).
 /// The parsers are reentrant and thread-safe (Formula construction locks its table).
 ///
 /// Errors: what() is `LINE:COLUMN: MESSAGE`, e.g. `1:8: unexpected end of input; expected

@@ -75,6 +75,8 @@ struct Skipper : x3::parser<Skipper> {
   static const bool has_attribute = false;
   template <class It, class Ctx, class RCtx, class Attr>
   bool parse(It& first, const It& last, const Ctx&, RCtx&, Attr&) const {
+    // Most calls stand at a token already (every operator of every level asks): inline.
+    if (first == last || (!is_blank(*first) && *first != '/')) return false;
     const char* p = skip_blanks(first, last);
     if (p == first) return false;
     first = p;
@@ -159,6 +161,15 @@ constexpr FirstBytes first_bytes(std::span<const Spelling> table) noexcept {
   return f;
 }
 
+/// `n` bytes at `a` and `b` are equal (a loop: the texts compared here are a few bytes, too
+/// short for a call to memcmp to pay).
+constexpr bool same_bytes(const char* a, const char* b, std::size_t n) noexcept {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (a[i] != b[i]) return false;
+  }
+  return true;
+}
+
 /// The first spelling of `table` at `p`, or nullptr.
 inline const Spelling* match_spelling(std::span<const Spelling> table, const char* p,
                                       const char* end) noexcept {
@@ -166,7 +177,7 @@ inline const Spelling* match_spelling(std::span<const Spelling> table, const cha
   for (const Spelling& s : table) {
     const std::size_t n = s.text.size();
     if (s.text[0] != *p) continue;  // most attempts end here, without a call
-    if (avail >= n && std::memcmp(p, s.text.data(), n) == 0 &&
+    if (avail >= n && same_bytes(p, s.text.data(), n) &&
         (!s.word || avail == n || !is_ident_char(p[n])))
       return &s;
   }
@@ -275,7 +286,9 @@ class ParseState {
     std::uint64_t h = 0xcbf29ce484222325ULL;
     for (char c : name) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
     const Node*& cached = cache[(h ^ (h >> 29U)) & (size - 1)];
-    if (cached != nullptr && cached->name == name) return Formula::from_node(cached);
+    if (cached != nullptr && cached->name.size() == name.size() &&
+        same_bytes(cached->name.data(), name.data(), name.size()))
+      return Formula::from_node(cached);
     const Formula f = Formula::ap(name);
     cached = f.node();
     return f;

@@ -196,7 +196,8 @@ class NodeTable {
     const std::uint64_t h = structural_hash(op, kids, arity, name);
     // A slot is 8 bytes: 32 bits of the hash (which also place the slot) and the node's id
     // (whose address follows from it), so probing and growing touch no node and the table
-    // stays small in the cache. A node found costs two cache lines: its slot and itself.
+    // stays small in the cache (at most 3/4 full). A node found costs two cache lines: its
+    // slot and itself.
     const auto tag = static_cast<std::uint32_t>(h >> 32U);
     std::lock_guard<TableLock> lock(lock_);
     const std::size_t mask = capacity_ - 1;
@@ -212,7 +213,7 @@ class NodeTable {
     const Node* n = make_node(op, kids, arity, name, props(), h);
     ++count_;
     slots_[i] = Slot{tag, static_cast<std::uint32_t>(count_)};
-    if (count_ * 2 > capacity_) grow();
+    if (count_ * 4 > capacity_ * 3) grow();  // at most 3/4 full
     return n;
   }
 
