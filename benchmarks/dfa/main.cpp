@@ -7,7 +7,9 @@
 /// M2L-Str encoding of tests/support/mona.hpp, 30 s CPU and 2 GiB per call, then
 /// "timeout"/"out of memory"), and Spot's `ltlf2dfa -q` / `ltl2tgba -D -B` when they are on
 /// PATH. State counts beside (tandem: no sink; MONA: its minimal count less the dummy state
-/// and the sink). The issue's anchors are printed with each family.
+/// and the sink). The issue's anchors are printed with each family, Spot's whole-process
+/// time in a column beside ours where the issue gives one, and a last table sets every
+/// anchored case against tandem's whole process.
 ///
 /// usage: bench_dfa [--tool PATH] [--no-mona] [--quick] [--mona-timeout S]
 
@@ -154,7 +156,20 @@ struct Options {
 struct Case {
   std::string label;
   Formula f;
+  std::string spot_whole = "";  ///< Spot's whole-process time from the issue, if given
+  double spot_whole_s = 0;      ///< the same in seconds (the upper end of a range)
 };
+
+/// A case with an anchor, for the summary table at the end.
+struct AnchorRow {
+  std::string family;
+  std::string label;
+  std::string ours;  ///< tandem whole process: wall and CPU
+  double ours_cpu_s = 0;
+  std::string spot;
+  double spot_s = 0;
+};
+std::vector<AnchorRow> anchor_rows;
 
 Formula ap(const std::string& name) { return Formula::ap(name); }
 Formula p(int i) { return ap("p" + std::to_string(i)); }
@@ -204,17 +219,17 @@ void table(const Options& o, const std::string& title, const std::string& anchor
   std::printf("\n## %s\n", title.c_str());
   if (!anchors.empty()) std::printf("anchors (issue 3): %s\n", anchors.c_str());
   std::printf(
-      "| case | states | edges | tandem in-process | +graph | tandem whole process | MONA whole "
-      "process | Spot |\n");
-  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- |\n");
+      "| case | states | edges | tandem in-process | +graph | tandem whole process | Spot whole "
+      "process (issue) | MONA whole process | Spot |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   const bool spot = on_path("ltlf2dfa").has_value() || on_path("ltl2tgba").has_value();
   for (const Case& c : cases) {
     tandem::automata::DfaOptions opts;
     opts.max_states = 10'000'000;
-    const auto t_first = Clock::now();
+    const double t_first = thread_cpu_seconds();
     const tandem::automata::Dfa d =
         tandem::automata::to_dfa(c.f, tandem::automata::Semantics::finite, opts);
-    const double first = seconds_since(t_first);
+    const double first = thread_cpu_seconds() - t_first;
     const double budget = o.quick ? 0.1 : 0.3;
     const double in = first > 0.5 ? first
                                   : median_seconds(
@@ -234,6 +249,7 @@ void table(const Options& o, const std::string& title, const std::string& anchor
     }
     const std::size_t edges = d.num_edges();
     std::string whole = "no tool";
+    double whole_cpu = 0;
     if (!o.tool.empty()) {
       std::vector<double> ts;
       std::vector<double> cs;
@@ -249,10 +265,18 @@ void table(const Options& o, const std::string& title, const std::string& anchor
       std::sort(cs.begin(), cs.end());
       whole =
           fmt_time(ts[ts.size() / 2]) + " (cpu " + fmt_time(cs[cs.size() / 2]) + "; " + stats + ")";
+      whole_cpu = cs[cs.size() / 2];
     }
+    if (!c.spot_whole.empty())
+      anchor_rows.push_back({title, c.label,
+                             o.tool.empty() ? whole
+                                            : fmt_time(whole_cpu) + " cpu (" +
+                                                  whole.substr(0, whole.find(" (")) + " wall)",
+                             whole_cpu, c.spot_whole, c.spot_whole_s});
     const std::string mona = mona_cell(o, c.f, d.aps());
-    std::printf("| %s | %zu | %zu | %s | %s | %s | %s | %s |\n", c.label.c_str(), d.num_states(),
-                edges, fmt_time(in).c_str(), with_graph.c_str(), whole.c_str(), mona.c_str(),
+    std::printf("| %s | %zu | %zu | %s | %s | %s | %s | %s | %s |\n", c.label.c_str(),
+                d.num_states(), edges, fmt_time(in).c_str(), with_graph.c_str(), whole.c_str(),
+                c.spot_whole.empty() ? "-" : c.spot_whole.c_str(), mona.c_str(),
                 spot ? "see below" : "not installed");
     std::fflush(stdout);
   }
@@ -351,8 +375,12 @@ void random_batch(const Options& o) {
     std::remove(file.c_str());
     std::sort(ts.begin(), ts.end());
     std::sort(cs.begin(), cs.end());
-    if (whole != "failed")
+    if (whole != "failed") {
       whole = fmt_time(ts[1]) + " (cpu " + fmt_time(cs[1]) + "; one process, formulas on stdin)";
+      anchor_rows.push_back({"1,000 random formulas, 6 APs", "the batch, one process",
+                             fmt_time(cs[1]) + " cpu (" + fmt_time(ts[1]) + " wall)", cs[1],
+                             "0.12-0.14 s", 0.14});
+    }
   }
   std::string mona = "skipped";
   if (o.mona && tandem::testing::mona_available()) {
@@ -453,13 +481,19 @@ int main(int argc, char** argv) {
       finally(ap("book") & finally(ap("desk_a"))) & finally(ap("juice") & finally(ap("desk_a")));
   table(o, "Figure 1 formula",
         "Spot in-process 23 us (direct), 0.21 ms (default); whole process 9.8 ms; MONA 2.6 ms",
-        {{"F(book & F desk_a) & F(juice & F desk_a)", fig1}});
+        {{"F(book & F desk_a) & F(juice & F desk_a)", fig1, "9.8 ms", 9.8e-3}});
   const int q = o.quick ? 2 : 1;
   std::vector<Case> cs;
   for (int n = 2; n <= 14; n += q) cs.push_back({"n=" + std::to_string(n), sequenced(n)});
   table(o, "Sequenced visits F(p1 & F(p2 & ... F pn))", "", cs);
   cs.clear();
-  for (int n = 2; n <= 16; n += q) cs.push_back({"n=" + std::to_string(n), independent(n)});
+  for (int n = 2; n <= 16; n += q) {
+    cs.push_back({"n=" + std::to_string(n), independent(n)});
+    if (n == 14) {
+      cs.back().spot_whole = "0.7-1.0 s";
+      cs.back().spot_whole_s = 1.0;
+    }
+  }
   table(o, "Independent visits F p1 & ... & F pn (2^n states)",
         "n=14: Spot whole process 0.7-1.0 s (21.5 s, 830 MB printed as HOA), MONA 5.1 s; goal n=16 "
         "under 5 s within 2 GiB",
@@ -468,16 +502,39 @@ int main(int argc, char** argv) {
   for (int n = 2; n <= 14; n += q) cs.push_back({"n=" + std::to_string(n), ordered_avoid(n)});
   table(o, "Ordered visits with avoidance (!p2 U p1) & ... & F pn", "", cs);
   cs.clear();
-  for (int n = 2; n <= 12; n += q) cs.push_back({"n=" + std::to_string(n), doors_keys(n)});
+  for (int n = 2; n <= 12; n += q) {
+    cs.push_back({"n=" + std::to_string(n), doors_keys(n)});
+    if (n == 10) {
+      cs.back().spot_whole = "38 ms";
+      cs.back().spot_whole_s = 38e-3;
+    }
+  }
   table(o, "Doors and keys (!door_i U key_i) & ... & F goal",
         "n=10 (2,048 states): Spot whole process 38 ms (6.9 s printed), MONA 31.7 s", cs);
   cs.clear();
-  for (int n = 1; n <= 8; ++n) cs.push_back({"n=" + std::to_string(n), pickup(n)});
+  for (int n = 1; n <= 8; ++n) {
+    cs.push_back({"n=" + std::to_string(n), pickup(n)});
+    if (n == 6) {
+      cs.back().spot_whole = "63 ms (Spot's chain: 25 states)";
+      cs.back().spot_whole_s = 63e-3;
+    }
+  }
   table(o, "Pickup/delivery chain F(pick_i & X(hold_i U (drop_i & X ...)))",
         "n=6 (25 states, Spot's chain): Spot whole process 63 ms; MONA out of memory at n=5", cs);
   cs.clear();
   for (int n = 1; n <= 8; ++n) cs.push_back({"n=" + std::to_string(n), response(n)});
   table(o, "Response patterns G(r_i -> F q_i)", "", cs);
   random_batch(o);
+
+  std::printf("\n## Whole process against Spot's (the issue's anchors)\n");
+  std::printf(
+      "Spot's times are the issue's, measured on an unloaded machine of this kind; ours are\n"
+      "the child's user+system CPU time (median), which a loaded machine disturbs less.\n");
+  std::printf("| family | case | tandem whole process | Spot whole process | within |\n");
+  std::printf("| --- | --- | --- | --- | --- |\n");
+  for (const AnchorRow& r : anchor_rows)
+    std::printf("| %s | %s | %s | %s | %s |\n", r.family.c_str(), r.label.c_str(), r.ours.c_str(),
+                r.spot.c_str(),
+                o.tool.empty() ? "no tool" : (r.ours_cpu_s <= r.spot_s ? "yes" : "NO"));
   return 0;
 }
