@@ -13,9 +13,11 @@
 /// Results are cached per distinct (prediction, reference) pair.
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -243,6 +245,9 @@ int run_commands(T& translator, Equal& equal, const std::vector<Row>& rows, std:
   static_assert(tandem::nl::check_translator<T>());
   const std::vector<std::string> vocab = {"a", "b", "c", "d", "h"};
   std::map<std::string, Tally> all, valid, fold4;
+  // By cell (pattern, number of propositions of the reference), with refusals: scores only.
+  std::map<std::pair<std::string, std::size_t>, Tally> cells;
+  std::map<std::pair<std::string, std::size_t>, std::size_t> cell_refusals;
   Tally t_all, t_valid, t_fold4, t_dedup;
   std::map<std::pair<std::uint32_t, std::uint32_t>, bool> cache;
   std::unordered_map<std::string, std::optional<Formula>> translations;
@@ -259,9 +264,27 @@ int run_commands(T& translator, Equal& equal, const std::vector<Row>& rows, std:
       } catch (const tandem::nl::TranslationError& e) {
         // Counted by kind only: the benchmark's words are never printed (not a dev set).
         const std::string& why = e.reason();
-        ++error_kinds[why.find("is not a name") != std::string::npos ? "a word in a place slot"
-                      : why.find("is named") != std::string::npos    ? "no place named"
-                                                                     : "other"];
+        std::string kind = why.find("is not a name") != std::string::npos ? "a word in a place slot"
+                           : why.find("is named") != std::string::npos    ? "no place named"
+                                                                          : "other";
+        if (kind == "a word in a place slot") {
+          // Only whether the word before the refused one is a placeholder letter (an
+          // aggregate of the grammar's behaviour; the words themselves are not kept).
+          const auto cpos = why.find("(column ");
+          const std::size_t col =
+              cpos == std::string::npos ? 0 : std::strtoul(why.c_str() + cpos + 8, nullptr, 10);
+          std::size_t last = col >= 2 ? col - 2 : 0;  // 0-based index before the word
+          while (last > 0 && r.utterance[last] == ' ') --last;
+          std::size_t b = last;
+          while (b > 0 && std::isalpha(static_cast<unsigned char>(r.utterance[b - 1]))) --b;
+          const std::string prev = col >= 2 ? r.utterance.substr(b, last - b + 1) : "";
+          kind += prev.size() == 1 && std::string("abcdhABCDH").find(prev) != std::string::npos
+                      ? ", after a placeholder letter"
+                      : ", after another word";
+          const auto q = why.find('"', 1);
+          kind += q == std::string::npos ? "" : q - 1 <= 2 ? " (a word of 1-2 letters)" : "";
+        }
+        ++error_kinds[kind];
       } catch (const tandem::Error&) {
         ++error_kinds["other error (e.g. the model server)"];
       }
@@ -291,6 +314,10 @@ int run_commands(T& translator, Equal& equal, const std::vector<Row>& rows, std:
                 << "   want " << tandem::ltl::to_string(rit->second) << "\n";
     }
     all[r.pattern].add(ok);
+    const auto cell =
+        std::make_pair(r.pattern, tandem::ltl::atomic_propositions(rit->second).size());
+    cells[cell].add(ok);
+    if (!tit->second) ++cell_refusals[cell];
     t_all.add(ok);
     if (r.valid) {
       valid[r.pattern].add(ok);
@@ -331,6 +358,15 @@ int run_commands(T& translator, Equal& equal, const std::vector<Row>& rows, std:
             << who << std::string(36 - std::min<std::size_t>(35, std::strlen(who)), ' ')
             << t_valid.pct() << " (valid rows)   -                " << t_fold4.pct()
             << " (fold 4)\n";
+  std::cout << "\nby cell (pattern, propositions of the reference):\n";
+  std::printf("%-28s %6s %8s %8s %9s\n", "pattern", "props", "rows", "right", "refused");
+  for (const auto& [c, t] : cells) {
+    const double refused =
+        t.total == 0 ? 0.0
+                     : 100.0 * static_cast<double>(cell_refusals[c]) / static_cast<double>(t.total);
+    std::printf("%-28s %6zu %8zu %8s %8.1f%%\n", c.first.c_str(), c.second, t.total,
+                t.pct().c_str(), refused);
+  }
   if (!error_kinds.empty()) {
     std::cout << "\nrefusals by reason (distinct utterances):\n";
     for (const auto& [k, n] : error_kinds) std::cout << "  " << n << "  " << k << "\n";

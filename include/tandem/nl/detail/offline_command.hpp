@@ -124,7 +124,7 @@ inline ltl::Formula tour(const std::vector<std::string>& nodes,
 /// True for the symbols that only decorate a phrase.
 inline bool is_light(Sym s) {
   return s == Sym::filler || s == Sym::article || s == Sym::modal || s == Sym::you ||
-         s == Sym::prep || s == Sym::place_noun || s == Sym::word;
+         s == Sym::prep || s == Sym::place_noun || s == Sym::word || s == Sym::pronoun;
 }
 
 inline bool starts_clause(Sym s) {
@@ -176,8 +176,8 @@ inline void resolve_once(std::vector<Item>& items) {
                       *next == Sym::until || *next == Sym::only || *next == Sym::in_order ||
                       *next == Sym::neg || *next == Sym::never || *next == Sym::each;
     const bool clause_follows =
-        next && (*next == Sym::you || *next == Sym::visit || *next == Sym::prop ||
-                 *next == Sym::stay || *next == Sym::article);
+        next && (*next == Sym::you || *next == Sym::visit || *next == Sym::revisit ||
+                 *next == Sym::prop || *next == Sym::stay || *next == Sym::article);
     if (clause_follows || !(count_context || ends)) items[k].sym = Sym::once_conj;
   }
 }
@@ -358,6 +358,18 @@ class StatementReader {
     return s == Sym::at_least || s == Sym::at_most || s == Sym::exactly || s == Sym::more_than ||
            s == Sym::fewer_than || s == Sym::number;
   }
+  /// A negation at `negp` of a visit again: "never return to a", "do not visit a again".
+  bool negated_revisit(std::size_t negp) const {
+    for (std::size_t j = negp + 1; j < items_.size(); ++j) {
+      const Sym s = items_[j].sym;
+      if (s == Sym::revisit) return true;
+      if (s == Sym::repeat && items_[j].text == "again") return true;
+      if (s == Sym::stop || s == Sym::comma || s == Sym::then || s == Sym::until ||
+          s == Sym::before || s == Sym::after)
+        return false;
+    }
+    return false;
+  }
   bool any_of(std::initializer_list<Sym> syms) const {
     for (Sym s : syms)
       if (has(s)) return true;
@@ -494,7 +506,9 @@ class StatementReader {
     if (!trig) {
       // "every visit to a", "each visit to a"
       for (std::size_t k = 0; k + 1 < items_.size() && !trig; ++k)
-        if (items_[k].sym == Sym::each && items_[k + 1].sym == Sym::visit) trig = k;
+        if (items_[k].sym == Sym::each &&
+            (items_[k + 1].sym == Sym::visit || items_[k + 1].sym == Sym::revisit))
+          trig = k;
     }
     auto preceded = find(Sym::preceded);
     auto then_pos = find(Sym::then);
@@ -615,6 +629,7 @@ class StatementReader {
     auto negp = find(Sym::neg);
     if (!negp) negp = find(Sym::never);
     if (!negp) negp = find(Sym::avoid);
+    if (negp && negated_revisit(*negp)) return std::nullopt;  // "never return to a before b"
     auto only = find(Sym::only);
     auto after_pos = find(Sym::after);
     if (only && after_pos && !negp) {
@@ -689,6 +704,19 @@ class StatementReader {
       }
     }
     if (!any_marker || out.empty()) return std::nullopt;
+    // "do not go to b until a, then go to b": the places after a later "then" are visited.
+    std::optional<std::size_t> marker = find(Sym::until);
+    if (auto bp = find(Sym::before); bp && (!marker || *bp < *marker)) marker = bp;
+    if (marker)
+      if (auto tp = find(Sym::then, *marker + 1)) {
+        const auto later = props_in(*tp, items_.size());
+        if (!later.empty()) {
+          Construction v;
+          v.kind = Construction::Kind::visit;
+          v.chain = {later};
+          out.push_back(v);
+        }
+      }
     return out;
   }
 
@@ -704,6 +732,36 @@ class StatementReader {
     if (!negp) return std::nullopt;
     std::vector<std::string> before = props_in(0, *negp);
     std::vector<std::string> after = props_in(*negp, items_.size());
+    if (negated_revisit(*negp)) {
+      // The places revisited: up to "before b" / "until b".
+      std::size_t end = *negp + 1;
+      while (end < items_.size() && items_[end].sym != Sym::before &&
+             items_[end].sym != Sym::until && items_[end].sym != Sym::stop)
+        ++end;
+      after = props_in(*negp, end);
+    }
+    if (negated_revisit(*negp) && !after.empty()) {
+      // "without revisiting a", "never return to a", "do not visit a again": a is one
+      // visit (a strict tour when the places are ordered).
+      std::vector<Construction> out;
+      if (auto seq = read_sequence()) {
+        out.push_back(*seq);
+      } else if (!before.empty()) {
+        Construction v;
+        v.kind = Construction::Kind::visit;
+        v.chain = {before};
+        out.push_back(v);
+      }
+      for (const auto& p : after) {
+        Construction c;
+        c.kind = Construction::Kind::count;
+        c.chain = {{p}};
+        c.max = 1;
+        c.once_mark = true;
+        out.push_back(c);
+      }
+      return out;
+    }
     if (after.empty()) {
       // "a is to be avoided", "a: never".
       after = before;
@@ -725,7 +783,8 @@ class StatementReader {
 
   std::optional<Construction> read_sequence() const {
     if (props_.size() < 2) return std::nullopt;
-    if (!any_of({Sym::then, Sym::after, Sym::before, Sym::in_order, Sym::first, Sym::until}))
+    if (!any_of({Sym::then, Sym::after, Sym::before, Sym::in_order, Sym::first, Sym::until,
+                 Sym::preceded}))
       return std::nullopt;
     // Segments between order words; each order word relates its neighbours.
     struct Segment {
@@ -737,9 +796,11 @@ class StatementReader {
     for (std::size_t k = 0; k < items_.size(); ++k) {
       const Sym s = items_[k].sym;
       if (s == Sym::then && k > 0 && items_[k - 1].sym == Sym::only) positive_before = true;
-      if (s == Sym::then || s == Sym::after || s == Sym::before || s == Sym::until) {
+      // if (s == Sym::in_order) positive_before = true;
+      if (s == Sym::then || s == Sym::after || s == Sym::before || s == Sym::until ||
+          s == Sym::preceded) {
         if (!segs.back().props.empty()) segs.push_back({});
-        segs.back().link = s == Sym::until ? Sym::before : s;
+        segs.back().link = s == Sym::until ? Sym::before : s == Sym::preceded ? Sym::after : s;
         if (s == Sym::before) positive_before = true;
       } else if (s == Sym::prop) {
         auto& ps = segs.back().props;
@@ -789,8 +850,19 @@ class StatementReader {
 };
 
 /// Composes the statements' constructions into one formula (see the file comment).
-inline ltl::Formula compose(const std::vector<Construction>& cs) {
+inline ltl::Formula compose(std::vector<Construction> cs) {
   using K = Construction::Kind;
+  // "visit a then b, never return to a": a place of a sequence marked as one visit makes
+  // the sequence a strict tour.
+  for (const auto& m : cs) {
+    if (m.kind != K::count || !m.once_mark) continue;
+    for (auto& c : cs) {
+      if (c.kind != K::sequence || c.chain.size() < 2) continue;
+      for (std::size_t i = 0; i + 1 < c.chain.size(); ++i)
+        if (std::find(c.chain[i].begin(), c.chain[i].end(), m.chain[0][0]) != c.chain[i].end())
+          c.ordered = c.strict = true;
+    }
+  }
   std::vector<ltl::Formula> parts;
   // Order edges of tours: x before y.
   std::vector<std::pair<std::string, std::string>> edges;
@@ -919,8 +991,8 @@ inline void ground_slots(std::vector<Item>& items, const std::vector<std::string
     const std::optional<Sym> next =
         end < items.size() ? std::optional<Sym>(items[end].sym) : std::nullopt;
     const bool verb_slot =
-        prev && (*prev == Sym::prep || *prev == Sym::visit || *prev == Sym::avoid ||
-                 *prev == Sym::stay || *prev == Sym::leave);
+        prev && (*prev == Sym::prep || *prev == Sym::visit || *prev == Sym::revisit ||
+                 *prev == Sym::avoid || *prev == Sym::stay || *prev == Sym::leave);
     // After a connective, a bare unknown word is more likely a verb ("and return"): with a
     // vocabulary it is a name only after an article ("and the garage").
     const bool list_slot =
@@ -959,10 +1031,43 @@ inline void ground_slots(std::vector<Item>& items, const std::vector<std::string
   }
 }
 
+/// Reads an order noun ("order", "sequence") that is negated or left free ("in any given
+/// order", "regardless of the order", "the order is up to you") as no order at all.
+inline void resolve_free_order(std::vector<Item>& items) {
+  auto is_free_word = [](const std::string& t) {
+    return t == "any" || t == "no" || t == "whatever" || t == "whichever" || t == "random" ||
+           t == "regardless" || t == "irrespective" || t == "matter" || t == "free" ||
+           t == "arbitrary" || t == "disregarding" || t == "ignoring" || t == "without" ||
+           t == "unimportant" || t == "irrelevant" || t == "choice" || t == "choosing" ||
+           t == "flexible" || t == "up" || t == "prefer" || t == "like" || t == "want" ||
+           t == "wish" || t == "important" || t == "matters" || t == "either" || t == "not" ||
+           t == "doesn't" || t == "unordered" || t == "up to you" || t == "is up to you";
+  };
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    if (items[k].sym != Sym::in_order) continue;
+    const std::string& t = items[k].text;
+    const bool noun = t == "order" || t == "sequence" || t == "succession" || t == "sequential" ||
+                      t == "ordered" || t == "sequential order";
+    if (!noun) continue;
+    bool free = false;
+    for (std::size_t j = k >= 4 ? k - 4 : 0; j < k && !free; ++j) {
+      if (items[j].sym == Sym::prop || items[j].sym == Sym::stop) free = false;
+      free = items[j].sym != Sym::prop && is_free_word(items[j].text);
+    }
+    for (std::size_t j = k + 1; j < items.size() && j <= k + 4 && !free; ++j) {
+      if (items[j].sym == Sym::prop || items[j].sym == Sym::stop || items[j].sym == Sym::comma)
+        break;
+      free = is_free_word(items[j].text) || items[j].sym == Sym::neg;
+    }
+    if (free) items[k].sym = Sym::filler;
+  }
+}
+
 /// Translates a command (see the file comment).
 inline ltl::Formula translate_command(std::string_view text,
                                       const std::vector<std::string>& vocabulary) {
   std::vector<Item> items = lex_text(text, vocabulary, command_lexicon());
+  resolve_free_order(items);
   resolve_once(items);
   ground_slots(items, vocabulary, text);
   std::vector<Construction> all;
