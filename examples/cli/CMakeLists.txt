@@ -11,9 +11,12 @@ set_target_properties(tandem_cli PROPERTIES OUTPUT_NAME tandem
 # So on Linux with GCC or Clang the tool is linked as a plain executable, with libstdc++,
 # libgcc and (when its static archives are installed) OpenSSL inside, leaving libc the only
 # shared library: 3.5-4 ms. Not for sanitizer builds, whose runtimes want the shared ones.
+# A packager who wants the shared libraries (security updates of OpenSSL) and a
+# position-independent executable back turns TANDEM_CLI_LEAN_LINK off.
+option(TANDEM_CLI_LEAN_LINK "Link the tandem tool for a fast start (libc the only shared library)" ON)
 set(tandem_cli_lean_link FALSE)
-if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang"
-   AND NOT TANDEM_SANITIZE)
+if(TANDEM_CLI_LEAN_LINK AND CMAKE_SYSTEM_NAME STREQUAL "Linux"
+   AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT TANDEM_SANITIZE)
   set(tandem_cli_lean_link TRUE)
   target_compile_options(tandem_cli PRIVATE -fno-pie)
   target_link_options(tandem_cli PRIVATE -no-pie -static-libstdc++ -static-libgcc
