@@ -65,7 +65,7 @@ TEST_CASE("Print: parentheses follow Spot's precedence table", "[ltl][print]") {
   // & binds tighter than |, U tighter than &, unary tighter than U.
   CHECK(to_string(c | (a & b)) == "c | a & b");
   CHECK(to_string((c | b) & a) == "a & (b | c)");
-  CHECK(to_string(L::until(a, b) & c) == "c & a U b");
+  CHECK(to_string(L::until(a, b) & c) == "c & (a U b)");
   CHECK(to_string(L::until(a & b, c)) == "(a & b) U c");
   CHECK(to_string(L::until(L::finally(a), b)) == "F a U b");
   CHECK(to_string(L::finally(L::until(a, b))) == "F(a U b)");
@@ -138,7 +138,7 @@ TEST_CASE("Print: LaTeX syntax", "[ltl][print]") {
   CHECK(to_string(L::finally(a & L::globally(!b)), Syntax::latex) ==
         "\\mathbf{F}(\\mathit{desk\\_a} \\land \\mathbf{G} \\lnot \\mathit{b})");
   CHECK(to_string(L::until(a, b) | L::strong_next(b), Syntax::latex) ==
-        "\\mathbf{X}[!] \\mathit{b} \\lor \\mathit{desk\\_a} \\mathbin{\\mathbf{U}} \\mathit{b}");
+        "\\mathbf{X}[!] \\mathit{b} \\lor (\\mathit{desk\\_a} \\mathbin{\\mathbf{U}} \\mathit{b})");
   CHECK(to_string(L::implies(Formula::tt(), b) | Formula::ff(), Syntax::latex) == "\\mathit{b}");
   CHECK(to_string(L::equiv(a, b), Syntax::latex) ==
         "\\mathit{b} \\leftrightarrow \\mathit{desk\\_a}");

@@ -17,7 +17,8 @@
 /// Parentheses are the fewest that table needs, with one addition for readers used to
 /// other tools (spin, NuSMV and LTLf2DFA disagree on the associativity of `U` and `->`): an
 /// operand of `U R W M -> <->` that sits at the same level is always parenthesised, so
-/// `a U (b U c)` and `a -> (b -> c)`, never `a U b U c`. Operands of `&` and `|` come in
+/// `a U (b U c)` and `a -> (b -> c)`, never `a U b U c`; and an operand `U R W M` of a
+/// boolean connective is parenthesised as Spot prints it: `(!b U a) & F b`. Operands of `&` and `|` come in
 /// their stored (canonical) order. Constants print as `1` and `0`, weak next as `X`,
 /// strong next as `X[!]`. A proposition is printed bare when it lexes back as itself
 /// (`[a-zA-Z_.][a-zA-Z0-9_.]*`, not a keyword), else in double quotes with `\"` and `\\`
@@ -285,7 +286,9 @@ inline void print_infix(std::string& out, Formula root, Syntax syntax) {
     const bool right_assoc = level == 1 || level == 5;
     for (std::uint32_t i = n->arity; i-- > 0;) {
       const int kl = print_level(n->kids[i]->op);
-      bool paren = kl < level;
+      // A binary temporal operand of a boolean connective is parenthesised for readers, as
+      // Spot prints: `(a U b) & c`, not `a U b & c` (the same formula).
+      bool paren = kl < level || (kl == 5 && level < 5);
       if (kl == level) {
         // Same level: xor is left-associative (its right operand needs parentheses); the
         // right-associative levels are always parenthesised (see the file comment).
