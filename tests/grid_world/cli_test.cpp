@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -71,7 +72,14 @@ TEST_CASE("CLI: plan and simulate a scenario, trace checked by the independent c
     const auto plan = boost::json::parse(p.out).as_object();
     CHECK(plan.at("makespan").is_number());
     CHECK(plan.at("distance").is_number());
-    CHECK(plan.at("steps").as_array().size() >= 3);
+    // Every task and the desk become true at some step (joint steps may share a time).
+    std::set<std::string> made_true;
+    for (const auto& step : plan.at("steps").as_array())
+      for (const auto& p_true : step.at("true").as_array())
+        made_true.insert(std::string(p_true.as_string()));
+    CHECK(made_true.count("vacuum") == 1);
+    CHECK(made_true.count("mop") == 1);
+    CHECK(made_true.count("desk_a") == 1);
     const auto trace_file = dir / ("trace-" + planner + ".json");
     const Run s =
         run(run_simulate_command, {"--scenario", scenario.string(), "--planner", planner, "--trace",

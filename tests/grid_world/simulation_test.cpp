@@ -213,6 +213,38 @@ TEST_CASE("Simulation: seeded random maps and task patterns give valid, satisfyi
   CHECK(runs == 12);
 }
 
+TEST_CASE("Simulation: with one robot and nothing in the way, the plan's times are the run's",
+          "[grid_world][simulate][world]") {
+  // Two rooms behind doors, the robot far outside: the planner's travel to a room is the
+  // travel to its nearest entrance, where the run starts working (not to the room's centre).
+  const Grid g = grid_from_rows({"...........",  //
+                                 ".###.#####.",  //
+                                 ".#...#...#.",  //
+                                 ".#...#...#.",  //
+                                 ".#####...#.",  //
+                                 ".....##.##.",  //
+                                 "..........."});
+  const std::string text =
+      scenario_text(g, {{"room_a", Rect{2, 2, 4, 3}}, {"room_b", Rect{6, 2, 8, 4}}},
+                    {{"vacuum", {"room_a", 2}}, {"mop", {"room_b", 3}}}, {Cell{0, 6}}, std::nullopt,
+                    "F(vacuum & F mop)");
+  const Scenario s = parse_scenario(text);
+  const GridWorld world(s);
+  // The targets: each room's door cell on the inside, then the room's centre.
+  const auto& vacuum_targets = world.targets("vacuum");
+  REQUIRE_FALSE(vacuum_targets.empty());
+  CHECK(vacuum_targets.front().place == Cell{4, 2});
+  CHECK(world.targets("mop").front().place == Cell{7, 4});
+  const automata::Dfa dfa = automata::to_dfa(*s.task_formula);
+  plan::Planner planner(world);
+  const auto p = planner.plan(dfa, plan::Greedy{});
+  REQUIRE(p);
+  const SimulationResult run = simulate(world, dfa, p);
+  REQUIRE(run.satisfied);
+  CHECK(static_cast<double>(run.makespan) == p.makespan);
+  CHECK(run_scenario(text).check == "");
+}
+
 TEST_CASE("Simulation: an unreachable target is reported before moving", "[grid_world][simulate]") {
   // desk_a is walled in.
   const Grid g = grid_from_rows({

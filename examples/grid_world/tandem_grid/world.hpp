@@ -5,15 +5,22 @@
 /// Places are cells. Agents are the robots, then the human (if any). A region's
 /// proposition can be made true by a robot visiting it (the human standing in a region
 /// makes nothing true, CLI.md); a task's by any agent working `duration` steps in the task's
-/// region. The targets of a proposition are a few representative cells of its region: for
-/// each rectangle, the free cell nearest its centre. Travel costs are BFS distances (distance
-/// fields, cached per target and avoided-region set), divided by the agent's speed.
+/// region. The targets of a proposition are a few cells of its region where an agent from
+/// outside first steps in: its entrances (free cells of the region with a free neighbour
+/// outside it; at most `max_entrances`, spread apart, when a side is open), and for each
+/// rectangle the free cell nearest its centre (for a region with no entrance, or an agent
+/// already inside). So the planner's travel to a region is the travel to its nearest
+/// entrance, which is where the simulation's agents start working. Travel costs are BFS
+/// distances (distance fields, cached per target and avoided-region set), divided by the
+/// agent's speed.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -27,9 +34,15 @@
 
 namespace tandem::grid {
 
+namespace detail {
+std::vector<Cell> target_cells(const Grid& g, const Region& r);
+}  // namespace detail
+
 class GridWorld {
  public:
   using Place = Cell;
+  /// At most this many entrances of one region are targets (an open side has many).
+  static constexpr std::size_t max_entrances = 8;
 
   explicit GridWorld(const Scenario& scenario);
 
@@ -82,31 +95,72 @@ inline GridWorld::GridWorld(const Scenario& scenario)
   const Grid& g = scenario.grid;
   for (const std::string& p : props_) {
     const Region* r = region_of(p);
-    std::vector<plan::Target<Cell>> ts;
     const TaskSpec* task = scenario.task_spec(p);
-    const double duration = task != nullptr ? static_cast<double>(task->duration) : 0.0;
-    for (const Rect& rect : r->rects) {
-      const double cx = (rect.x0 + rect.x1) / 2.0;
-      const double cy = (rect.y0 + rect.y1) / 2.0;
-      std::optional<Cell> best;
-      double best_d = std::numeric_limits<double>::infinity();
-      for (int y = rect.y0; y <= rect.y1; ++y)
-        for (int x = rect.x0; x <= rect.x1; ++x) {
-          if (!g.free(Cell{x, y})) continue;
-          const double d = std::abs(x - cx) + std::abs(y - cy);
-          if (d < best_d) {
-            best_d = d;
-            best = Cell{x, y};
-          }
-        }
-      if (!best) continue;
-      bool dup = false;
-      for (const auto& t : ts) dup = dup || t.place == *best;
-      if (!dup) ts.push_back({*best, duration});
-    }
+    // A task of duration d is true at the d-th step its agent stands in the region (CLI.md;
+    // the arrival step is the first), that is d - 1 steps after the planner's arrival.
+    const double duration = task != nullptr ? std::max(0.0, task->duration - 1.0) : 0.0;
+    std::vector<plan::Target<Cell>> ts;
+    for (const Cell c : detail::target_cells(g, *r)) ts.push_back({c, duration});
     targets_.emplace(p, std::move(ts));
   }
 }
+
+namespace detail {
+
+/// The target cells of a region (see the file comment): its entrances, spread apart when
+/// there are more than `GridWorld::max_entrances`, then each rectangle's free cell nearest
+/// its centre; no duplicates, in a fixed order.
+inline std::vector<Cell> target_cells(const Grid& g, const Region& r) {
+  std::vector<Cell> entrances, centres;
+  auto add = [](std::vector<Cell>& to, Cell c) {
+    if (std::find(to.begin(), to.end(), c) == to.end()) to.push_back(c);
+  };
+  for (const Rect& rect : r.rects) {
+    const double cx = (rect.x0 + rect.x1) / 2.0;
+    const double cy = (rect.y0 + rect.y1) / 2.0;
+    std::optional<Cell> best;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (int y = rect.y0; y <= rect.y1; ++y)
+      for (int x = rect.x0; x <= rect.x1; ++x) {
+        const Cell c{x, y};
+        if (!g.free(c)) continue;
+        const double d = std::abs(x - cx) + std::abs(y - cy);
+        if (d < best_d) {
+          best_d = d;
+          best = c;
+        }
+        for (const Cell n : {Cell{x + 1, y}, Cell{x - 1, y}, Cell{x, y + 1}, Cell{x, y - 1}})
+          if (g.free(n) && !r.contains(n)) {
+            add(entrances, c);
+            break;
+          }
+      }
+    if (best) add(centres, *best);
+  }
+  std::vector<Cell> out;
+  if (entrances.size() <= GridWorld::max_entrances) {
+    out = entrances;
+  } else {
+    // Farthest-point sampling (Manhattan), from the entrance nearest the first centre.
+    auto manhattan = [](Cell a, Cell b) { return std::abs(a.x - b.x) + std::abs(a.y - b.y); };
+    const Cell anchor = centres.empty() ? entrances.front() : centres.front();
+    std::vector<int> gap(entrances.size(), std::numeric_limits<int>::max());
+    std::size_t pick = 0;
+    for (std::size_t i = 1; i < entrances.size(); ++i)
+      if (manhattan(entrances[i], anchor) < manhattan(entrances[pick], anchor)) pick = i;
+    while (out.size() < GridWorld::max_entrances) {
+      out.push_back(entrances[pick]);
+      for (std::size_t i = 0; i < entrances.size(); ++i)
+        gap[i] = std::min(gap[i], manhattan(entrances[i], entrances[pick]));
+      pick = static_cast<std::size_t>(std::max_element(gap.begin(), gap.end()) - gap.begin());
+      if (gap[pick] == 0) break;
+    }
+  }
+  for (const Cell c : centres) add(out, c);
+  return out;
+}
+
+}  // namespace detail
 
 inline const Region* GridWorld::region_of(std::string_view p) const {
   if (const TaskSpec* t = scenario_->task_spec(p)) return scenario_->region(t->region);
