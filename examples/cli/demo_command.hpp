@@ -170,51 +170,6 @@ inline std::string fmt(double v) {
 
 inline std::string html_escape(const std::string& s) { return grid::detail::xml_escape(s); }
 
-/// The planner's view of the grid world. The planner reads `regions_at(place)` as the letter
-/// of whoever stands there, but in the grid world (CLI.md) the human makes no region true; a
-/// region that the task keeps every robot out of (from every DFA state, occupying it alone
-/// is a violation) can only be stood in by the human, so it is left out of `regions_at` here.
-/// Everything else is the grid world's.
-class PlannerView {
- public:
-  using Place = grid::Cell;
-  PlannerView(const grid::GridWorld& world, const automata::Dfa& dfa) : world_(world) {
-    for (const grid::Region& r : world.scenario().regions) {
-      bool robot_free = true;
-      for (std::size_t q = 0; q < dfa.num_states() && robot_free; ++q)
-        robot_free = !dfa.successor(q, dfa.letter({r.name}));
-      if (robot_free) robot_free_.push_back(r.name);
-    }
-  }
-  PlannerView(const grid::GridWorld&&, const automata::Dfa&) = delete;
-
-  const std::vector<std::string>& robot_free() const { return robot_free_; }
-  std::size_t agent_count() const { return world_.agent_count(); }
-  const std::string& agent_name(std::size_t i) const { return world_.agent_name(i); }
-  bool is_human(std::size_t i) const { return world_.is_human(i); }
-  Place start(std::size_t i) const { return world_.start(i); }
-  const std::vector<std::string>& propositions() const { return world_.propositions(); }
-  const std::vector<plan::Target<Place>>& targets(std::string_view p) const {
-    return world_.targets(p);
-  }
-  bool can_do(std::size_t i, std::string_view p) const { return world_.can_do(i, p); }
-  double travel_cost(std::size_t i, Place x, Place y) const { return world_.travel_cost(i, x, y); }
-  double travel_cost(std::size_t i, Place x, Place y, const std::vector<std::string>& avoid) const {
-    return world_.travel_cost(i, x, y, avoid);
-  }
-  std::vector<std::string> regions_at(Place c) const {
-    std::vector<std::string> out;
-    for (auto& r : world_.regions_at(c))
-      if (std::find(robot_free_.begin(), robot_free_.end(), r) == robot_free_.end())
-        out.push_back(std::move(r));
-    return out;
-  }
-
- private:
-  const grid::GridWorld& world_;
-  std::vector<std::string> robot_free_;
-};
-
 /// One run of the scenario: plan, run until the second command, replan, run to the end.
 struct Episode {
   plan::Plan<grid::Cell> first, second;
@@ -244,8 +199,7 @@ Episode run_episode(const Setup& su, const Strategy& strategy,
   Episode ep;
   const grid::Scenario& sc = *su.scenario;
   const std::size_t robots = sc.robots.size();
-  const PlannerView view(*su.world, *su.dfa);
-  plan::Planner planner(view);
+  plan::Planner planner(*su.world);
   auto t0 = Clock::now();
   ep.first = planner.plan(*su.dfa, su.preferences, strategy);
   ep.plan_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -292,8 +246,7 @@ Episode run_episode(const Setup& su, const Strategy& strategy,
   for (std::size_t i = 0; i < robots; ++i) sc2.robots[i].start = last.positions[i];
   if (sc2.human) sc2.human->start = last.positions.back();
   const grid::GridWorld world2(sc2);
-  const PlannerView view2(world2, *su.dfa);
-  plan::Planner planner2(view2);
+  plan::Planner planner2(world2);
   plan::Situation<grid::Cell> s;
   s.mission = plan::Mission(*su.dfa);
   s.mission.components()[0].state = *last.state;
