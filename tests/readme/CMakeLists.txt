@@ -26,3 +26,16 @@ endforeach()
 if(index EQUAL 0)
   message(FATAL_ERROR "README.md has no ```cpp snippet to compile")
 endif()
+
+# Every `$ build/bin/tandem ...` transcript in a plain code block of README.md is run from the
+# source folder, and must print exactly the lines shown under it.
+if(TANDEM_BUILD_EXAMPLES)
+  add_executable(readme_transcripts transcripts.cpp)
+  target_link_libraries(readme_transcripts PRIVATE tandem_warnings)
+  target_compile_features(readme_transcripts PRIVATE cxx_std_20)
+  set_target_properties(readme_transcripts PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  add_test(NAME "readme: every tandem transcript prints what it shows"
+    COMMAND readme_transcripts ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:tandem_cli>
+      ${PROJECT_SOURCE_DIR})
+endif()
