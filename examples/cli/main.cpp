@@ -4,6 +4,7 @@
 /// Exit status: 0 on success, 1 when the answer is "no" or an input was bad, 2 on a usage
 /// error (see shared CLI contract in the README).
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -90,7 +91,11 @@ namespace {
 
 void print_usage(std::ostream& out) {
   out << "usage: tandem <command> [options] [arguments]\n\ncommands:\n";
-  for (const auto& c : tandem::cli::commands()) out << "  " << c.name << "\t" << c.summary << "\n";
+  std::size_t width = 0;
+  for (const auto& c : tandem::cli::commands()) width = std::max(width, std::string(c.name).size());
+  for (const auto& c : tandem::cli::commands())
+    out << "  " << c.name << std::string(width + 2 - std::string(c.name).size(), ' ') << c.summary
+        << "\n";
   out << "\n'tandem <command> --help' tells more. tandem " TANDEM_VERSION "\n";
 }
 
