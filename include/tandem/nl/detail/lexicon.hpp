@@ -567,6 +567,10 @@ inline Lexicon make_lexicon(bool preference) {
             "ordered"},
            S::in_order);
       add("out of order", {S::neg, S::in_order});
+      for (auto ph : {"skip ahead", "skipping ahead", "jump ahead", "jumping ahead", "out of turn",
+                      "go out of order", "going out of order", "skip any", "skipping any",
+                      "skip one", "skipping one", "skip a step", "skipping a step"})
+        add(ph, {S::neg, S::in_order});
       add("out of sequence", {S::neg, S::in_order});
       many({"in no specific order",
             "in no particular sequence",

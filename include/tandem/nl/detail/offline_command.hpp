@@ -286,7 +286,25 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
         if (pending_sub) {
           pending_sub = false;
         } else {
+          // "..., making sure that b is not visited before a": the place is the subject of
+          // the negated clause (no verb or preposition governs it), so it moves along.
+          std::size_t p = cur.size();
+          while (p > 0 && cur[p - 1].sym != Sym::prop) --p;
+          std::size_t q = p - 1;
+          while (q > 0 && cur[q - 1].sym == Sym::article) --q;
+          const bool subject =
+              q > 0 && (cur[q - 1].sym == Sym::comma || cur[q - 1].sym == Sym::filler ||
+                        cur[q - 1].sym == Sym::word);
+          std::vector<Item> carried;
+          if (subject && p >= 2) {
+            carried.assign(cur.begin() + static_cast<std::ptrdiff_t>(q), cur.end());
+            cur.erase(cur.begin() + static_cast<std::ptrdiff_t>(q), cur.end());
+          }
           flush();
+          for (auto& c : carried) {
+            if (c.sym == Sym::prop) has_prop = true;
+            cur.push_back(std::move(c));
+          }
         }
       }
     }
@@ -676,6 +694,7 @@ class StatementReader {
     std::vector<Construction> out;
     std::vector<std::string> pending;
     bool any_marker = false;
+    std::size_t last_release = 0;
     for (std::size_t k = 0; k < items_.size(); ++k) {
       const Sym s = items_[k].sym;
       if (s == Sym::prop) {
@@ -685,6 +704,7 @@ class StatementReader {
         auto release = prop_after(k + 1);
         if (!release) break;
         any_marker = true;
+        last_release = k;
         if (pending.empty() && k < *negp) {
           // "until you reach b, do not go to a"
           pending = props_in(*negp, items_.size());
@@ -704,19 +724,29 @@ class StatementReader {
       }
     }
     if (!any_marker || out.empty()) return std::nullopt;
-    // "do not go to b until a, then go to b": the places after a later "then" are visited.
-    std::optional<std::size_t> marker = find(Sym::until);
-    if (auto bp = find(Sym::before); bp && (!marker || *bp < *marker)) marker = bp;
-    if (marker)
-      if (auto tp = find(Sym::then, *marker + 1)) {
-        const auto later = props_in(*tp, items_.size());
-        if (!later.empty()) {
-          Construction v;
-          v.kind = Construction::Kind::visit;
-          v.chain = {later};
-          out.push_back(v);
-        }
+    // "do not go to b until a, then go to b", "..., eventually go to b": places named after
+    // the last release are visited.
+    // Only an obligation: a "then" or a verb of visiting after the release, no negation and
+    // no permission ("then you may go to a" is no obligation).
+    if (!pending.empty()) {
+      bool visit_word = false, blocked = false;
+      for (std::size_t j = last_release + 1; j < items_.size(); ++j) {
+        const Sym t = items_[j].sym;
+        const std::string& w = items_[j].text;
+        if (t == Sym::then || t == Sym::visit) visit_word = true;
+        if (t == Sym::neg || t == Sym::never || t == Sym::avoid || w == "may" || w == "can" ||
+            w == "could" || w == "might" || w == "allowed" || w == "permitted" || w == "fine" ||
+            w == "free" || w == "allowed to" || w == "permitted to" || w == "able to" ||
+            w == "you are allowed to" || w == "okay" || w == "ok")
+          blocked = true;
       }
+      if (visit_word && !blocked) {
+        Construction v;
+        v.kind = Construction::Kind::visit;
+        v.chain = {pending};
+        out.push_back(v);
+      }
+    }
     return out;
   }
 
@@ -786,6 +816,47 @@ class StatementReader {
     if (!any_of({Sym::then, Sym::after, Sym::before, Sym::in_order, Sym::first, Sym::until,
                  Sym::preceded}))
       return std::nullopt;
+    // "before going to b, go to a": a leading "before" clause names the later places.
+    {
+      std::optional<std::size_t> lead;
+      for (std::size_t k = 0; k < items_.size() && !lead; ++k) {
+        if (items_[k].sym == Sym::before) lead = k;
+        if (items_[k].sym == Sym::prop) break;
+      }
+      if (lead) {
+        std::size_t comma = *lead + 1;
+        while (comma < items_.size() && items_[comma].sym != Sym::comma) ++comma;
+        auto later = props_in(*lead + 1, comma);
+        auto earlier = props_in(comma, items_.size());
+        std::erase_if(earlier, [&later](const std::string& p) {
+          return std::find(later.begin(), later.end(), p) != later.end();
+        });
+        if (!later.empty() && !earlier.empty()) {
+          Construction c;
+          c.kind = Construction::Kind::sequence;
+          c.chain = {earlier, later};
+          c.ordered = true;
+          return c;
+        }
+      }
+    }
+    // "go to b, making sure you have gone to a first": a place marked first that is not
+    // named first comes before the others.
+    for (std::size_t k = 1; k < items_.size(); ++k) {
+      if (items_[k].sym != Sym::first || has(Sym::then) || has(Sym::before) || has(Sym::after))
+        continue;
+      std::size_t j = k;
+      while (j > 0 && is_light(items_[j - 1].sym) && items_[j - 1].sym != Sym::word) --j;
+      if (j == 0 || items_[j - 1].sym != Sym::prop || items_[j - 1].prop == props_[0]) continue;
+      Construction c;
+      c.kind = Construction::Kind::sequence;
+      std::vector<std::string> rest;
+      for (const auto& p : props_)
+        if (p != items_[j - 1].prop) rest.push_back(p);
+      c.chain = {{items_[j - 1].prop}, rest};
+      c.ordered = true;
+      return c;
+    }
     // Segments between order words; each order word relates its neighbours.
     struct Segment {
       std::vector<std::string> props;
@@ -835,6 +906,17 @@ class StatementReader {
       for (auto& p : set)
         if (seen.insert(p).second) s.push_back(p);
       if (!s.empty()) clean.push_back(std::move(s));
+    }
+    if (clean.size() < 2) {
+      // "visit both a and b, with a visited before b": the relation stated last wins.
+      seen.clear();
+      clean.clear();
+      for (std::size_t i = chain.size(); i-- > 0;) {
+        std::vector<std::string> s;
+        for (auto& p : chain[i])
+          if (seen.insert(p).second) s.push_back(p);
+        if (!s.empty()) clean.insert(clean.begin(), std::move(s));
+      }
     }
     if (clean.size() < 2) return std::nullopt;
     Construction c;
@@ -1071,9 +1153,108 @@ inline ltl::Formula translate_command(std::string_view text,
   resolve_once(items);
   ground_slots(items, vocabulary, text);
   std::vector<Construction> all;
-  for (const auto& stmt : split_statements(items)) {
+  auto stmts = split_statements(items);
+  std::vector<std::string> named;  // every place of the command, in order of mention
+  for (const auto& it : items)
+    if (it.sym == Sym::prop && std::find(named.begin(), named.end(), it.prop) == named.end())
+      named.push_back(it.prop);
+  bool ordered_all = false;  // "never visit a place out of order"
+  bool strict_all = false;   // "visit each place only once", "never revisit any of them"
+  std::string last_prop;     // of the statements read so far
+  for (auto& stmt : stmts) {
+    auto has = [&stmt](Sym sym) {
+      return std::any_of(stmt.begin(), stmt.end(), [sym](const Item& i) { return i.sym == sym; });
+    };
+    std::vector<std::string> props;
+    for (const auto& it : stmt)
+      if (it.sym == Sym::prop && std::find(props.begin(), props.end(), it.prop) == props.end())
+        props.push_back(it.prop);
+    const bool negated = has(Sym::neg) || has(Sym::never) || has(Sym::avoid);
+    // "do not go to b until then", "..., not before that": the release is the place of the
+    // statement before.
+    if (negated && !last_prop.empty() && !props.empty())
+      for (std::size_t k = 0; k < stmt.size(); ++k) {
+        if (stmt[k].sym != Sym::until && stmt[k].sym != Sym::before) continue;
+        std::size_t j = k + 1;
+        while (j < stmt.size() && stmt[j].sym != Sym::prop && stmt[j].sym != Sym::then &&
+               stmt[j].sym != Sym::stop && stmt[j].sym != Sym::comma)
+          ++j;
+        if (j >= stmt.size() || stmt[j].sym != Sym::prop) {
+          Item release = stmt[k];
+          release.sym = Sym::prop;
+          release.prop = last_prop;
+          if (j < stmt.size() && stmt[j].sym == Sym::then)
+            stmt[j] = release;
+          else
+            stmt.insert(stmt.begin() + static_cast<std::ptrdiff_t>(k + 1), release);
+          if (std::find(props.begin(), props.end(), last_prop) == props.end())
+            props.push_back(last_prop);
+          break;
+        }
+      }
+    if (props.empty()) {
+      // A constraint on every place named: "never visit a place out of order", "visit each
+      // of them only once".
+      const bool once = std::any_of(stmt.begin(), stmt.end(), [](const Item& i) {
+        return (i.sym == Sym::number && i.value == 1 && i.text != "one") || i.sym == Sym::revisit ||
+               (i.sym == Sym::repeat && i.text == "again") ||
+               (i.sym == Sym::at_least && i.value == 2);
+      });
+      if (once && (negated || has(Sym::only) || has(Sym::exactly) || has(Sym::at_most)))
+        strict_all = true;
+      else if (once && has(Sym::each))
+        strict_all = true;
+      else if (negated && (has(Sym::before) || has(Sym::until) || has(Sym::in_order) ||
+                           has(Sym::preceded) || has(Sym::after)))
+        ordered_all = true;
+      continue;
+    }
+    // "a must be visited first", "a comes first": before every other place named; "do not
+    // go to b first": b is not the first of two places.
+    if (props.size() == 1 && has(Sym::first) && !has(Sym::then) && !has(Sym::before) &&
+        !has(Sym::after) && named.size() >= 2) {
+      for (const auto& q : named) {
+        if (q == props[0]) continue;
+        if (negated && named.size() != 2) break;
+        Construction c;
+        c.kind = Construction::Kind::avoid_until;
+        c.a = negated ? props[0] : q;
+        c.b = negated ? q : props[0];
+        all.push_back(c);
+      }
+      if (!negated) {
+        Construction v;
+        v.kind = Construction::Kind::visit;
+        v.chain = {props};
+        all.push_back(v);
+      }
+      last_prop = props.back();
+      continue;
+    }
     auto cs = StatementReader(stmt).read();
     all.insert(all.end(), cs.begin(), cs.end());
+    for (const auto& it : stmt)
+      if (it.sym == Sym::prop) last_prop = it.prop;
+  }
+  if (ordered_all || strict_all) {
+    bool any_sequence = false;
+    for (auto& c : all)
+      if (c.kind == Construction::Kind::sequence) {
+        any_sequence = true;
+        c.ordered = true;
+        c.strict = c.strict || strict_all;
+      }
+    if (!any_sequence)
+      for (auto& c : all)
+        if (c.kind == Construction::Kind::visit && !c.disjunctive && c.chain[0].size() >= 2) {
+          std::vector<std::vector<std::string>> chain;
+          for (const auto& p : c.chain[0]) chain.push_back({p});
+          c.kind = Construction::Kind::sequence;
+          c.chain = std::move(chain);
+          c.ordered = true;
+          c.strict = strict_all;
+          break;
+        }
   }
   if (all.empty())
     throw TranslationError(std::string(text), vocabulary.empty()
