@@ -64,7 +64,7 @@ struct DfaOptions {
   /// Give each state of the result its formula (DfaState::formula).
   bool state_formulas = true;
   /// Called every `progress_interval` explored states (e.g. to print on stderr).
-  std::function<void(const DfaProgress&)> progress;
+  std::function<void(const DfaProgress&)> progress{};
   std::size_t progress_interval = 16384;
 };
 
