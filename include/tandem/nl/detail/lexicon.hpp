@@ -534,6 +534,14 @@ inline Lexicon make_lexicon(bool preference) {
             "fourth",
             "fifth"},
            S::then);
+      many({"in response to", "respond to", "responding to", "react to", "reacting to",
+            "in reaction to", "as a response to", "as a reaction to", "in answer to",
+            "following each", "following every", "after each", "after every"},
+           S::whenever);
+      many({"followed", "is followed", "be followed", "must be followed"}, S::then);
+      many({"implies", "imply", "triggers", "trigger", "leads to", "lead to", "results in",
+            "causes", "entails", "means that", "requires", "calls for"},
+           S::then);
       many({"first", "firstly", "first of all", "to begin", "to start", "start by", "begin by",
             "initially", "start with", "begin with", "start at", "begin at", "to begin with",
             "at first", "in the beginning", "start off", "starting with", "beginning with"},

@@ -254,7 +254,7 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
         for (++j; j < items.size(); ++j) {
           const Sym t = items[j].sym;
           if (t == Sym::modal || t == Sym::filler) continue;
-          subject_clause = t == Sym::neg || t == Sym::never || t == Sym::avoid;
+          subject_clause = t == Sym::neg || t == Sym::never || t == Sym::avoid || t == Sym::only;
           break;
         }
       }
@@ -525,11 +525,65 @@ class StatementReader {
       // "every visit to a", "each visit to a"
       for (std::size_t k = 0; k + 1 < items_.size() && !trig; ++k)
         if (items_[k].sym == Sym::each &&
-            (items_[k + 1].sym == Sym::visit || items_[k + 1].sym == Sym::revisit))
+            (items_[k + 1].sym == Sym::visit || items_[k + 1].sym == Sym::revisit ||
+             items_[k + 1].sym == Sym::times || items_[k + 1].text == "occurrence" ||
+             items_[k + 1].text == "appearance" || items_[k + 1].text == "sighting" ||
+             items_[k + 1].text == "observation" || items_[k + 1].text == "encounter" ||
+             items_[k + 1].text == "detection" ||
+             (items_[k + 1].sym == Sym::prop &&
+              (items_[k].text == "every" || items_[k].text == "each") && props_.size() >= 2 &&
+              items_[k + 1].prop == props_[0])))
           trig = k;
     }
     auto preceded = find(Sym::preceded);
     auto then_pos = find(Sym::then);
+    // A trigger with no place after it ("b right after a, every time") is no trigger.
+    if (trig && !prop_after(*trig + 1) && !iff) trig.reset();
+    // "a must always be followed by b", "a implies b", "a is followed immediately by b".
+    if (!trig && then_pos && !iff && !preceded) {
+      const std::string& t = items_[*then_pos].text;
+      const bool follow = t.find("follow") != std::string::npos;
+      const bool implies = t == "implies" || t == "imply" || t == "triggers" || t == "trigger" ||
+                           t == "leads to" || t == "lead to" || t == "results in" ||
+                           t == "causes" || t == "entails" || t == "means that" ||
+                           t == "requires" || t == "calls for" || t == "is followed by";
+      const bool every = has(Sym::always) || has(Sym::each) || has(Sym::whenever);
+      if (implies || (follow && (every || imm))) {
+        std::optional<std::string> first;
+        for (std::size_t k = *then_pos; k-- > 0;)
+          if (items_[k].sym == Sym::prop) {
+            first = items_[k].prop;
+            break;
+          }
+        if (first) {
+          c.a = *first;
+          for (const auto& p : props_in(*then_pos, items_.size()))
+            if (p != c.a) c.responses.push_back(p);
+          if (!c.responses.empty()) {
+            c.b = c.responses.front();
+            c.response = imm ? Construction::Response::next : Construction::Response::eventually;
+            return c;
+          }
+        }
+      }
+    }
+    // "b only happens right after a": every b comes right after an a.
+    if (!trig && imm && after_pos && has(Sym::only) && !before_pos) {
+      auto earlier = prop_after(*after_pos + 1);
+      std::optional<std::string> later;
+      for (std::size_t k = *after_pos; k-- > 0;)
+        if (items_[k].sym == Sym::prop) {
+          later = items_[k].prop;
+          break;
+        }
+      if (earlier && later && *earlier != *later) {
+        c.a = *earlier;
+        c.b = *later;
+        c.response = Construction::Response::before_next;
+        c.responses = {c.b};
+        return c;
+      }
+    }
     if (!trig && imm && preceded && then_pos && props_.size() == 2) {
       // "a is immediately followed by b, and b is immediately preceded by a"
       c.a = props_[0];
@@ -609,9 +663,30 @@ class StatementReader {
       // "b exactly when a": the trigger of the statement is the other place.
       c.response = imm ? Construction::Response::iff_next : Construction::Response::iff_eventually;
       std::swap(c.a, c.b);
+      if (imm && props_.size() == 2) {
+        // The place nearest the word of immediacy is the one of the next step.
+        const std::size_t ip = *find(Sym::immediately);
+        std::size_t best = items_.size();
+        std::string near;
+        for (std::size_t k = 0; k < items_.size(); ++k)
+          if (items_[k].sym == Sym::prop) {
+            const std::size_t d = k > ip ? k - ip : ip - k;
+            if (d < best) {
+              best = d;
+              near = items_[k].prop;
+            }
+          }
+        c.b = near;
+        c.a = near == props_[0] ? props_[1] : props_[0];
+      }
       c.responses = {c.b};
       return c;
     }
+    // "whenever you visit a, go to b next": "next" in a reaction is the next step.
+    if (!imm)
+      for (const auto& it : items_)
+        if (it.sym == Sym::then && (it.text == "next" || it.text == "the next"))
+          c.response = Construction::Response::next;
     if (has(Sym::neg) || has(Sym::never) || has(Sym::avoid))
       c.response = Construction::Response::avoid_after;
     else if (imm)
@@ -624,12 +699,42 @@ class StatementReader {
     auto stay = find(Sym::stay);
     const bool negated_leave = has(Sym::leave) && (has(Sym::neg) || has(Sym::never));
     if (!stay && negated_leave) stay = find(Sym::leave);
+    const bool negated = has(Sym::neg) || has(Sym::never) || has(Sym::avoid);
+    if (!stay && !negated) {
+      // "a until b", "a must hold until b", "keep visiting a until b": a place that holds
+      // until another (no negation: that is avoidance).
+      auto u = find(Sym::until);
+      if (u && *u > 0 && !has(Sym::before) && !has(Sym::after)) {
+        std::optional<std::string> held;
+        for (std::size_t k = *u; k-- > 0;)
+          if (items_[k].sym == Sym::prop) {
+            held = items_[k].prop;
+            break;
+          }
+        auto b = prop_after(*u + 1);
+        if (held && b && *held != *b) {
+          Construction c;
+          c.kind = Construction::Kind::wait;
+          c.a = *held;
+          c.b = *b;
+          return c;
+        }
+      }
+    }
     if (!stay) return std::nullopt;
     auto until = find(Sym::until);
     if (!until) until = find(Sym::before);
     if (!until) return std::nullopt;
     auto a = prop_after(*stay + 1);
     auto b = prop_after(*until + 1);
+    if (a && b && *a == *b && *stay > 0) {
+      // "go to a and stay there until b": the place before "stay".
+      for (std::size_t k = *stay; k-- > 0;)
+        if (items_[k].sym == Sym::prop) {
+          a = items_[k].prop;
+          break;
+        }
+    }
     if (!a || !b || *a == *b) {
       // "until b, stay at a".
       if (b && *until < *stay) a = prop_after(*stay + 1);
