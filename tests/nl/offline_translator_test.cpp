@@ -125,6 +125,20 @@ TEST_CASE("Offline: names of the vocabulary are grounded as words", "[nl][offlin
   CHECK(command("don't go to DeskA", {"DeskA"}) == f("G !DeskA"));
 }
 
+TEST_CASE("Offline: a pronoun after a task's verb names the task of the last place",
+          "[nl][offline][grounding]") {
+  // Task names verb + place (`mop_room3`): "mop it" is the mop of the room just named.
+  const std::vector<std::string> tasks = {"vacuum_room1", "mop_room1", "vacuum_room3",
+                                          "mop_room3",    "room3",     "trash"};
+  CHECK(same_meaning(command("Vacuum room 3 before you mop it", tasks),
+                     f("(!mop_room3 U vacuum_room3) & F mop_room3")));
+  CHECK(same_meaning(command("vacuum room 1, then mop it", tasks),
+                     f("F(vacuum_room1 & F mop_room1)")));
+  CHECK(same_meaning(command("go to room 3 and vacuum it", tasks), f("F room3 & F vacuum_room3")));
+  // With no place named before it, "it" grounds nothing: the text is refused, not guessed.
+  CHECK_THROWS_AS(command("mop it", tasks), TranslationError);
+}
+
 TEST_CASE("Offline: an empty vocabulary takes the named places as propositions",
           "[nl][offline][grounding]") {
   CHECK(command("go to the kitchen, then the garage", {}) == f("F(kitchen & F garage)"));

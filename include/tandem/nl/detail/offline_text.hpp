@@ -217,10 +217,39 @@ inline std::vector<Item> lex_text(std::string_view text, const std::vector<std::
            w == "on" || w == "by" || w == "or" || w == "and" || w == "it";
   };
 
+  // "Vacuum room 3 before you mop it": a task named verb + place (`mop_room3`) is found from
+  // a verb and a pronoun, when the place part of the last name read (`room 3` of
+  // `vacuum_room3`, or a place's own name) completes the verb to a name.
+  std::vector<std::string> last_place;
+  auto place_part = [&names](const Name& n) {
+    if (n.words.size() < 2) return n.words;
+    const std::vector<std::string> rest(n.words.begin() + 1, n.words.end());
+    for (const auto& other : names)
+      if (other.words.size() == n.words.size() && other.words[0] != n.words[0] &&
+          std::equal(rest.begin(), rest.end(), other.words.begin() + 1))
+        return rest;  // another verb shares the place: n is verb + place
+    return n.words;
+  };
+  auto pronoun_name = [&](std::size_t at) -> const Name* {
+    if (last_place.empty() || at + 1 >= words.size()) return nullptr;
+    const std::string& pronoun = words[at + 1].text;
+    if (pronoun != "it" && pronoun != "there") return nullptr;
+    for (const auto& n : names)
+      if (n.words.size() == last_place.size() + 1 && n.words[0] == words[at].text &&
+          std::equal(last_place.begin(), last_place.end(), n.words.begin() + 1))
+        return &n;
+    return nullptr;
+  };
+
   std::vector<Item> items;
   std::size_t i = 0;
   while (i < words.size()) {
     const Word& w = words[i];
+    if (const Name* n = pronoun_name(i)) {
+      items.push_back({Sym::prop, n->name, 0, w.text + " " + words[i + 1].text, w.column});
+      i += 2;
+      continue;
+    }
     if (w.text.size() == 1 && std::string_view(",.;!?:&").find(w.text[0]) != std::string::npos &&
         w.text != "&") {
       items.push_back({w.text == "," ? Sym::comma : Sym::stop, "", 0, w.text, w.column});
@@ -251,6 +280,7 @@ inline std::vector<Item> lex_text(std::string_view text, const std::vector<std::
         take = false;
       if (take) {
         items.push_back({Sym::prop, hit->name, 0, w.text, w.column});
+        last_place = place_part(*hit);
         i += hit->words.size();
         continue;
       }
