@@ -58,8 +58,8 @@ namespace demo_detail {
 
 /// What the person says (the offline translator handles these phrasings; see the report).
 inline const std::string command_text =
-    "Vacuum room 1 before you mop room 1. Vacuum room 2 before you mop room 2. "
-    "Vacuum room 3 before you mop room 3. Vacuum room 4 before you mop room 4. "
+    "Vacuum room 1 before you mop it. Vacuum room 2 before you mop it. "
+    "Vacuum room 3 before you mop it. Vacuum room 4 before you mop it. "
     "Do not enter room 1 or room 2, I will clean them myself.";
 inline const std::string preference_text =
     "I'll vacuum room 1 and mop room 1 myself, and I'll vacuum room 2 and mop room 2 myself.";
