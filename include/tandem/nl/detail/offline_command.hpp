@@ -362,6 +362,12 @@ class StatementReader {
       if (items_[j].sym == Sym::prop) return items_[j].prop;
     return std::nullopt;
   }
+  /// The last proposition before `k`.
+  std::optional<std::string> prop_before(std::size_t k) const {
+    for (std::size_t j = std::min(k, items_.size()); j-- > 0;)
+      if (items_[j].sym == Sym::prop) return items_[j].prop;
+    return std::nullopt;
+  }
   /// The distinct propositions in [from, to).
   std::vector<std::string> props_in(std::size_t from, std::size_t to) const {
     std::vector<std::string> out;
@@ -549,12 +555,7 @@ class StatementReader {
                            t == "requires" || t == "calls for" || t == "is followed by";
       const bool every = has(Sym::always) || has(Sym::each) || has(Sym::whenever);
       if (implies || (follow && (every || imm))) {
-        std::optional<std::string> first;
-        for (std::size_t k = *then_pos; k-- > 0;)
-          if (items_[k].sym == Sym::prop) {
-            first = items_[k].prop;
-            break;
-          }
+        std::optional<std::string> first = prop_before(*then_pos);
         if (first) {
           c.a = *first;
           for (const auto& p : props_in(*then_pos, items_.size()))
@@ -570,12 +571,7 @@ class StatementReader {
     // "b only happens right after a": every b comes right after an a.
     if (!trig && imm && after_pos && has(Sym::only) && !before_pos) {
       auto earlier = prop_after(*after_pos + 1);
-      std::optional<std::string> later;
-      for (std::size_t k = *after_pos; k-- > 0;)
-        if (items_[k].sym == Sym::prop) {
-          later = items_[k].prop;
-          break;
-        }
+      std::optional<std::string> later = prop_before(*after_pos);
       if (earlier && later && *earlier != *later) {
         c.a = *earlier;
         c.b = *later;
@@ -595,12 +591,7 @@ class StatementReader {
     if (!trig && imm && preceded) {
       // "b is immediately preceded by a": every b comes right after an a.
       auto earlier = prop_after(*preceded + 1);
-      std::optional<std::string> later;
-      for (std::size_t k = *preceded; k-- > 0;)
-        if (items_[k].sym == Sym::prop) {
-          later = items_[k].prop;
-          break;
-        }
+      std::optional<std::string> later = prop_before(*preceded);
       if (!earlier || !later || *earlier == *later) return std::nullopt;
       c.a = *earlier;
       c.b = *later;
@@ -705,12 +696,7 @@ class StatementReader {
       // until another (no negation: that is avoidance).
       auto u = find(Sym::until);
       if (u && *u > 0 && !has(Sym::before) && !has(Sym::after)) {
-        std::optional<std::string> held;
-        for (std::size_t k = *u; k-- > 0;)
-          if (items_[k].sym == Sym::prop) {
-            held = items_[k].prop;
-            break;
-          }
+        std::optional<std::string> held = prop_before(*u);
         auto b = prop_after(*u + 1);
         if (held && b && *held != *b) {
           Construction c;
@@ -729,11 +715,7 @@ class StatementReader {
     auto b = prop_after(*until + 1);
     if (a && b && *a == *b && *stay > 0) {
       // "go to a and stay there until b": the place before "stay".
-      for (std::size_t k = *stay; k-- > 0;)
-        if (items_[k].sym == Sym::prop) {
-          a = items_[k].prop;
-          break;
-        }
+      if (auto before = prop_before(*stay)) a = before;
     }
     if (!a || !b || *a == *b) {
       // "until b, stay at a".
