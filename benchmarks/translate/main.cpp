@@ -1,8 +1,13 @@
 // SPDX-License-Identifier: MIT
 /// \file Translation accuracy: commands (Lang2LTL, scored by meaning) and preferences.
 ///
-/// Usage: bench_translate [--data FILE] [--limit N] [--brute] [--show-errors N]
+/// Usage: bench_translate [--data FILE] [--limit N] [--brute] [--show-errors N] [--show-dev-errors N] [--confusion]
 ///                        [--preferences FILE] [--llm URL [--model NAME]]
+///
+/// Then the own paraphrase sets of tests/nl/data (development and held-out halves) per
+/// pattern; `--show-dev-errors N` prints the first N wrong sentences of the development half.
+/// `--confusion` adds, per pattern, what the wrong answers mean: which pattern's form over
+/// the row's places they are equivalent to (or stronger/weaker/incomparable); about a minute.
 ///
 /// Every Lang2LTL utterance is translated with the offline translator (vocabulary
 /// `a b c d h`) and compared with the reference by language equivalence over finite traces
@@ -55,6 +60,7 @@ struct Row {
   std::string pattern;
   std::string utterance;
   std::string reference;
+  std::vector<std::string> props;  ///< the placeholder propositions, in the column's order
   int type_fold = -1;
   bool valid = false;
 };
@@ -100,7 +106,7 @@ std::optional<std::vector<Row>> read_rows(const std::string& path) {
   };
   const std::size_t c_pat = col("pattern_type"), c_utt = col("utterance"),
                     c_ltl = col("ltl_prefix"), c_fold = col("type_fold"),
-                    c_split = col("utterance_split_seed42");
+                    c_split = col("utterance_split_seed42"), c_props = col("props");
   std::vector<Row> rows;
   while (std::getline(in, line)) {
     auto f = split_csv_line(line);
@@ -111,6 +117,9 @@ std::optional<std::vector<Row>> read_rows(const std::string& path) {
     r.reference = f[c_ltl];
     r.type_fold = c_fold < f.size() ? std::atoi(f[c_fold].c_str()) : -1;
     r.valid = c_split < f.size() && f[c_split] == "valid";
+    if (c_props < f.size())  // "['a', 'b']"
+      for (char ch : f[c_props])
+        if (std::isalpha(static_cast<unsigned char>(ch))) r.props.emplace_back(1, ch);
     rows.push_back(std::move(r));
   }
   return rows;
@@ -197,6 +206,133 @@ class BruteEquivalence {
   }
 };
 
+/// What a wrong answer means, in terms of the patterns' own forms over the row's places (an
+/// aggregate of the translator's behaviour: no words of the data are kept or printed).
+template <class Equal>
+class AnswerClassifier {
+ public:
+  explicit AnswerClassifier(Equal& equal) : equal_(equal) {}
+
+  std::string operator()(Formula answer, Formula reference, const std::vector<std::string>& props) {
+    std::vector<std::string> distinct;
+    for (const auto& p : props)
+      if (std::find(distinct.begin(), distinct.end(), p) == distinct.end()) distinct.push_back(p);
+    std::string key = std::to_string(answer.id()) + "/" + std::to_string(reference.id()) + "/";
+    for (const auto& p : props) key += p;
+    auto it = memo_.find(key);
+    if (it != memo_.end()) return it->second;
+    std::string label;
+    const auto named = tandem::ltl::atomic_propositions(answer);
+    std::size_t common = 0;
+    for (const auto& p : named)
+      common += std::find(distinct.begin(), distinct.end(), p) != distinct.end() ? 1U : 0U;
+    if (common != distinct.size() || named.size() != distinct.size())
+      label = "names " + std::to_string(common) + " of the " + std::to_string(distinct.size()) +
+              " places" + (named.size() > common ? " and others" : "") + ": ";
+    const std::string prefix = label;
+    for (const auto& [name, text] : forms(distinct, props.size()))
+      if (auto f = tandem::ltl::try_parse(text); f && equal_(answer, *f.formula)) {
+        label = prefix + "means " + name;
+        break;
+      }
+    if (label == prefix) {
+      const bool stronger = equal_(answer & reference, answer);
+      const bool weaker = equal_(answer | reference, answer);
+      label += stronger ? "stronger than the reference (other form)"
+               : weaker ? "weaker than the reference (other form)"
+                        : "incomparable with the reference";
+    }
+    return memo_.emplace(key, label).first->second;
+  }
+
+ private:
+  static std::string at_least(const std::string& p, int k) {
+    if (k == 1) return "F " + p;
+    return "F(" + p + " & (" + p + " U (!" + p + " & " + at_least(p, k - 1) + ")))";
+  }
+  static std::vector<std::pair<std::string, std::string>> forms(const std::vector<std::string>& d,
+                                                                std::size_t n_props) {
+    std::vector<std::pair<std::string, std::string>> out;
+    auto join = [&](const std::vector<std::string>& ps, auto&& f, const char* op) {
+      std::string s;
+      for (std::size_t i = 0; i < ps.size(); ++i) s += (i ? op : "") + f(i, ps);
+      return s;
+    };
+    auto chain_forms = [&](const std::vector<std::string>& ps, const std::string& tag) {
+      std::string seq;
+      for (std::size_t i = ps.size(); i-- > 0;)
+        seq = seq.empty() ? "F " + ps[i] : "F(" + ps[i] + " & " + seq + ")";
+      std::string ord, strict;
+      for (std::size_t i = 0; i + 1 < ps.size(); ++i) {
+        ord += "(!" + ps[i + 1] + " U " + ps[i] + ") & ";
+        strict += " & (!" + ps[i] + " U (" + ps[i] + " U (!" + ps[i] + " U " + ps[i + 1] + ")))";
+      }
+      ord += "F " + ps.back();
+      out.emplace_back("sequenced_visit" + tag, seq);
+      out.emplace_back("ordered_visit" + tag, ord);
+      out.emplace_back("strictly_ordered_visit" + tag, ord + strict);
+      out.emplace_back("sequence and ordered both" + tag, ord + " & " + seq);
+    };
+    if (d.size() == 1 && n_props >= 1) {
+      const std::string& p = d[0];
+      for (int k = 1; k <= 6; ++k) {
+        out.emplace_back("at least " + std::to_string(k), at_least(p, k));
+        out.emplace_back("at most " + std::to_string(k), "!" + at_least(p, k + 1));
+        out.emplace_back("exactly " + std::to_string(k),
+                         at_least(p, k) + " & !" + at_least(p, k + 1));
+      }
+      out.emplace_back("global_avoidance", "G !" + p);
+      out.emplace_back("patrolling", "G F " + p);
+      return out;
+    }
+    out.emplace_back("visit", join(
+                                  d, [](std::size_t i, auto& ps) { return "F " + ps[i]; }, " & "));
+    out.emplace_back("visit one of them",
+                     join(
+                         d, [](std::size_t i, auto& ps) { return "F " + ps[i]; }, " | "));
+    out.emplace_back("patrolling",
+                     join(
+                         d, [](std::size_t i, auto& ps) { return "G F " + ps[i]; }, " & "));
+    out.emplace_back("global_avoidance",
+                     join(
+                         d, [](std::size_t i, auto& ps) { return "G !" + ps[i]; }, " & "));
+    chain_forms(d, "");
+    std::vector<std::string> rev(d.rbegin(), d.rend());
+    chain_forms(rev, ", reversed order");
+    if (d.size() >= 3) {
+      std::vector<std::string> head(d.begin(), d.end() - 1);
+      chain_forms(head, ", last place left out");
+      std::vector<std::string> tail(d.begin() + 1, d.end());
+      chain_forms(tail, ", first place left out");
+    }
+    if (d.size() == 2) {
+      const std::string& a = d[0];
+      const std::string& b = d[1];
+      for (int swap = 0; swap < 2; ++swap) {
+        const std::string& x = swap ? b : a;
+        const std::string& y = swap ? a : b;
+        const std::string tag = swap ? ", places swapped" : "";
+        out.emplace_back("wait" + tag, x + " U " + y);
+        out.emplace_back("past_avoidance" + tag, "!" + x + " U " + y);
+        out.emplace_back("delayed_reaction" + tag, "G(" + x + " -> F " + y + ")");
+        out.emplace_back("prompt_reaction" + tag, "G(" + x + " -> X " + y + ")");
+        out.emplace_back("bound_delay" + tag, "G(" + x + " <-> X " + y + ")");
+        out.emplace_back("future_avoidance" + tag, "G(" + x + " -> X G !" + y + ")");
+        out.emplace_back("every second place right after the first" + tag,
+                         "G(X " + y + " -> " + x + ")");
+        out.emplace_back("avoid the second from the first on" + tag,
+                         "G(" + x + " -> G !" + y + ")");
+        out.emplace_back("visit the first, avoid the second" + tag, "F " + x + " & G !" + y);
+        out.emplace_back("visit the first only" + tag, "F " + x);
+      }
+    }
+    return out;
+  }
+
+  Equal& equal_;
+  std::unordered_map<std::string, std::string> memo_;
+};
+
 struct Tally {
   std::size_t right = 0, total = 0;
   void add(bool ok) {
@@ -239,6 +375,8 @@ std::vector<PreferenceCase> read_preferences(const std::string& path) {
 }
 
 /// Scores every row with translator `t` (any `Translator`).
+bool show_confusion = false;  ///< --confusion
+
 template <class T, class Equal>
 int run_commands(T& translator, Equal& equal, const std::vector<Row>& rows, std::size_t show,
                  const char* method, const char* who = "offline (this run, no training)") {
@@ -255,6 +393,10 @@ int run_commands(T& translator, Equal& equal, const std::vector<Row>& rows, std:
   std::set<std::pair<std::string, std::string>> distinct_pairs;
   std::size_t errors = 0, bad_refs = 0, shown = 0;
   std::map<std::string, std::size_t> error_kinds;
+  // Per pattern: what the wrong answers mean (rows).
+  std::map<std::string, std::map<std::string, std::size_t>> confusion;
+  AnswerClassifier<Equal> classify(equal);
+  const bool with_confusion = show_confusion;
   const auto start = std::chrono::steady_clock::now();
   for (const auto& r : rows) {
     auto [tit, fresh] = translations.try_emplace(r.utterance);
@@ -307,6 +449,8 @@ int run_commands(T& translator, Equal& equal, const std::vector<Row>& rows, std:
     } else {
       ++errors;
     }
+    if (with_confusion && !ok && tit->second && !r.props.empty())
+      ++confusion[r.pattern][classify(*tit->second, rit->second, r.props)];
     if (!ok && shown < show) {
       ++shown;
       std::cout << "  wrong [" << r.pattern << "] " << r.utterance << "\n    got "
@@ -367,11 +511,67 @@ int run_commands(T& translator, Equal& equal, const std::vector<Row>& rows, std:
     std::printf("%-28s %6zu %8zu %8s %8.1f%%\n", c.first.c_str(), c.second, t.total,
                 t.pct().c_str(), refused);
   }
+  if (with_confusion)
+    std::cout << "\nwrong answers by what they mean (rows; forms over the row's places):\n";
+  for (const auto& [p, m] : confusion) {
+    std::vector<std::pair<std::size_t, std::string>> sorted;
+    for (const auto& [label, n] : m) sorted.emplace_back(n, label);
+    std::sort(sorted.rbegin(), sorted.rend());
+    std::cout << "  " << p << "\n";
+    for (const auto& [n, label] : sorted) std::printf("    %6zu  %s\n", n, label.c_str());
+  }
   if (!error_kinds.empty()) {
     std::cout << "\nrefusals by reason (distinct utterances):\n";
     for (const auto& [k, n] : error_kinds) std::cout << "  " << n << "  " << k << "\n";
   }
   return 0;
+}
+
+/// Own paraphrase sets (pattern <TAB> sentence <TAB> formula): accuracy per pattern by the
+/// same equivalence; `show` prints the wrong ones of a set (our own sentences, not the data).
+template <class T, class Equal>
+void run_paraphrases(T& translator, Equal& equal, const std::string& path, std::size_t show) {
+  std::ifstream in(path);
+  if (!in) {
+    std::cout << "\nparaphrases: no set at " << path << " (skipped)\n";
+    return;
+  }
+  const std::vector<std::string> vocab = {"a", "b", "c", "d", "h"};
+  std::map<std::string, Tally> by_pattern;
+  Tally total;
+  std::size_t shown = 0;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream ss(line);
+    std::string pattern, text, expected;
+    std::getline(ss, pattern, '\t');
+    std::getline(ss, text, '\t');
+    std::getline(ss, expected, '\t');
+    auto want = tandem::ltl::try_parse(expected);
+    if (!want) throw tandem::Error(path + ": unreadable formula '" + expected + "'");
+    std::string got = "(refused)";
+    bool ok = false;
+    try {
+      const Formula f = translator.translate({text, tandem::nl::TextKind::command, vocab});
+      got = tandem::ltl::to_string(f);
+      ok = equal(f, *want.formula);
+    } catch (const tandem::nl::TranslationError& e) {
+      got += ": " + e.reason();
+    }
+    by_pattern[pattern].add(ok);
+    total.add(ok);
+    if (!ok && shown < show) {
+      ++shown;
+      std::cout << "  wrong [" << pattern << "] " << text << "\n    got " << got << "\n   want "
+                << expected << "\n";
+    }
+  }
+  std::cout << "\nOwn paraphrases (" << path << "), scored by meaning:\n";
+  std::printf("  %-28s %6s %8s\n", "pattern", "rows", "right");
+  for (const auto& [p, t] : by_pattern)
+    std::printf("  %-28s %6zu %8s\n", p.c_str(), t.total, t.pct().c_str());
+  std::printf("  %-28s %6zu %8s\n", "all", total.total, total.pct().c_str());
 }
 
 template <class T>
@@ -421,6 +621,9 @@ void run_preferences(T& translator, const std::string& path, std::size_t show) {
 int main(int argc, char** argv) {
   std::string data = std::string(TANDEM_SHARED_DATA) + "/lang2ltl/lang2ltl_lifted.csv";
   std::string prefs = std::string(TANDEM_NL_TEST_DATA) + "/preferences_eval.tsv";
+  const std::string para_dev = std::string(TANDEM_NL_TEST_DATA) + "/paraphrases_dev.tsv";
+  const std::string para_heldout = std::string(TANDEM_NL_TEST_DATA) + "/paraphrases_heldout.tsv";
+  std::size_t show_dev = 0;
   std::size_t limit = 0, show = 0;
   bool brute = false;
   std::optional<std::string> llm;
@@ -444,11 +647,16 @@ int main(int argc, char** argv) {
       show = std::stoul(value());
     else if (a == "--brute")
       brute = true;
+    else if (a == "--show-dev-errors")
+      show_dev = std::stoul(value());
+    else if (a == "--confusion")
+      show_confusion = true;
     else if (a == "--llm")
       llm = value();
     else {
       std::cerr << "usage: bench_translate [--data FILE] [--limit N] [--brute] "
-                   "[--show-errors N] [--preferences FILE] [--llm URL]\n";
+                   "[--show-errors N] [--show-dev-errors N] [--confusion] [--preferences FILE] "
+                   "[--llm URL]\n";
       return 2;
     }
   }
@@ -512,6 +720,11 @@ int main(int argc, char** argv) {
       std::cout << "cross-check (independent DFA product): " << eq.disagreements
                 << " disagreements\n";
     }
+  }
+  {
+    DfaEquivalence eq;
+    run_paraphrases(offline, eq, para_dev, show_dev);
+    run_paraphrases(offline, eq, para_heldout, 0);  // held out: scores only
   }
   run_preferences(offline, prefs, show);
   return 0;
