@@ -241,11 +241,33 @@ class AnswerClassifier {
       label += stronger ? "stronger than the reference (other form)"
                : weaker ? "weaker than the reference (other form)"
                         : "incomparable with the reference";
+      if (distinct.size() >= 2) label += "; implies " + facts(answer, distinct);
     }
     return memo_.emplace(key, label).first->second;
   }
 
  private:
+  /// Which facts of a tour over `d` the answer implies: O (order: !p(i+1) U p(i)), R (the
+  /// reverse), S (strict: p(i) once before p(i+1)), F (each place visited), G (each avoided);
+  /// one digit per pair or place.
+  std::string facts(Formula answer, const std::vector<std::string>& d) {
+    auto implied = [&](const std::string& text) {
+      auto f = tandem::ltl::try_parse(text);
+      return f && equal_(answer & *f.formula, answer) ? '1' : '0';
+    };
+    std::string o = "O:", r = " R:", st = " S:", fv = " F:", g = " G:";
+    for (std::size_t i = 0; i + 1 < d.size(); ++i) {
+      o += implied("!" + d[i + 1] + " U " + d[i]);
+      r += implied("!" + d[i] + " U " + d[i + 1]);
+      st += implied("!" + d[i] + " U (" + d[i] + " U (!" + d[i] + " U " + d[i + 1] + "))");
+    }
+    for (const auto& p : d) {
+      fv += implied("F " + p);
+      g += implied("G !" + p);
+    }
+    return o + r + st + fv + g;
+  }
+
   static std::string at_least(const std::string& p, int k) {
     if (k == 1) return "F " + p;
     return "F(" + p + " & (" + p + " U (!" + p + " & " + at_least(p, k - 1) + ")))";
@@ -450,7 +472,9 @@ int run_commands(T& translator, Equal& equal, const std::vector<Row>& rows, std:
       ++errors;
     }
     if (with_confusion && !ok && tit->second && !r.props.empty())
-      ++confusion[r.pattern][classify(*tit->second, rit->second, r.props)];
+      ++confusion[r.pattern + ", " +
+                  std::to_string(tandem::ltl::atomic_propositions(rit->second).size()) +
+                  " places"][classify(*tit->second, rit->second, r.props)];
     if (!ok && shown < show) {
       ++shown;
       std::cout << "  wrong [" << r.pattern << "] " << r.utterance << "\n    got "

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
+#include <set>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -97,6 +98,10 @@ struct Lexicon {
   std::unordered_map<std::string, std::vector<Entry>> by_first_word;
   /// Nouns that follow an article ("a visit", "a trip"): then "a" is not a proposition.
   std::unordered_map<std::string, bool> article_nouns;
+  /// Every word of every phrase (and the article nouns): words that are never misspelt.
+  std::set<std::string> known_words;
+  /// The words a misspelt word may be read as: first words of phrases, of 4+ letters.
+  std::vector<std::string> correctable;
 };
 
 /// The number a count word stands for, or -1 ("three" -> 3, "12" -> 12).
@@ -400,7 +405,9 @@ inline Lexicon make_lexicon(bool preference) {
             "in a loop",
             "without ceasing"},
            S::repeat);
-      many({"until", "till", "til", "unless", "up until", "up till"}, S::until);
+      many({"until", "till", "til", "unless", "up until", "up till", "until after", "till after",
+            "not until after"},
+           S::until);
       add("before reaching", {S::before, S::visit});
       many({"before", "prior to", "ahead of", "earlier than", "in advance of", "previous to",
             "preceding", "beforehand"},
@@ -436,7 +443,21 @@ inline Lexicon make_lexicon(bool preference) {
       many({"hold off on", "hold off", "wait with", "hold back from", "put off", "postpone",
             "delay", "hold off visiting", "hold off going to"},
            S::avoid);
-      many({"earlier", "sooner", "previously", "prior", "before that", "beforehand"}, S::filler);
+      many({"earlier", "sooner", "previously", "prior", "beforehand"}, S::filler);
+      // "do not go to b before that", "not too early": a release that is the place named
+      // last before the statement.
+      many({"before that", "before then", "before this", "prior to that", "prior to this",
+            "before doing so", "before doing that", "until that", "early", "too early", "too soon",
+            "prematurely", "ahead of time", "ahead of its turn", "before its turn",
+            "before their turn", "earlier than that", "sooner than that"},
+           S::before);
+      // "you cannot go to b without first going to a": not b until a.
+      for (auto ph : {"no sooner than", "no earlier than", "not sooner than", "never sooner than",
+                      "never earlier than"})
+        add(ph, {S::neg, S::before});
+      for (auto ph : {"without first", "without having first", "without previously",
+                      "without having previously"})
+        add(ph, {S::until});
       many({"preceded by", "is preceded by", "be preceded by", "come after", "comes after",
             "follow", "follows", "must follow", "coming after", "came after", "go after",
             "goes after", "happen after", "happens after", "be after", "is after"},
@@ -477,16 +498,28 @@ inline Lexicon make_lexicon(bool preference) {
             "backtrack to",
             "backtracking to"},
            S::revisit);
-      many({"them",          "ones",           "the latter",       "the former",
-            "latter",        "former",         "each other",       "one another",
-            "itself",        "themselves",     "the same place",   "the same location",
-            "that place",    "that location",  "this place",       "this location",
-            "any location",  "any place",      "anywhere else",    "any of them",
-            "none of them",  "either of them", "both of them",     "the others",
-            "others",        "the next one",   "the previous one", "the last one",
-            "the first one", "everything",     "anything",         "nothing",
-            "elsewhere",     "somewhere else", "any other"},
+      many({"them",           "ones",
+            "the latter",     "the former",
+            "latter",         "former",
+            "each other",     "one another",
+            "itself",         "themselves",
+            "the same place", "the same location",
+            "that place",     "that location",
+            "this place",     "this location",
+            "any location",   "any place",
+            "anywhere else",  "any of them",
+            "either of them", "both of them",
+            "the others",     "others",
+            "the next one",   "the previous one",
+            "the last one",   "the first one",
+            "everything",     "anything",
+            "elsewhere",      "somewhere else",
+            "any other"},
            S::pronoun);
+      for (auto ph :
+           {"none of them", "none of these", "none of those", "none of the places",
+            "none of the locations", "no place", "no location", "nothing", "neither of them"})
+        add(ph, {S::neg, S::pronoun});
       add("multiple times", {S::at_least, S::number, S::times}, 2);
       add("several times", {S::at_least, S::number, S::times}, 2);
       add("many times", {S::at_least, S::number, S::times}, 2);
@@ -575,6 +608,14 @@ inline Lexicon make_lexicon(bool preference) {
             "ordered"},
            S::in_order);
       add("out of order", {S::neg, S::in_order});
+      // Words of a constraint on every place of a tour ("no place before its predecessor in
+      // the list", "each in its turn"): no place slots.
+      many({"list",         "the list",      "this list",  "that list",     "predecessor",
+            "predecessors", "successor",     "successors", "its turn",      "their turn",
+            "turn",         "previous",      "prior one",  "preceding one", "previous one",
+            "next one",     "following one", "stops",      "step",          "steps",
+            "item",         "items",         "entry",      "entries"},
+           S::filler);
       for (auto ph : {"skip ahead", "skipping ahead", "jump ahead", "jumping ahead", "out of turn",
                       "go out of order", "going out of order", "skip any", "skipping any",
                       "skip one", "skipping one", "skip a step", "skipping a step"})
@@ -1444,10 +1485,15 @@ inline Lexicon make_lexicon(bool preference) {
           "goal",    "station",  "checkpoint",  "building", "robot",    "wide",      "long",
           "short",   "good",     "great",       "bad",      "new",      "single"})
       l.article_nouns[n] = true;
-    for (auto& [first, entries] : l.by_first_word)
+    for (auto& [first, entries] : l.by_first_word) {
       std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
         return a.words.size() > b.words.size();
       });
+      for (const auto& e : entries) l.known_words.insert(e.words.begin(), e.words.end());
+      if (first.size() >= 4) l.correctable.push_back(first);
+    }
+    for (const auto& [n, yes] : l.article_nouns) l.known_words.insert(n);
+    std::sort(l.correctable.begin(), l.correctable.end());
     return l;
   }
 }

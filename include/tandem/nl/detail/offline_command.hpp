@@ -56,6 +56,7 @@ struct Construction {
     reaction,
     wait,
     avoid_until,
+    once_before,  ///< a visited once (one stay) before b: !a U (a U (!a U b))
   };
   enum class Response { eventually, next, avoid_after, iff_next, iff_eventually, before_next };
   Kind kind = Kind::visit;
@@ -182,6 +183,24 @@ inline void resolve_once(std::vector<Item>& items) {
   }
 }
 
+/// "is", "are", "be", ...: a prohibition after one is said of the clause before it.
+inline bool is_copula(std::string_view w) {
+  return w == "is" || w == "are" || w == "be" || w == "was" || w == "were" || w == "being";
+}
+
+/// Whether a clause is a subject ("visiting a before b", "a before b"), not an imperative
+/// ("visit a, then b, making sure that b is"): its first word of weight is a place or a verb
+/// in -ing.
+inline bool gerund_subject(const std::vector<Item>& clause) {
+  for (const auto& i : clause) {
+    if (is_light(i.sym) && i.sym != Sym::word) continue;
+    if (i.sym == Sym::prop) return true;
+    return i.sym == Sym::visit && i.text.size() > 4 &&
+           i.text.compare(i.text.size() - 3, 3, "ing") == 0;
+  }
+  return false;
+}
+
 /// Splits lexed items into statements (see the file comment).
 inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& items) {
   std::vector<std::vector<Item>> out;
@@ -217,11 +236,16 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
       if (has_prop && next && *next == Sym::then) continue;
       // "go to a, then... b": a sentence does not end on a connective.
       const auto lh = last_heavy();
-      if (lh && (*lh == Sym::then || *lh == Sym::and_ || *lh == Sym::or_ || *lh == Sym::after ||
-                 *lh == Sym::before || *lh == Sym::until))
+      if (lh && next && *next == Sym::prop &&
+          (*lh == Sym::then || *lh == Sym::and_ || *lh == Sym::or_))
         continue;
       flush();
       continue;
+    }
+    if (it.sym == Sym::but_ && it.text == "yet" &&
+        (k + 1 == items.size() || items[k + 1].sym == Sym::comma || items[k + 1].sym == Sym::stop ||
+         (k > 0 && items[k - 1].sym == Sym::prop))) {
+      continue;  // "if you have not been to a yet, ...": the adverb
     }
     if (it.sym == Sym::but_) {
       std::optional<Sym> next;
@@ -258,11 +282,34 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
           break;
         }
       }
+      // "never go to a place before the one before it, and visit each once": a negated
+      // clause on no place ends before a new verb.
+      if (!has_prop && next &&
+          (*next == Sym::visit || *next == Sym::stay || *next == Sym::revisit) &&
+          std::any_of(cur.begin(), cur.end(), [](const Item& i) {
+            return i.sym == Sym::neg || i.sym == Sym::never || i.sym == Sym::avoid;
+          })) {
+        flush();
+        continue;
+      }
+      // "reaching b before a, or c before b, is not allowed": the prohibition after the
+      // copula is said of this clause (see below), no new one.
+      std::size_t h = k + 1;
+      while (h < items.size() && (items[h].sym == Sym::comma || items[h].sym == Sym::filler)) ++h;
+      if (next && h < items.size() && h > k + 1 && is_copula(items[h - 1].text) &&
+          (items[h].sym == Sym::neg || items[h].sym == Sym::never || items[h].sym == Sym::avoid)) {
+        cur.push_back(it);
+        continue;
+      }
       const bool cur_has_verb = std::any_of(cur.begin(), cur.end(), [](const Item& i) {
         return !is_light(i.sym) && i.sym != Sym::prop && i.sym != Sym::and_ &&
                i.sym != Sym::comma && i.sym != Sym::or_;
       });
-      if (has_prop && next && (starts_clause(*next) || (subject_clause && cur_has_verb))) {
+      const bool subordinate_follows = next && (*next == Sym::after || *next == Sym::once_conj) &&
+                                       cur_has_verb && k + 1 < items.size() &&
+                                       items[k + 1].sym != Sym::after;
+      if (has_prop && next &&
+          (starts_clause(*next) || (subject_clause && cur_has_verb) || subordinate_follows)) {
         if (pending_sub) {
           pending_sub = false;
           sub_closed = true;
@@ -273,6 +320,28 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
         continue;
       }
       cur.push_back(it);
+      continue;
+    }
+    // "visiting a before b is not allowed", "reaching c before d, or b before c, is
+    // forbidden": a prohibition after a copula negates the clause before it.
+    if ((it.sym == Sym::neg || it.sym == Sym::never || it.sym == Sym::avoid) && has_prop && k > 1 &&
+        is_copula(items[k - 1].text) && items[k - 2].sym != Sym::you &&
+        items[k - 2].sym != Sym::me && !cur.empty() && cur.front().sym != Sym::neg &&
+        gerund_subject(cur)) {
+      Item negation = it;
+      negation.sym = Sym::neg;
+      cur.insert(cur.begin(), negation);
+      // "..., as is visiting c before a": the next clause is prohibited too.
+      std::size_t j = k + 1;
+      while (j < items.size() && (items[j].sym == Sym::filler || items[j].sym == Sym::neg ||
+                                  items[j].sym == Sym::avoid))
+        ++j;
+      if (j + 2 < items.size() && items[j].sym == Sym::comma && items[j + 1].text == "as" &&
+          is_copula(items[j + 2].text)) {
+        flush();
+        cur.push_back(negation);
+        k = j + 2;
+      }
       continue;
     }
     const bool has_verb = !sub_closed && std::any_of(cur.begin(), cur.end(), [](const Item& i) {
@@ -308,6 +377,19 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
         }
       }
     }
+    // "go to a while avoiding b, then go to b": the avoidance ends at "then" (see
+    // scope_avoidance).
+    if (it.sym == Sym::then && has_prop && !pending_sub &&
+        std::any_of(cur.begin(), cur.end(),
+                    [](const Item& i) {
+                      return i.sym == Sym::neg || i.sym == Sym::never || i.sym == Sym::avoid;
+                    }) &&
+        std::none_of(cur.begin(), cur.end(), [](const Item& i) {
+          return i.sym == Sym::until || i.sym == Sym::before || i.sym == Sym::after ||
+                 i.sym == Sym::whenever || i.sym == Sym::once_conj || i.sym == Sym::if_ ||
+                 i.sym == Sym::revisit;
+        }))
+      flush();
     if (is_subordinator(it.sym) && only_light()) pending_sub = true;
     cur.push_back(it);
     if (it.sym == Sym::prop) has_prop = true;
@@ -331,6 +413,7 @@ class StatementReader {
   std::vector<Construction> read() const {
     if (props_.empty()) return {};
     if (auto c = read_count()) return *c;
+    if (auto c = read_negative_condition()) return {*c};
     if (auto c = read_reaction()) return {*c};
     if (auto c = read_wait()) return {*c};
     if (auto c = read_avoid_until()) return *c;
@@ -515,8 +598,49 @@ class StatementReader {
     return out;
   }
 
+  /// "if you have not been to a yet, do not go to b": not b until a.
+  std::optional<Construction> read_negative_condition() const {
+    if (props_.size() != 2) return std::nullopt;
+    std::size_t k = 0;
+    while (k < items_.size() && is_light(items_[k].sym)) ++k;
+    if (k >= items_.size() || (items_[k].sym != Sym::if_ && items_[k].text != "as long as"))
+      return std::nullopt;
+    std::size_t j = k + 1;
+    bool negated = false;
+    while (j < items_.size() && items_[j].sym != Sym::prop) {
+      negated = negated || items_[j].sym == Sym::neg || items_[j].sym == Sym::never;
+      ++j;
+    }
+    if (!negated || j >= items_.size()) return std::nullopt;
+    bool second_negation = false;
+    for (std::size_t m = j + 1; m < items_.size(); ++m)
+      second_negation = second_negation || items_[m].sym == Sym::neg ||
+                        items_[m].sym == Sym::never || items_[m].sym == Sym::avoid;
+    if (!second_negation) return std::nullopt;
+    Construction c;
+    c.kind = Construction::Kind::avoid_until;
+    c.b = items_[j].prop;
+    c.a = props_[0] == c.b ? props_[1] : props_[0];
+    return c;
+  }
+
   std::optional<Construction> read_reaction() const {
     if (props_.size() < 2) return std::nullopt;
+    // "after leaving a, do not go back to it before b": one visit, not a reaction.
+    for (std::size_t k = 0; k < items_.size(); ++k)
+      if (items_[k].sym == Sym::revisit && k > 0) {
+        bool negated = false;
+        for (std::size_t j = k; j-- > 0 && !negated;) {
+          if (items_[j].sym == Sym::comma || items_[j].sym == Sym::stop) break;
+          negated = items_[j].sym == Sym::neg || items_[j].sym == Sym::never;
+        }
+        const auto object = prop_after(k + 1);
+        std::optional<std::size_t> object_at;
+        for (std::size_t j = k + 1; j < items_.size() && !object_at; ++j)
+          if (items_[j].sym == Sym::prop) object_at = j;
+        const bool bare = !object || (object_at && *object_at > k + 2) || *object == props_[0];
+        if (negated && bare) return std::nullopt;
+      }
     auto trig = find(Sym::whenever);
     if (!trig) trig = find(Sym::once_conj);
     if (!trig) trig = find(Sym::if_);
@@ -856,6 +980,8 @@ class StatementReader {
              items_[end].sym != Sym::until && items_[end].sym != Sym::stop)
         ++end;
       after = props_in(*negp, end);
+      // "..., without returning to any previous location": every place named before.
+      if (after.empty()) after = before;
     }
     if (negated_revisit(*negp) && !after.empty()) {
       // "without revisiting a", "never return to a", "do not visit a again": a is one
@@ -1018,6 +1144,94 @@ class StatementReader {
   std::vector<std::string> props_;
 };
 
+/// "go to a while avoiding b and c, then go to b while avoiding c, then go to c": a place
+/// avoided and visited later in the same command is avoided only until the place being
+/// visited while avoiding it (of the same statement, else the one visited just before; else
+/// the next one visited): `!b U a`, not `G !b` (which the later visit contradicts).
+/// `statement_of[i]` is the statement of `cs[i]`.
+inline void scope_avoidance(std::vector<Construction>& cs,
+                            const std::vector<std::size_t>& statement_of) {
+  using K = Construction::Kind;
+  auto visited_places = [](const Construction& c) {
+    std::vector<std::string> out;
+    if (c.kind == K::visit && !c.disjunctive) out = c.chain[0];
+    if (c.kind == K::sequence)
+      for (const auto& set : c.chain) out.insert(out.end(), set.begin(), set.end());
+    if (c.kind == K::avoid_until) out.push_back(c.b);
+    if (c.kind == K::wait) out.push_back(c.b);
+    return out;
+  };
+  std::vector<Construction> added;
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    if (cs[i].kind != K::avoid) continue;
+    std::vector<std::string> keep;
+    for (const auto& x : cs[i].chain[0]) {
+      bool later = false;
+      for (std::size_t j = 0; j < cs.size() && !later; ++j) {
+        if (statement_of[j] <= statement_of[i] || j == i) continue;
+        const auto v = visited_places(cs[j]);
+        later = std::find(v.begin(), v.end(), x) != v.end();
+      }
+      std::optional<std::string> target;
+      auto pick = [&](const Construction& c) {
+        const auto v = visited_places(c);
+        for (std::size_t k = v.size(); k-- > 0;)
+          if (v[k] != x) return std::optional<std::string>(v[k]);
+        return std::optional<std::string>();
+      };
+      if (later) {
+        for (std::size_t j = 0; j < cs.size() && !target; ++j)
+          if (j != i && statement_of[j] == statement_of[i]) target = pick(cs[j]);
+        for (std::size_t j = i; j-- > 0 && !target;)
+          if (statement_of[j] < statement_of[i]) target = pick(cs[j]);
+        for (std::size_t j = i + 1; j < cs.size() && !target; ++j)
+          if (statement_of[j] > statement_of[i]) {
+            const auto v = visited_places(cs[j]);
+            for (const auto& p : v)
+              if (p != x) {
+                target = p;
+                break;
+              }
+          }
+      }
+      bool earlier = false;
+      if (!later)
+        for (std::size_t j = 0; j < cs.size() && !earlier; ++j) {
+          if (statement_of[j] >= statement_of[i]) continue;
+          const auto v = visited_places(cs[j]);
+          earlier = std::find(v.begin(), v.end(), x) != v.end();
+        }
+      if (earlier) {
+        // "go to a, then go to b while avoiding a": a is not visited again before b.
+        for (std::size_t j = 0; j < cs.size() && !target; ++j)
+          if (j != i && statement_of[j] == statement_of[i]) target = pick(cs[j]);
+        for (std::size_t j = i; j-- > 0 && !target;)
+          if (statement_of[j] + 1 == statement_of[i]) target = pick(cs[j]);
+        if (target) {
+          Construction o;
+          o.kind = K::once_before;
+          o.a = x;
+          o.b = *target;
+          added.push_back(o);
+          continue;
+        }
+      }
+      if (!target) {
+        keep.push_back(x);
+        continue;
+      }
+      Construction u;
+      u.kind = K::avoid_until;
+      u.a = x;
+      u.b = *target;
+      added.push_back(u);
+    }
+    cs[i].chain[0] = keep;
+  }
+  std::erase_if(cs, [](const Construction& c) { return c.kind == K::avoid && c.chain[0].empty(); });
+  cs.insert(cs.end(), added.begin(), added.end());
+}
+
 /// Composes the statements' constructions into one formula (see the file comment).
 inline ltl::Formula compose(std::vector<Construction> cs) {
   using K = Construction::Kind;
@@ -1079,6 +1293,11 @@ inline ltl::Formula compose(std::vector<Construction> cs) {
     switch (c.kind) {
       case K::avoid_until:
         break;
+      case K::once_before: {
+        const auto x = build::ap(c.a);
+        parts.push_back(ltl::until(!x, ltl::until(x, ltl::until(!x, build::ap(c.b)))));
+        break;
+      }
       case K::visit: {
         std::vector<ltl::Formula> fs;
         for (const auto& p : c.chain[0]) fs.push_back(ltl::finally(build::ap(p)));
@@ -1248,7 +1467,10 @@ inline ltl::Formula translate_command(std::string_view text,
   bool ordered_all = false;  // "never visit a place out of order"
   bool strict_all = false;   // "visit each place only once", "never revisit any of them"
   std::string last_prop;     // of the statements read so far
+  std::vector<std::size_t> statement_of;  // of each construction in `all`
+  std::size_t stmt_index = 0;
   for (auto& stmt : stmts) {
+    ++stmt_index;
     auto has = [&stmt](Sym sym) {
       return std::any_of(stmt.begin(), stmt.end(), [sym](const Item& i) { return i.sym == sym; });
     };
@@ -1279,6 +1501,87 @@ inline ltl::Formula translate_command(std::string_view text,
           break;
         }
       }
+    // "go to a, but not before c": the place a negated release is said of is the one
+    // named last.
+    if (negated && !last_prop.empty() && !props.empty()) {
+      std::size_t k = 0;
+      while (k < stmt.size() && is_light(stmt[k].sym)) ++k;
+      if (k + 2 < stmt.size() && (stmt[k].sym == Sym::neg || stmt[k].sym == Sym::never) &&
+          (stmt[k + 1].sym == Sym::before || stmt[k + 1].sym == Sym::until) &&
+          stmt[k + 2].sym == Sym::prop && stmt[k + 2].prop != last_prop) {
+        Item subject = stmt[k + 2];
+        subject.prop = last_prop;
+        subject.text = last_prop;
+        stmt.insert(stmt.begin() + static_cast<std::ptrdiff_t>(k + 1), subject);
+        props.insert(props.begin(), last_prop);
+      }
+    }
+    // "b after h, not before", "do not visit c or d early": a negated release that names
+    // no place, at the end, is the order of the places named (every place in its turn).
+    if (negated && !props.empty()) {
+      std::size_t end = stmt.size();
+      while (end > 0 && (is_light(stmt[end - 1].sym) || stmt[end - 1].sym == Sym::comma)) --end;
+      if (end > 0 && (stmt[end - 1].sym == Sym::before || stmt[end - 1].sym == Sym::until)) {
+        const std::string& w = stmt[end - 1].text;
+        const bool early_word =
+            w.find("early") != std::string::npos || w.find("soon") != std::string::npos ||
+            w.find("turn") != std::string::npos || w == "prematurely" || w == "ahead of time";
+        std::size_t negp = end - 1;
+        while (negp > 0 && is_light(stmt[negp - 1].sym)) --negp;
+        const bool not_before =
+            negp > 0 && (stmt[negp - 1].sym == Sym::neg || stmt[negp - 1].sym == Sym::never);
+        if (not_before && !early_word && !last_prop.empty()) {
+          // "b after h, not before": the relation before it, ordered.
+          stmt.resize(negp - 1);
+          ordered_all = true;
+        } else if (early_word) {
+          // "go to b, a and c in order, do not visit a or c early": the head alone.
+          std::size_t neg_at = end - 1;
+          while (neg_at > 0 && stmt[neg_at].sym != Sym::neg && stmt[neg_at].sym != Sym::never &&
+                 stmt[neg_at].sym != Sym::avoid)
+            --neg_at;
+          ordered_all = true;
+          const bool head =
+              std::any_of(stmt.begin(), stmt.begin() + static_cast<std::ptrdiff_t>(neg_at),
+                          [](const Item& i) { return i.sym == Sym::prop; });
+          if (!head) continue;
+          stmt.resize(neg_at);
+          props.clear();
+          for (const auto& it : stmt)
+            if (it.sym == Sym::prop &&
+                std::find(props.begin(), props.end(), it.prop) == props.end())
+              props.push_back(it.prop);
+        }
+      }
+    }
+    // "visit h, c and b in this order without visiting any place early", "go to a, b, c in
+    // order, no revisits": a negated tail that names no place constrains every place named
+    // before it (the order, or one visit each); the places are read without it.
+    if (negated && !props.empty()) {
+      std::size_t negp = 0;
+      while (negp < stmt.size() && stmt[negp].sym != Sym::neg && stmt[negp].sym != Sym::never &&
+             stmt[negp].sym != Sym::avoid)
+        ++negp;
+      bool tail_props = false, order_cue = false, once_cue = false;
+      for (std::size_t k = negp; k < stmt.size(); ++k) {
+        const Sym s = stmt[k].sym;
+        tail_props = tail_props || s == Sym::prop;
+        order_cue = order_cue || s == Sym::before || s == Sym::until || s == Sym::in_order ||
+                    s == Sym::first || s == Sym::preceded || s == Sym::after;
+        once_cue = once_cue || s == Sym::revisit || (s == Sym::repeat && stmt[k].text == "again") ||
+                   (s == Sym::number && stmt[k].value == 1 && stmt[k].text != "one") ||
+                   (s == Sym::at_least && stmt[k].value == 2);
+      }
+      bool head_props = false;
+      for (std::size_t k = 0; k < negp; ++k) head_props = head_props || stmt[k].sym == Sym::prop;
+      if (head_props && !tail_props && (order_cue || once_cue)) {
+        if (once_cue)
+          strict_all = true;
+        else
+          ordered_all = true;
+        stmt.resize(negp);
+      }
+    }
     if (props.empty()) {
       // A constraint on every place named: "never visit a place out of order", "visit each
       // of them only once".
@@ -1319,10 +1622,12 @@ inline ltl::Formula translate_command(std::string_view text,
       continue;
     }
     auto cs = StatementReader(stmt).read();
+    for (std::size_t n = 0; n < cs.size(); ++n) statement_of.push_back(stmt_index);
     all.insert(all.end(), cs.begin(), cs.end());
     for (const auto& it : stmt)
       if (it.sym == Sym::prop) last_prop = it.prop;
   }
+  scope_avoidance(all, statement_of);
   if (ordered_all || strict_all) {
     bool any_sequence = false;
     for (auto& c : all)

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstddef>
+#include <set>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -81,6 +82,8 @@ inline std::vector<Word> split_words(std::string_view text) {
       flush();
       if (c == ',' || c == '.' || c == ';' || c == '!' || c == '?' || c == ':' || c == '&')
         out.push_back({std::string(1, static_cast<char>(c)), col});
+      // A parenthesis sets off a clause as a comma does: "go to d (d not before h)".
+      if (c == '(' || c == ')') out.push_back({",", col});
     }
   }
   flush();
@@ -115,6 +118,19 @@ inline std::vector<Word> split_words(std::string_view text) {
       } else if (t == "wanna") {
         push("want", w.column);
         push("to", w.column);
+      } else if (t == "youve" || t == "youre" || t == "youll" || t == "youd" || t == "ive" ||
+                 t == "weve" || t == "theyre" || t == "thats" || t == "theres" || t == "whats") {
+        // Contractions written without the apostrophe.
+        const std::size_t cut = t.size() - (t.back() == 'd' || t.back() == 's' ? 1 : 2);
+        const std::string stem = t.substr(0, cut);
+        const std::string tail = t.substr(cut);
+        push(stem, w.column);
+        push(tail == "ve"   ? "have"
+             : tail == "re" ? "are"
+             : tail == "ll" ? "will"
+             : tail == "d"  ? "would"
+                            : "is",
+             w.column);
       } else if (t == "dont" || t == "doesnt" || t == "didnt" || t == "wont" || t == "cant" ||
                  t == "shouldnt" || t == "mustnt" || t == "isnt" || t == "arent") {
         const std::string stem = t.substr(0, t.size() - 2);
@@ -186,11 +202,57 @@ inline std::vector<std::string> name_words(std::string_view name) {
   return out;
 }
 
+/// Whether `a` and `b` differ by one edit: a letter inserted, deleted, replaced, or two
+/// neighbours swapped.
+inline bool one_edit_apart(std::string_view a, std::string_view b) {
+  if (a.size() > b.size()) std::swap(a, b);
+  if (b.size() - a.size() > 1) return false;
+  std::size_t i = 0;
+  while (i < a.size() && a[i] == b[i]) ++i;
+  if (a.size() == b.size()) {
+    if (i == a.size()) return false;  // equal
+    if (a.substr(i + 1) == b.substr(i + 1)) return true;
+    return i + 1 < a.size() && a[i] == b[i + 1] && a[i + 1] == b[i] &&
+           a.substr(i + 2) == b.substr(i + 2);
+  }
+  return a.substr(i) == b.substr(i + 1);
+}
+
+/// Every word of every vocabulary name.
+inline std::set<std::string> names_words(const std::vector<std::string>& vocabulary) {
+  std::set<std::string> out;
+  for (const auto& v : vocabulary) {
+    for (auto& w : name_words(v)) out.insert(w);
+    for (auto& w : split_words(v)) out.insert(w.text);
+  }
+  return out;
+}
+
+/// Misspelt words ("untill", "befor", "vist"): a word of four letters or more that is no
+/// word of the lexicon nor of a name, one edit from exactly one word the lexicon starts a
+/// phrase with (of four letters or more), is read as that word.
+inline void correct_spelling(std::vector<Word>& words, const std::set<std::string>& name_words,
+                             const Lexicon& lex) {
+  for (auto& w : words) {
+    if (w.text.size() < 4 || lex.known_words.count(w.text) != 0 || name_words.count(w.text) != 0 ||
+        number_word_value(w.text) >= 0)
+      continue;
+    const std::string* best = nullptr;
+    bool ambiguous = false;
+    for (const auto& k : lex.correctable)
+      if (one_edit_apart(w.text, k)) {
+        if (best != nullptr) ambiguous = true;
+        best = &k;
+      }
+    if (best != nullptr && !ambiguous) w.text = *best;
+  }
+}
+
 /// Grounds and lexes `text` against `vocabulary` (names of propositions). `lex` is the
 /// command or the preference lexicon.
 inline std::vector<Item> lex_text(std::string_view text, const std::vector<std::string>& vocabulary,
                                   const Lexicon& lex) {
-  const std::vector<Word> words = split_words(text);
+  std::vector<Word> words = split_words(text);
   struct Name {
     std::vector<std::string> words;
     std::string name;
@@ -206,6 +268,7 @@ inline std::vector<Item> lex_text(std::string_view text, const std::vector<std::
   }
   std::sort(names.begin(), names.end(),
             [](const Name& a, const Name& b) { return a.words.size() > b.words.size(); });
+  correct_spelling(words, names_words(vocabulary), lex);
   auto matches_at = [&words](const std::vector<std::string>& ws, std::size_t i) {
     if (i + ws.size() > words.size()) return false;
     for (std::size_t k = 0; k < ws.size(); ++k)
