@@ -69,6 +69,7 @@ struct Construction {
   Response response = Response::eventually;
   int min = -1, max = -1;  ///< count: visits (-1: no bound)
   bool once_mark = false;  ///< count: "only once" / "exactly once"
+  bool continues = false;  ///< visit: "then go to b" after an earlier statement
 };
 
 /// The formula builders of the constructions.
@@ -284,8 +285,7 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
       }
       // "never go to a place before the one before it, and visit each once": a negated
       // clause on no place ends before a new verb.
-      if (!has_prop && next &&
-          (*next == Sym::visit || *next == Sym::stay || *next == Sym::revisit) &&
+      if (next && (*next == Sym::visit || *next == Sym::stay || *next == Sym::revisit) &&
           std::any_of(cur.begin(), cur.end(), [](const Item& i) {
             return i.sym == Sym::neg || i.sym == Sym::never || i.sym == Sym::avoid;
           })) {
@@ -386,8 +386,7 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
                     }) &&
         std::none_of(cur.begin(), cur.end(), [](const Item& i) {
           return i.sym == Sym::until || i.sym == Sym::before || i.sym == Sym::after ||
-                 i.sym == Sym::whenever || i.sym == Sym::once_conj || i.sym == Sym::if_ ||
-                 i.sym == Sym::revisit;
+                 i.sym == Sym::whenever || i.sym == Sym::once_conj || i.sym == Sym::if_;
         }))
       flush();
     if (is_subordinator(it.sym) && only_light()) pending_sub = true;
@@ -1232,6 +1231,32 @@ inline void scope_avoidance(std::vector<Construction>& cs,
   cs.insert(cs.end(), added.begin(), added.end());
 }
 
+/// "go to a while avoiding b. then go to b": a visit that starts with "then" continues the
+/// last sequence (or visit) before it, unless it names a place of it.
+inline void continue_sequences(std::vector<Construction>& cs) {
+  using K = Construction::Kind;
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    if (!cs[i].continues) continue;
+    for (std::size_t j = i; j-- > 0;) {
+      auto& prev = cs[j];
+      if (!((prev.kind == K::visit && !prev.disjunctive) || prev.kind == K::sequence)) continue;
+      const auto& p = cs[i].chain[0][0];
+      bool named = false;
+      for (const auto& set : prev.chain)
+        named = named || std::find(set.begin(), set.end(), p) != set.end();
+      if (named) break;
+      if (prev.kind == K::visit) {
+        prev.kind = K::sequence;
+        prev.chain = {prev.chain[0]};
+      }
+      prev.chain.push_back({p});
+      cs.erase(cs.begin() + static_cast<std::ptrdiff_t>(i));
+      --i;
+      break;
+    }
+  }
+}
+
 /// Composes the statements' constructions into one formula (see the file comment).
 inline ltl::Formula compose(std::vector<Construction> cs) {
   using K = Construction::Kind;
@@ -1470,6 +1495,7 @@ inline ltl::Formula translate_command(std::string_view text,
   std::vector<std::size_t> statement_of;  // of each construction in `all`
   std::size_t stmt_index = 0;
   for (auto& stmt : stmts) {
+    statement_of.resize(all.size(), stmt_index);
     ++stmt_index;
     auto has = [&stmt](Sym sym) {
       return std::any_of(stmt.begin(), stmt.end(), [sym](const Item& i) { return i.sym == sym; });
@@ -1622,12 +1648,21 @@ inline ltl::Formula translate_command(std::string_view text,
       continue;
     }
     auto cs = StatementReader(stmt).read();
-    for (std::size_t n = 0; n < cs.size(); ++n) statement_of.push_back(stmt_index);
+    // "go to a while avoiding b, then go to b": a statement that starts with "then" and
+    // visits one place continues the last sequence (or visit) of the statements before.
+    if (cs.size() == 1 && cs[0].kind == Construction::Kind::visit && !cs[0].disjunctive &&
+        cs[0].chain[0].size() == 1) {
+      std::size_t k = 0;
+      while (k < stmt.size() && is_light(stmt[k].sym)) ++k;
+      if (k < stmt.size() && stmt[k].sym == Sym::then) cs[0].continues = true;
+    }
     all.insert(all.end(), cs.begin(), cs.end());
     for (const auto& it : stmt)
       if (it.sym == Sym::prop) last_prop = it.prop;
   }
+  statement_of.resize(all.size(), stmt_index);
   scope_avoidance(all, statement_of);
+  continue_sequences(all);
   if (ordered_all || strict_all) {
     bool any_sequence = false;
     for (auto& c : all)
