@@ -444,6 +444,11 @@ inline Lexicon make_lexicon(bool preference) {
             "delay", "hold off visiting", "hold off going to"},
            S::avoid);
       many({"earlier", "sooner", "previously", "prior", "beforehand"}, S::filler);
+      many({"under any circumstances", "under any circumstance", "in any case", "whatsoever",
+            "at all"},
+           S::filler);
+      many({"forget about", "forget", "nowhere near", "go nowhere near", "stay out", "keep out"},
+           S::avoid);
       // "do not go to b before that", "not too early": a release that is the place named
       // last before the statement.
       many({"before that", "before then", "before this", "prior to that", "prior to this",

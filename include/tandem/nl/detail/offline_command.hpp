@@ -202,6 +202,30 @@ inline bool gerund_subject(const std::vector<Item>& clause) {
   return false;
 }
 
+/// "do not ever stop visiting a", "you must not cease to patrol b", "there is no end to
+/// visiting c": a negated verb of stopping is repetition.
+inline void resolve_never_stop(std::vector<Item>& items) {
+  auto stop_verb = [](const std::string& w) {
+    for (std::string_view v : {"stop", "cease", "quit", "end", "halt", "pause", "finish", "rest"})
+      if (w == v || w == std::string(v) + "s" || w == std::string(v) + "ing" ||
+          w == std::string(v) + "ping" || w == std::string(v) + "ed" ||
+          w == std::string(v).substr(0, v.size() - 1) + "ing")
+        return true;
+    return w == "give up" || w == "giving up";
+  };
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    if (items[k].sym != Sym::neg && items[k].sym != Sym::never) continue;
+    for (std::size_t j = k + 1; j < items.size() && j <= k + 3; ++j) {
+      if (stop_verb(items[j].text)) {
+        items[k].sym = Sym::repeat;
+        items[j].sym = Sym::filler;
+        break;
+      }
+      if (!is_light(items[j].sym) && items[j].sym != Sym::never) break;
+    }
+  }
+}
+
 /// Splits lexed items into statements (see the file comment).
 inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& items) {
   std::vector<std::vector<Item>> out;
@@ -286,8 +310,13 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
       // "never go to a place before the one before it, and visit each once": a negated
       // clause on no place ends before a new verb.
       if (next && (*next == Sym::visit || *next == Sym::stay || *next == Sym::revisit) &&
+          std::any_of(cur.begin(), cur.end(),
+                      [](const Item& i) {
+                        return i.sym == Sym::neg || i.sym == Sym::never || i.sym == Sym::avoid;
+                      }) &&
           std::any_of(cur.begin(), cur.end(), [](const Item& i) {
-            return i.sym == Sym::neg || i.sym == Sym::never || i.sym == Sym::avoid;
+            return i.sym == Sym::visit || i.sym == Sym::revisit || i.sym == Sym::stay ||
+                   i.sym == Sym::prop;
           })) {
         flush();
         continue;
@@ -1480,6 +1509,7 @@ inline void resolve_free_order(std::vector<Item>& items) {
 inline ltl::Formula translate_command(std::string_view text,
                                       const std::vector<std::string>& vocabulary) {
   std::vector<Item> items = lex_text(text, vocabulary, command_lexicon());
+  resolve_never_stop(items);
   resolve_free_order(items);
   resolve_once(items);
   ground_slots(items, vocabulary, text);
