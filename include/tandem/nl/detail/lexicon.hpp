@@ -1098,6 +1098,10 @@ inline Lexicon make_lexicon(bool preference) {
             "at the end",
             "stop at the"},
            S::filler);
+      for (auto ph : {"continue on to", "continue onto", "proceed to", "proceed on to",
+                      "move on to", "go on to", "carry on to", "then continue to",
+                      "then proceed to", "continue with", "proceed with"})
+        add(ph, {S::then, S::visit});
       many({"end at", "end in", "end with", "end up at", "end up in", "finish at", "finish with",
             "finish in", "finish by", "conclude at", "conclude with", "wrap up at", "wrap up with",
             "end by", "end the trip at", "finish the trip at"},

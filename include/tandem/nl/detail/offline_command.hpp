@@ -108,10 +108,27 @@ inline ltl::Formula tour(const std::vector<std::string>& nodes,
                          bool strict) {
   std::vector<ltl::Formula> parts;
   for (const auto& [x, y] : edges) parts.push_back(ltl::until(!ap(y), ap(x)));
+  // Whether y is reachable from x by two edges or more (then x -> y is implied).
+  auto implied = [&edges](const std::string& x, const std::string& y) {
+    std::vector<std::string> todo, seen;
+    for (const auto& [u, v] : edges)
+      if (u == x && v != y) todo.push_back(v);
+    while (!todo.empty()) {
+      const std::string n = todo.back();
+      todo.pop_back();
+      if (n == y) return true;
+      if (n == x || std::find(seen.begin(), seen.end(), n) != seen.end()) continue;
+      seen.push_back(n);
+      for (const auto& [u, v] : edges)
+        if (u == n) todo.push_back(v);
+    }
+    return false;
+  };
   for (const auto& n : nodes) {
     std::vector<std::string> succ;
     for (const auto& [x, y] : edges)
-      if (x == n && std::find(succ.begin(), succ.end(), y) == succ.end()) succ.push_back(y);
+      if (x == n && std::find(succ.begin(), succ.end(), y) == succ.end() && !implied(x, y))
+        succ.push_back(y);
     if (succ.empty()) parts.push_back(ltl::finally(ap(n)));
     if (strict && succ.size() == 1) {
       const auto x = ap(n);
@@ -214,6 +231,11 @@ inline void resolve_never_stop(std::vector<Item>& items) {
     return w == "give up" || w == "giving up";
   };
   for (std::size_t k = 0; k < items.size(); ++k) {
+    // "continue to b": on to a place (not "continue to visit b", a repetition).
+    if (items[k].sym == Sym::repeat && items[k].text == "continue to" && k + 1 < items.size() &&
+        (items[k + 1].sym == Sym::prop || (items[k + 1].sym == Sym::article &&
+                                           k + 2 < items.size() && items[k + 2].sym == Sym::prop)))
+      items[k].sym = Sym::then;
     if (items[k].sym != Sym::neg && items[k].sym != Sym::never) continue;
     for (std::size_t j = k + 1; j < items.size() && j <= k + 3; ++j) {
       if (stop_verb(items[j].text)) {
@@ -430,6 +452,10 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
 class StatementReader {
  public:
   explicit StatementReader(const std::vector<Item>& items) : items_(items) {
+    for (const auto& it : items_)
+      if (it.sym == Sym::filler && (it.text == "order" || it.text == "sequence" ||
+                                    it.text == "succession" || it.text == "sequential"))
+        free_order_ = true;  // an order noun made free by resolve_free_order
     for (std::size_t k = 0; k < items_.size(); ++k)
       if (items_[k].sym == Sym::prop) {
         positions_.push_back(k);
@@ -1121,6 +1147,25 @@ class StatementReader {
       }
     }
     if (segs.back().props.empty()) segs.pop_back();
+    // "visit a, b and c, then d", "go to a, then b, c and d": a list in a chain of "then"s is
+    // visited in the order of mention (a set only next to "before"/"after": "a and b
+    // before c"), unless the list is marked free ("a and b in any order, then c").
+    {
+      std::vector<Segment> split;
+      for (std::size_t i = 0; i < segs.size(); ++i) {
+        const bool then_link =
+            segs[i].link == Sym::then && (i + 1 >= segs.size() || segs[i + 1].link == Sym::then);
+        const bool first_then = i == 0 && segs.size() > 1 && segs[1].link == Sym::then;
+        if (segs[i].props.size() > 1 && (then_link || first_then) && !has(Sym::each) &&
+            !free_order_) {
+          for (std::size_t j = 0; j < segs[i].props.size(); ++j)
+            split.push_back({{segs[i].props[j]}, j == 0 ? segs[i].link : Sym::then});
+        } else {
+          split.push_back(segs[i]);
+        }
+      }
+      segs = std::move(split);
+    }
     std::vector<std::vector<std::string>> chain;
     // Build the time order: "then"/"before" append after the previous segment, "after"
     // puts the segment before it (when the "after" segment is not the first one).
@@ -1168,6 +1213,7 @@ class StatementReader {
   }
 
   const std::vector<Item>& items_;
+  bool free_order_ = false;
   std::vector<std::size_t> positions_;
   std::vector<std::string> props_;
 };
@@ -1187,6 +1233,7 @@ inline void scope_avoidance(std::vector<Construction>& cs,
       for (const auto& set : c.chain) out.insert(out.end(), set.begin(), set.end());
     if (c.kind == K::avoid_until) out.push_back(c.b);
     if (c.kind == K::wait) out.push_back(c.b);
+    if (c.kind == K::count && (c.min >= 1 || c.once_mark)) out.push_back(c.chain[0][0]);
     return out;
   };
   std::vector<Construction> added;
@@ -1266,10 +1313,26 @@ inline void continue_sequences(std::vector<Construction>& cs) {
   using K = Construction::Kind;
   for (std::size_t i = 0; i < cs.size(); ++i) {
     if (!cs[i].continues) continue;
+    cs[i].continues = false;
+    const std::string p = cs[i].chain[0][0];
+    const bool counted = cs[i].kind == K::count;
     for (std::size_t j = i; j-- > 0;) {
       auto& prev = cs[j];
+      if (prev.kind == K::count && prev.once_mark) {
+        // "go to a exactly once while avoiding b, then go to b": a sequence from a (the
+        // count makes it strict in compose).
+        if (prev.chain[0][0] == p) break;
+        Construction seq;
+        seq.kind = K::sequence;
+        seq.chain = {{prev.chain[0][0]}, {p}};
+        if (counted)
+          cs.insert(cs.begin() + static_cast<std::ptrdiff_t>(i), seq);
+        else
+          cs[i] = seq;
+        ++i;
+        break;
+      }
       if (!((prev.kind == K::visit && !prev.disjunctive) || prev.kind == K::sequence)) continue;
-      const auto& p = cs[i].chain[0][0];
       bool named = false;
       for (const auto& set : prev.chain)
         named = named || std::find(set.begin(), set.end(), p) != set.end();
@@ -1279,8 +1342,10 @@ inline void continue_sequences(std::vector<Construction>& cs) {
         prev.chain = {prev.chain[0]};
       }
       prev.chain.push_back({p});
-      cs.erase(cs.begin() + static_cast<std::ptrdiff_t>(i));
-      --i;
+      if (!counted) {
+        cs.erase(cs.begin() + static_cast<std::ptrdiff_t>(i));
+        --i;
+      }
       break;
     }
   }
@@ -1680,7 +1745,9 @@ inline ltl::Formula translate_command(std::string_view text,
     auto cs = StatementReader(stmt).read();
     // "go to a while avoiding b, then go to b": a statement that starts with "then" and
     // visits one place continues the last sequence (or visit) of the statements before.
-    if (cs.size() == 1 && cs[0].kind == Construction::Kind::visit && !cs[0].disjunctive &&
+    if (cs.size() == 1 &&
+        ((cs[0].kind == Construction::Kind::visit && !cs[0].disjunctive) ||
+         (cs[0].kind == Construction::Kind::count && cs[0].once_mark)) &&
         cs[0].chain[0].size() == 1) {
       std::size_t k = 0;
       while (k < stmt.size() && is_light(stmt[k].sym)) ++k;
