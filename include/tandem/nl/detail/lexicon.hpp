@@ -444,6 +444,14 @@ inline Lexicon make_lexicon(bool preference) {
             "delay", "hold off visiting", "hold off going to"},
            S::avoid);
       many({"earlier", "sooner", "previously", "prior", "beforehand"}, S::filler);
+      // Nouns and verbs of the run itself, never places: "for the rest of the trip", "with
+      // nothing in between", "one visit per place", "the place that comes after it".
+      many({"in between", "between", "per", "the run", "the trip", "the journey", "journey",
+            "route", "the route", "path", "the path", "the mission", "episode", "the remainder of",
+            "remainder", "the rest of", "current moment", "the current moment", "comes", "goes",
+            "day", "the day", "the whole time", "the entire time", "the whole way",
+            "the entire way", "en route", "the current step"},
+           S::filler);
       many({"under any circumstances", "under any circumstance", "in any case", "whatsoever",
             "at all"},
            S::filler);
