@@ -446,11 +446,40 @@ inline Lexicon make_lexicon(bool preference) {
       many({"earlier", "sooner", "previously", "prior", "beforehand"}, S::filler);
       // Nouns and verbs of the run itself, never places: "for the rest of the trip", "with
       // nothing in between", "one visit per place", "the place that comes after it".
-      many({"in between", "between", "per", "the run", "the trip", "the journey", "journey",
-            "route", "the route", "path", "the path", "the mission", "episode", "the remainder of",
-            "remainder", "the rest of", "current moment", "the current moment", "comes", "goes",
-            "day", "the day", "the whole time", "the entire time", "the whole way",
-            "the entire way", "en route", "the current step"},
+      many({"in between",
+            "between",
+            "per",
+            "the run",
+            "the trip",
+            "the journey",
+            "journey",
+            "route",
+            "the route",
+            "path",
+            "the path",
+            "the mission",
+            "episode",
+            "the remainder of",
+            "remainder",
+            "the rest of",
+            "current moment",
+            "the current moment",
+            "comes",
+            "goes",
+            "day",
+            "the day",
+            "the whole time",
+            "the entire time",
+            "the whole way",
+            "the entire way",
+            "en route",
+            "the current step",
+            "in total",
+            "in all",
+            "altogether",
+            "all together",
+            "overall",
+            "total"},
            S::filler);
       many({"under any circumstances", "under any circumstance", "in any case", "whatsoever",
             "at all"},
@@ -585,8 +614,10 @@ inline Lexicon make_lexicon(bool preference) {
             "following each", "following every", "after each", "after every"},
            S::whenever);
       many({"followed", "is followed", "be followed", "must be followed"}, S::then);
-      many({"implies", "imply", "triggers", "trigger", "leads to", "lead to", "results in",
-            "causes", "entails", "means that", "requires", "calls for"},
+      many({"implies",      "imply",      "triggers", "trigger", "leads to",
+            "lead to",      "results in", "causes",   "entails", "means that",
+            "requires",     "calls for",  "means",    "mean",    "obligates",
+            "necessitates", "demands",    "forces",   "obliges", "commits you to"},
            S::then);
       many({"first", "firstly", "first of all", "to begin", "to start", "start by", "begin by",
             "initially", "start with", "begin with", "start at", "begin at", "to begin with",
@@ -1500,7 +1531,8 @@ inline Lexicon make_lexicon(bool preference) {
           "favor",   "favour",   "task",        "job",      "room",     "spot",      "area",
           "region",  "landmark", "destination", "site",     "zone",     "target",    "waypoint",
           "goal",    "station",  "checkpoint",  "building", "robot",    "wide",      "long",
-          "short",   "good",     "great",       "bad",      "new",      "single"})
+          "short",   "good",     "great",       "bad",      "new",      "single",    "subsequent",
+          "brief"})
       l.article_nouns[n] = true;
     for (auto& [first, entries] : l.by_first_word) {
       std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {

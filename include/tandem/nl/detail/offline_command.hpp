@@ -356,6 +356,17 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
         return !is_light(i.sym) && i.sym != Sym::prop && i.sym != Sym::and_ &&
                i.sym != Sym::comma && i.sym != Sym::or_;
       });
+      // "visit b after a, every time": a trailing time word belongs to the clause.
+      bool time_tail = next && (*next == Sym::whenever || *next == Sym::always);
+      for (std::size_t j = k + 1; j < items.size() && time_tail; ++j) {
+        const Sym t = items[j].sym;
+        if (t == Sym::stop) break;
+        time_tail = is_light(t) || t == Sym::whenever || t == Sym::always || t == Sym::comma;
+      }
+      if (time_tail && has_prop) {
+        cur.push_back(it);
+        continue;
+      }
       const bool subordinate_follows = next && (*next == Sym::after || *next == Sym::once_conj) &&
                                        cur_has_verb && k + 1 < items.size() &&
                                        items[k + 1].sym != Sym::after;
@@ -727,11 +738,20 @@ class StatementReader {
     if (!trig && then_pos && !iff && !preceded) {
       const std::string& t = items_[*then_pos].text;
       const bool follow = t.find("follow") != std::string::npos;
-      const bool implies = t == "implies" || t == "imply" || t == "triggers" || t == "trigger" ||
-                           t == "leads to" || t == "lead to" || t == "results in" ||
-                           t == "causes" || t == "entails" || t == "means that" ||
-                           t == "requires" || t == "calls for" || t == "is followed by";
-      const bool every = has(Sym::always) || has(Sym::each) || has(Sym::whenever);
+      const bool implies =
+          t == "implies" || t == "imply" || t == "triggers" || t == "trigger" || t == "leads to" ||
+          t == "lead to" || t == "results in" || t == "causes" || t == "entails" ||
+          t == "means that" || t == "requires" || t == "calls for" || t == "is followed by" ||
+          t == "means" || t == "mean" || t == "obligates" || t == "necessitates" ||
+          t == "demands" || t == "forces" || t == "obliges" || t == "commits you to";
+      // "a visit to a must be followed by a visit to b": a rule about every visit.
+      bool modal_before = false;
+      for (std::size_t k = 0; k < *then_pos; ++k)
+        modal_before = modal_before || items_[k].sym == Sym::modal;
+      modal_before = modal_before || t.rfind("must ", 0) == 0 || t.rfind("should ", 0) == 0 ||
+                     t.rfind("has to ", 0) == 0 || t.rfind("have to ", 0) == 0;
+      const bool every =
+          has(Sym::always) || has(Sym::each) || has(Sym::whenever) || (follow && modal_before);
       if (implies || (follow && (every || imm))) {
         std::optional<std::string> first = prop_before(*then_pos);
         if (first) {
@@ -744,6 +764,21 @@ class StatementReader {
             return c;
           }
         }
+      }
+    }
+    // "you have to visit b after a, every time", "always visit b sometime after a": a rule
+    // about every visit to a (the time word names no place).
+    if (!trig && !imm && after_pos && props_.size() == 2 && !has(Sym::only) && !before_pos &&
+        !has(Sym::neg) && !has(Sym::never) && !has(Sym::avoid) &&
+        (has(Sym::always) || has(Sym::whenever) || has(Sym::each))) {
+      auto earlier = prop_after(*after_pos + 1);
+      std::optional<std::string> later = prop_before(*after_pos);
+      if (earlier && later && *earlier != *later) {
+        c.a = *earlier;
+        c.b = *later;
+        c.response = Construction::Response::eventually;
+        c.responses = {c.b};
+        return c;
       }
     }
     // "b only happens right after a": every b comes right after an a.

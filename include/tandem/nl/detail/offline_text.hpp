@@ -341,6 +341,11 @@ inline std::vector<Item> lex_text(std::string_view text, const std::vector<std::
       if (single_function && i + 1 < words.size() &&
           lex.article_nouns.count(words[i + 1].text) != 0)
         take = false;
+      // "a visit to a": the article of a noun "visit" (a verb would take no "to").
+      if (single_function && i + 2 < words.size() &&
+          (words[i + 1].text == "visit" || words[i + 1].text == "trip") &&
+          (words[i + 2].text == "to" || words[i + 2].text == "of" || words[i + 2].text == "at"))
+        take = false;
       if (take) {
         items.push_back({Sym::prop, hit->name, 0, w.text, w.column});
         last_place = place_part(*hit);
