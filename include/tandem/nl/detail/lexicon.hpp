@@ -813,8 +813,19 @@ inline Lexicon make_lexicon(bool preference) {
             "then immediately",
             "in the very next step",
             "without any delay",
-            "no delay"},
+            "no delay",
+            "in the following step",
+            "at the following step",
+            "the following step",
+            "the step after",
+            "in the step after",
+            "at the next moment",
+            "the following moment",
+            "in the following moment"},
            S::immediately);
+      for (auto ph : {"one step after", "a step after", "exactly one step after",
+                      "one step later than", "one time step after", "a moment after"})
+        add(ph, {S::immediately, S::after});
       many({"at least", "no fewer than", "no less than", "not fewer than", "not less than",
             "a minimum of", "minimum of", "minimum", "at the least", "at minimum", "at a minimum"},
            S::at_least);

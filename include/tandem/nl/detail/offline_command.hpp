@@ -686,6 +686,15 @@ class StatementReader {
     c.kind = Construction::Kind::avoid_until;
     c.b = items_[j].prop;
     c.a = props_[0] == c.b ? props_[1] : props_[0];
+    // "if you do not go to a, do not go to b next": b only right after a.
+    for (const auto& it : items_)
+      if (it.sym == Sym::immediately || (it.sym == Sym::then && it.text == "next")) {
+        c.kind = Construction::Kind::reaction;
+        std::swap(c.a, c.b);
+        c.response = Construction::Response::before_next;
+        c.responses = {c.b};
+        break;
+      }
     return c;
   }
 
@@ -734,6 +743,34 @@ class StatementReader {
     auto then_pos = find(Sym::then);
     // A trigger with no place after it ("b right after a, every time") is no trigger.
     if (trig && !prop_after(*trig + 1) && !iff) trig.reset();
+    if (imm && preceded && then_pos && props_.size() == 2) {
+      // "(every) a is immediately followed by b, and (every) b is immediately preceded by a"
+      c.a = props_[0];
+      c.b = props_[1];
+      c.response = Construction::Response::iff_next;
+      c.responses = {c.b};
+      return c;
+    }
+    // "visit b right after a, and only right after a", "b right after a, and only then":
+    // every a is followed by b and every b follows an a.
+    if (!trig && imm && has(Sym::only) && props_.size() == 2 && !before_pos) {
+      std::size_t afters = 0;
+      for (const auto& it : items_) afters += it.sym == Sym::after ? 1U : 0U;
+      bool only_then = false;
+      for (std::size_t k = 0; k + 1 < items_.size(); ++k)
+        only_then = only_then || (items_[k].sym == Sym::only && items_[k + 1].sym == Sym::then);
+      if (after_pos && (afters >= 2 || only_then)) {
+        auto earlier = prop_after(*after_pos + 1);
+        std::optional<std::string> later = prop_before(*after_pos);
+        if (earlier && later && *earlier != *later) {
+          c.a = *earlier;
+          c.b = *later;
+          c.response = Construction::Response::iff_next;
+          c.responses = {c.b};
+          return c;
+        }
+      }
+    }
     // "a must always be followed by b", "a implies b", "a is followed immediately by b".
     if (!trig && then_pos && !iff && !preceded) {
       const std::string& t = items_[*then_pos].text;
@@ -864,7 +901,38 @@ class StatementReader {
     if (c.responses.empty()) return std::nullopt;
     c.b = c.responses.front();
     if (iff) {
-      // "b exactly when a": the trigger of the statement is the other place.
+      // "b exactly when a": the trigger of the statement is the other place; "you go to b
+      // next if and only if you are at a" is the next step.
+      bool next_word = imm;
+      for (const auto& it : items_)
+        next_word =
+            next_word || (it.sym == Sym::then && (it.text == "next" || it.text == "the next"));
+      if (next_word && !imm) {
+        c.response = Construction::Response::iff_next;
+        c.responses = {c.b};
+        // The place of the next step is the one nearest the word "next".
+        std::size_t np = 0;
+        for (std::size_t k = 0; k < items_.size(); ++k)
+          if (items_[k].sym == Sym::then &&
+              (items_[k].text == "next" || items_[k].text == "the next"))
+            np = k;
+        std::size_t best = items_.size();
+        std::string near;
+        for (std::size_t k = 0; k < items_.size(); ++k)
+          if (items_[k].sym == Sym::prop) {
+            const std::size_t d = k > np ? k - np : np - k;
+            if (d < best) {
+              best = d;
+              near = items_[k].prop;
+            }
+          }
+        if (props_.size() == 2 && !near.empty()) {
+          c.b = near;
+          c.a = near == props_[0] ? props_[1] : props_[0];
+          c.responses = {c.b};
+          return c;
+        }
+      }
       c.response = imm ? Construction::Response::iff_next : Construction::Response::iff_eventually;
       std::swap(c.a, c.b);
       if (imm && props_.size() == 2) {
@@ -1622,7 +1690,8 @@ inline ltl::Formula translate_command(std::string_view text,
   bool ordered_all = false;  // "never visit a place out of order"
   bool strict_all = false;   // "visit each place only once", "never revisit any of them"
   std::string last_prop;     // of the statements read so far
-  std::vector<std::size_t> statement_of;  // of each construction in `all`
+  std::vector<std::size_t> statement_of;      // of each construction in `all`
+  std::vector<std::string> only_as_response;  // "never go to b otherwise"
   std::size_t stmt_index = 0;
   for (auto& stmt : stmts) {
     statement_of.resize(all.size(), stmt_index);
@@ -1657,6 +1726,24 @@ inline ltl::Formula translate_command(std::string_view text,
           break;
         }
       }
+    // "..., and never go to b otherwise", "never visit b at any other time": b only as the
+    // response of a reaction (see below).
+    if (negated && props.size() <= 1) {
+      bool otherwise = false;
+      for (std::size_t k = 0; k < stmt.size(); ++k) {
+        const std::string& w = stmt[k].text;
+        otherwise = otherwise || w == "otherwise" || w == "else" ||
+                    w.find("other time") != std::string::npos ||
+                    ((w == "other" || w == "any other") && k + 1 < stmt.size() &&
+                     (stmt[k + 1].text == "time" || stmt[k + 1].text == "times" ||
+                      stmt[k + 1].text == "case" || stmt[k + 1].text == "cases" ||
+                      stmt[k + 1].text == "moment"));
+      }
+      if (otherwise) {
+        only_as_response.push_back(props.empty() ? std::string() : props[0]);
+        continue;
+      }
+    }
     // "go to a, but not before c": the place a negated release is said of is the one
     // named last.
     if (negated && !last_prop.empty() && !props.empty()) {
@@ -1793,6 +1880,22 @@ inline ltl::Formula translate_command(std::string_view text,
       if (it.sym == Sym::prop) last_prop = it.prop;
   }
   statement_of.resize(all.size(), stmt_index);
+  for (const auto& p : only_as_response) {
+    bool used = false;
+    for (auto& c : all)
+      if (c.kind == Construction::Kind::reaction && (c.b == p || p.empty()) &&
+          c.responses.size() == 1 && c.response == Construction::Response::next) {
+        c.response = Construction::Response::iff_next;  // b exactly right after a
+        used = true;
+      }
+    if (!used && !p.empty()) {
+      Construction v;  // no reaction to restrict: the place is avoided
+      v.kind = Construction::Kind::avoid;
+      v.chain = {{p}};
+      all.push_back(v);
+      statement_of.push_back(stmt_index);
+    }
+  }
   scope_avoidance(all, statement_of);
   continue_sequences(all);
   if (ordered_all || strict_all) {
