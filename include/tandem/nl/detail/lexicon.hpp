@@ -827,10 +827,12 @@ inline Lexicon make_lexicon(bool preference) {
                       "one step later than", "one time step after", "a moment after"})
         add(ph, {S::immediately, S::after});
       many({"at least", "no fewer than", "no less than", "not fewer than", "not less than",
-            "a minimum of", "minimum of", "minimum", "at the least", "at minimum", "at a minimum"},
+            "a minimum of", "minimum of", "minimum", "at the least", "at minimum", "at a minimum",
+            "but no fewer than", "but no less than", "but not less than", "but not fewer than"},
            S::at_least);
       many({"at most", "no more than", "not more than", "a maximum of", "maximum of", "maximum",
-            "up to", "at the most", "at maximum", "at a maximum", "max", "not over"},
+            "up to", "at the most", "at maximum", "at a maximum", "max", "not over",
+            "but no more than", "but not more than", "and no more than", "and not more than"},
            S::at_most);
       many({"exactly", "precisely", "strictly"}, S::exactly);
       many({"more than", "over", "greater than", "above"}, S::more_than);

@@ -1018,6 +1018,15 @@ class StatementReader {
     if (negp && negated_revisit(*negp)) return std::nullopt;  // "never return to a before b"
     auto only = find(Sym::only);
     auto after_pos = find(Sym::after);
+    // "you can go to a only after b", "a may only be visited after b": a permission, no
+    // obligation to visit.
+    bool permission = false;
+    for (const auto& it : items_) {
+      const std::string& w = it.text;
+      permission = permission || w == "can" || w == "may" || w == "could" || w == "allowed" ||
+                   w == "permitted" || w == "allowed to" || w == "permitted to" || w == "able to" ||
+                   w == "you are allowed to" || w == "free to";
+    }
     if (only && after_pos && !negp) {
       // "visit b only after a", "only after a, visit b", "c only after b, b only after a".
       std::vector<Construction> out;
@@ -1044,6 +1053,7 @@ class StatementReader {
             c.a = p;
             c.b = *release;
             out.push_back(c);
+            if (permission) continue;
             Construction v;
             v.kind = Construction::Kind::visit;
             v.chain = {{p}};
@@ -1823,6 +1833,38 @@ inline ltl::Formula translate_command(std::string_view text,
         else
           ordered_all = true;
         stmt.resize(negp);
+      }
+    }
+    // "visit a, but not more than 3 times", "go to a, and do so at least twice": a count
+    // with no place qualifies the visit of the one place named.
+    if (props.empty() && named.size() == 1 &&
+        std::any_of(stmt.begin(), stmt.end(), [](const Item& i) {
+          return i.sym == Sym::at_least || i.sym == Sym::at_most || i.sym == Sym::exactly ||
+                 i.sym == Sym::more_than || i.sym == Sym::fewer_than || i.sym == Sym::times ||
+                 (i.sym == Sym::number && (i.text == "twice" || i.text == "thrice"));
+        })) {
+      Item place;
+      place.sym = Sym::prop;
+      place.prop = named[0];
+      place.text = named[0];
+      std::vector<Item> counted = stmt;
+      std::size_t at = 0;
+      while (at < counted.size() && (is_light(counted[at].sym) || counted[at].sym == Sym::visit ||
+                                     counted[at].sym == Sym::neg || counted[at].sym == Sym::never ||
+                                     counted[at].sym == Sym::and_ || counted[at].sym == Sym::but_))
+        ++at;
+      counted.insert(counted.begin() + static_cast<std::ptrdiff_t>(at), place);
+      auto cs = StatementReader(counted).read();
+      if (!cs.empty() && cs[0].kind == Construction::Kind::count) {
+        statement_of.resize(all.size(), stmt_index - 1);
+        for (std::size_t j = all.size(); j-- > 0;)
+          if (all[j].kind == Construction::Kind::visit && all[j].chain[0].size() == 1 &&
+              all[j].chain[0][0] == named[0]) {
+            all.erase(all.begin() + static_cast<std::ptrdiff_t>(j));
+            statement_of.erase(statement_of.begin() + static_cast<std::ptrdiff_t>(j));
+          }
+        all.insert(all.end(), cs.begin(), cs.end());
+        continue;
       }
     }
     if (props.empty()) {
