@@ -484,6 +484,10 @@ inline Lexicon make_lexicon(bool preference) {
       many({"under any circumstances", "under any circumstance", "in any case", "whatsoever",
             "at all"},
            S::filler);
+      many({"keep in mind", "keep in mind to", "bear in mind", "keep in mind that", "do not forget",
+            "do not forget to", "never forget", "never forget to", "without forgetting",
+            "not forgetting", "remember to", "keep sure", "keep in view"},
+           S::modal);
       many({"forget about", "forget", "nowhere near", "go nowhere near", "stay out", "keep out"},
            S::avoid);
       // "do not go to b before that", "not too early": a release that is the place named

@@ -230,7 +230,12 @@ inline void resolve_never_stop(std::vector<Item>& items) {
         return true;
     return w == "give up" || w == "giving up";
   };
+  const bool repeated =
+      std::any_of(items.begin(), items.end(), [](const Item& i) { return i.sym == Sym::repeat; });
   for (std::size_t k = 0; k < items.size(); ++k) {
+    // "go around a and b continuously": a round, not a detour.
+    if (repeated && items[k].sym == Sym::avoid && items[k].text == "go around")
+      items[k].sym = Sym::visit;
     // "continue to b": on to a place (not "continue to visit b", a repetition).
     if (items[k].sym == Sym::repeat && items[k].text == "continue to" && k + 1 < items.size() &&
         (items[k + 1].sym == Sym::prop || (items[k + 1].sym == Sym::article &&
@@ -1702,6 +1707,7 @@ inline ltl::Formula translate_command(std::string_view text,
   std::string last_prop;     // of the statements read so far
   std::vector<std::size_t> statement_of;      // of each construction in `all`
   std::vector<std::string> only_as_response;  // "never go to b otherwise"
+  bool patrol_all = false;                    // "..., and repeat forever"
   std::size_t stmt_index = 0;
   for (auto& stmt : stmts) {
     statement_of.resize(all.size(), stmt_index);
@@ -1867,6 +1873,13 @@ inline ltl::Formula translate_command(std::string_view text,
         continue;
       }
     }
+    // "visit a, b and c, and repeat forever": a repetition with no place repeats the
+    // visits named before it.
+    if (props.empty() && !negated && (has(Sym::repeat) || has(Sym::always)) &&
+        !has(Sym::once_conj) && !has(Sym::whenever)) {
+      patrol_all = true;
+      continue;
+    }
     if (props.empty()) {
       // A constraint on every place named: "never visit a place out of order", "visit each
       // of them only once".
@@ -1922,6 +1935,15 @@ inline ltl::Formula translate_command(std::string_view text,
       if (it.sym == Sym::prop) last_prop = it.prop;
   }
   statement_of.resize(all.size(), stmt_index);
+  if (patrol_all)
+    for (auto& c : all)
+      if ((c.kind == Construction::Kind::visit && !c.disjunctive) ||
+          c.kind == Construction::Kind::sequence) {
+        std::vector<std::string> places;
+        for (const auto& set : c.chain) places.insert(places.end(), set.begin(), set.end());
+        c.kind = Construction::Kind::patrol;
+        c.chain = {places};
+      }
   for (const auto& p : only_as_response) {
     bool used = false;
     for (auto& c : all)
