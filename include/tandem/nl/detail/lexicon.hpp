@@ -497,6 +497,11 @@ inline Lexicon make_lexicon(bool preference) {
             "prematurely", "ahead of time", "ahead of its turn", "before its turn",
             "before their turn", "earlier than that", "sooner than that"},
            S::before);
+      // "a, then b, never the other way round": the reverse order (read like "early").
+      many({"the other way round", "the other way around", "vice versa", "in reverse",
+            "in reverse order", "in the reverse order", "the reverse order",
+            "in the opposite order", "the opposite order", "backwards", "out of turn order"},
+           S::before);
       // "you cannot go to b without first going to a": not b until a.
       for (auto ph : {"no sooner than", "no earlier than", "not sooner than", "never sooner than",
                       "never earlier than"})

@@ -703,8 +703,24 @@ class StatementReader {
     return c;
   }
 
+  /// "can", "may", "allowed": a permission, no obligation.
+  bool has_permission() const {
+    for (const auto& it : items_) {
+      const std::string& w = it.text;
+      if (w == "can" || w == "may" || w == "could" || w == "allowed" || w == "permitted" ||
+          w == "allowed to" || w == "permitted to" || w == "able to" || w == "you are allowed to" ||
+          w == "free to")
+        return true;
+    }
+    return false;
+  }
+
   std::optional<Construction> read_reaction() const {
     if (props_.size() < 2) return std::nullopt;
+    // "once you have visited a, you can visit b": a gate (read_avoid_until), no reaction.
+    if (has_permission() && !has(Sym::neg) && !has(Sym::never) && !has(Sym::avoid) &&
+        (has(Sym::once_conj) || has(Sym::after)) && !has(Sym::whenever) && !has(Sym::immediately))
+      return std::nullopt;
     // "after leaving a, do not go back to it before b": one visit, not a reaction.
     for (std::size_t k = 0; k < items_.size(); ++k)
       if (items_[k].sym == Sym::revisit && k > 0) {
@@ -1025,14 +1041,11 @@ class StatementReader {
     auto after_pos = find(Sym::after);
     // "you can go to a only after b", "a may only be visited after b": a permission, no
     // obligation to visit.
-    bool permission = false;
-    for (const auto& it : items_) {
-      const std::string& w = it.text;
-      permission = permission || w == "can" || w == "may" || w == "could" || w == "allowed" ||
-                   w == "permitted" || w == "allowed to" || w == "permitted to" || w == "able to" ||
-                   w == "you are allowed to" || w == "free to";
-    }
-    if (only && after_pos && !negp) {
+    const bool permission = has_permission();
+    // "once you have visited a, you can visit b", "after a you may go to b": a gate.
+    auto gate = after_pos;
+    if (!gate && permission) gate = find(Sym::once_conj);
+    if ((only || permission) && gate && !negp) {
       // "visit b only after a", "only after a, visit b", "c only after b, b only after a".
       std::vector<Construction> out;
       std::vector<std::string> pending;
@@ -1041,11 +1054,12 @@ class StatementReader {
         if (s == Sym::prop) {
           if (std::find(pending.begin(), pending.end(), items_[k].prop) == pending.end())
             pending.push_back(items_[k].prop);
-        } else if (s == Sym::after) {
+        } else if (s == Sym::after || (permission && s == Sym::once_conj)) {
           auto release = prop_after(k + 1);
           if (!release) break;
           std::size_t r = k + 1;
           while (r < items_.size() && items_[r].sym != Sym::prop) ++r;
+          std::erase(pending, *release);
           if (pending.empty()) {
             // "only after a, visit b": the places after the release, up to the next marker.
             for (std::size_t j = r + 1; j < items_.size() && items_[j].sym != Sym::after; ++j)
@@ -1782,9 +1796,12 @@ inline ltl::Formula translate_command(std::string_view text,
       while (end > 0 && (is_light(stmt[end - 1].sym) || stmt[end - 1].sym == Sym::comma)) --end;
       if (end > 0 && (stmt[end - 1].sym == Sym::before || stmt[end - 1].sym == Sym::until)) {
         const std::string& w = stmt[end - 1].text;
-        const bool early_word =
-            w.find("early") != std::string::npos || w.find("soon") != std::string::npos ||
-            w.find("turn") != std::string::npos || w == "prematurely" || w == "ahead of time";
+        const bool early_word = w.find("early") != std::string::npos ||
+                                w.find("soon") != std::string::npos ||
+                                w.find("turn") != std::string::npos || w == "prematurely" ||
+                                w == "ahead of time" || w.find("other way") != std::string::npos ||
+                                w == "vice versa" || w.find("reverse") != std::string::npos ||
+                                w.find("opposite") != std::string::npos || w == "backwards";
         std::size_t negp = end - 1;
         while (negp > 0 && is_light(stmt[negp - 1].sym)) --negp;
         const bool not_before =
