@@ -656,7 +656,31 @@ class StatementReader {
         return std::vector<Construction>{c};
       }
     }
-    for (const auto& p : props_) {
+    // "visit a once without visiting b": the count is of the places before the negation, the
+    // places after it are avoided.
+    std::vector<std::string> counted = props_;
+    std::optional<std::size_t> negation;
+    for (std::size_t k = 0; k < items_.size() && !negation; ++k)
+      if (items_[k].sym == Sym::neg || items_[k].sym == Sym::never || items_[k].sym == Sym::avoid)
+        negation = k;
+    if (negation) {
+      auto head = props_in(0, *negation);
+      auto tail = props_in(*negation, items_.size());
+      std::erase_if(tail, [&head](const std::string& p) {
+        return std::find(head.begin(), head.end(), p) != head.end();
+      });
+      bool count_in_head = false;
+      for (std::size_t k = 0; k < *negation; ++k)
+        count_in_head = count_in_head || is_count_marker(k);
+      if (!head.empty() && !tail.empty() && count_in_head) {
+        counted = head;
+        Construction v;
+        v.kind = Construction::Kind::avoid;
+        v.chain = {tail};
+        out.push_back(v);
+      }
+    }
+    for (const auto& p : counted) {
       Construction c;
       c.kind = Construction::Kind::count;
       c.chain = {{p}};
@@ -1846,7 +1870,9 @@ inline ltl::Formula translate_command(std::string_view text,
                     s == Sym::first || s == Sym::preceded || s == Sym::after;
         once_cue = once_cue || s == Sym::revisit || (s == Sym::repeat && stmt[k].text == "again") ||
                    (s == Sym::number && stmt[k].value == 1 && stmt[k].text != "one") ||
-                   (s == Sym::at_least && stmt[k].value == 2);
+                   (s == Sym::at_least && stmt[k].value == 2) ||
+                   (s == Sym::number && stmt[k].value == 2) ||
+                   (s == Sym::repeat && stmt[k].text.rfind("repeat", 0) == 0);
       }
       bool head_props = false;
       for (std::size_t k = 0; k < negp; ++k) head_props = head_props || stmt[k].sym == Sym::prop;
@@ -1905,6 +1931,12 @@ inline ltl::Formula translate_command(std::string_view text,
                (i.sym == Sym::repeat && i.text == "again") ||
                (i.sym == Sym::at_least && i.value == 2);
       });
+      // "do not visit any place twice", "no location may be visited twice": once each.
+      const bool not_twice = negated && std::any_of(stmt.begin(), stmt.end(), [](const Item& i) {
+                               return (i.sym == Sym::number && i.value == 2) ||
+                                      (i.sym == Sym::repeat && i.text.rfind("repeat", 0) == 0);
+                             });
+      if (not_twice) strict_all = true;
       if (once && (negated || has(Sym::only) || has(Sym::exactly) || has(Sym::at_most)))
         strict_all = true;
       else if (once && has(Sym::each))
