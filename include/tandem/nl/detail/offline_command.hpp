@@ -484,6 +484,9 @@ class StatementReader {
     if (props_.empty()) return {};
     if (auto c = read_count()) return *c;
     if (auto c = read_negative_condition()) return {*c};
+    // "once you reach a, stay there until b": the stay, not a reaction.
+    if (has(Sym::stay) && (has(Sym::until) || has(Sym::before)))
+      if (auto c = read_wait()) return {*c};
     if (auto c = read_reaction()) return {*c};
     if (auto c = read_wait()) return {*c};
     if (auto c = read_avoid_until()) return *c;
@@ -1036,6 +1039,10 @@ class StatementReader {
     if (!stay) return std::nullopt;
     auto until = find(Sym::until);
     if (!until) until = find(Sym::before);
+    if (!until && items_[*stay].text.rfind("wait", 0) == 0)
+      for (std::size_t k = *stay + 1; k < items_.size() && !until; ++k)
+        if (items_[k].text == "for" && prop_before(k) && prop_after(k + 1))
+          until = k;  // "wait at a for b"
     if (!until) return std::nullopt;
     auto a = prop_after(*stay + 1);
     auto b = prop_after(*until + 1);
@@ -1780,6 +1787,21 @@ inline ltl::Formula translate_command(std::string_view text,
           break;
         }
       }
+    // "stay at a and do not leave before b", "go to a and stay there until b": the place
+    // held is the one named before.
+    if (props.size() == 1 && ((negated && has(Sym::leave)) || has(Sym::stay)) &&
+        !last_prop.empty() && last_prop != props[0] && (has(Sym::until) || has(Sym::before))) {
+      for (std::size_t k = 0; k < stmt.size(); ++k)
+        if (stmt[k].sym == Sym::leave || stmt[k].sym == Sym::stay) {
+          Item held;
+          held.sym = Sym::prop;
+          held.prop = last_prop;
+          held.text = last_prop;
+          stmt.insert(stmt.begin() + static_cast<std::ptrdiff_t>(k + 1), held);
+          props.insert(props.begin(), last_prop);
+          break;
+        }
+    }
     // "..., and never go to b otherwise", "never visit b at any other time": b only as the
     // response of a reaction (see below).
     if (negated && props.size() <= 1) {
@@ -1984,6 +2006,18 @@ inline ltl::Formula translate_command(std::string_view text,
       if (it.sym == Sym::prop) last_prop = it.prop;
   }
   statement_of.resize(all.size(), stmt_index);
+  // "go to a and stay there until b": the stay (a U b) holds a from the start; the visit of
+  // a is part of it.
+  std::vector<std::string> held;
+  for (const auto& w : all)
+    if (w.kind == Construction::Kind::wait) held.push_back(w.a);
+  for (std::size_t j = all.size(); j-- > 0;)
+    if (all[j].kind == Construction::Kind::visit && !all[j].disjunctive &&
+        all[j].chain[0].size() == 1 &&
+        std::find(held.begin(), held.end(), all[j].chain[0][0]) != held.end()) {
+      all.erase(all.begin() + static_cast<std::ptrdiff_t>(j));
+      statement_of.erase(statement_of.begin() + static_cast<std::ptrdiff_t>(j));
+    }
   if (patrol_all)
     for (auto& c : all)
       if ((c.kind == Construction::Kind::visit && !c.disjunctive) ||
