@@ -846,6 +846,11 @@ class StatementReader {
           if (!c.responses.empty()) {
             c.b = c.responses.front();
             c.response = imm ? Construction::Response::next : Construction::Response::eventually;
+            // "visiting a means you can never visit b after that"
+            for (std::size_t k = *then_pos; k < items_.size(); ++k)
+              if (items_[k].sym == Sym::neg || items_[k].sym == Sym::never ||
+                  items_[k].sym == Sym::avoid)
+                c.response = Construction::Response::avoid_after;
             return c;
           }
         }
