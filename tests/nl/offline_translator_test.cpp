@@ -175,6 +175,10 @@ TEST_CASE("Offline: empty, odd and huge texts are errors, never crashes or hangs
   CHECK(command("GO TO A, THEN B") == command("go to a, then b"));
   CHECK(command("don\xe2\x80\x99t go to a") == f("G !a"));  // curly apostrophe
 
+  // A count is a formula (and an automaton) of its size: large ones are refused, fast.
+  CHECK_THROWS_WITH(command("visit a exactly 9999 times"), Catch::Contains("count 9999"));
+  CHECK(same_meaning(command("visit a exactly 100 times"), command("visit a exactly 100 times")));
+
   const std::string too_long(tandem::nl::detail::max_offline_text_length + 1, 'x');
   CHECK_THROWS_WITH(command(too_long), Catch::Contains("too long"));
 

@@ -45,6 +45,9 @@
 
 namespace tandem::nl::detail {
 
+/// The largest count of visits the command grammar reads ("visit a at most 100 times").
+inline constexpr int max_offline_count = 100;
+
 /// The meaning of one statement, before composition.
 struct Construction {
   enum class Kind {
@@ -242,13 +245,16 @@ inline void resolve_never_stop(std::vector<Item>& items) {
                                            k + 2 < items.size() && items[k + 2].sym == Sym::prop)))
       items[k].sym = Sym::then;
     if (items[k].sym != Sym::neg && items[k].sym != Sym::never) continue;
-    for (std::size_t j = k + 1; j < items.size() && j <= k + 3; ++j) {
+    for (std::size_t j = k + 1; j < items.size() && j <= k + 5; ++j) {
       if (stop_verb(items[j].text)) {
         items[k].sym = Sym::repeat;
         items[j].sym = Sym::filler;
+        for (std::size_t m = k + 1; m < j; ++m)
+          if (items[m].sym == Sym::comma || items[m].sym == Sym::never) items[m].sym = Sym::filler;
         break;
       }
-      if (!is_light(items[j].sym) && items[j].sym != Sym::never) break;
+      if (!is_light(items[j].sym) && items[j].sym != Sym::never && items[j].sym != Sym::comma)
+        break;
     }
   }
 }
@@ -1742,6 +1748,15 @@ inline void resolve_free_order(std::vector<Item>& items) {
 inline ltl::Formula translate_command(std::string_view text,
                                       const std::vector<std::string>& vocabulary) {
   std::vector<Item> items = lex_text(text, vocabulary, command_lexicon());
+  // A count builds a formula of its size (and an automaton of about as many states): large
+  // counts are refused, not built for seconds.
+  for (const auto& it : items)
+    if (it.sym == Sym::number && it.value > max_offline_count)
+      throw TranslationError(std::string(text), "the count " + std::to_string(it.value) +
+                                                    " (column " + std::to_string(it.column) +
+                                                    ") is more than the offline translator " +
+                                                    "counts (at most " +
+                                                    std::to_string(max_offline_count) + ")");
   resolve_never_stop(items);
   resolve_free_order(items);
   resolve_once(items);

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+/// \file The offline translator on the writers' paraphrase sets (tests/nl/data/paraphrases_*):
+/// 1,410 sentences of the fifteen Lang2LTL pattern types, written for this project by writers
+/// who saw only the patterns' meanings. Scored exactly, by language equivalence of minimal
+/// DFAs over finite traces (an independent check of the translator, by the automata layer).
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include <tandem/automata/equivalence.hpp>
+#include <tandem/automata/to_dfa.hpp>
+#include <tandem/ltl/parse.hpp>
+#include <tandem/nl/offline_translator.hpp>
+
+namespace {
+
+struct Score {
+  std::size_t right = 0, total = 0;
+  double rate() const {
+    return total == 0 ? 0.0 : static_cast<double>(right) / static_cast<double>(total);
+  }
+};
+
+/// Per pattern, and over all rows ("" key).
+std::map<std::string, Score> score(const std::string& name) {
+  std::ifstream in(std::string(TANDEM_TEST_DATA) + "/" + name);
+  REQUIRE(in);
+  const std::vector<std::string> vocab = {"a", "b", "c", "d", "h"};
+  std::map<std::string, Score> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream ss(line);
+    std::string pattern, text, expected;
+    std::getline(ss, pattern, '\t');
+    std::getline(ss, text, '\t');
+    std::getline(ss, expected, '\t');
+    const auto want = tandem::ltl::try_parse(expected);
+    INFO(name << ": " << expected);
+    REQUIRE(want);
+    bool ok = false;
+    try {
+      const auto got = tandem::nl::OfflineTranslator{}.command(text, vocab);
+      using tandem::automata::Semantics;
+      ok = tandem::automata::equivalent(tandem::automata::to_dfa(got, Semantics::finite),
+                                        tandem::automata::to_dfa(*want.formula, Semantics::finite));
+    } catch (const tandem::nl::TranslationError&) {
+    }
+    for (const auto& key : {pattern, std::string()}) {
+      ++out[key].total;
+      out[key].right += ok ? 1U : 0U;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("Offline: the writers' paraphrase sets stay above their marks",
+          "[nl][offline][heldout]") {
+  // Development set (used to extend the grammar) and held-out third (never used): 80.7 % and
+  // 80.5 % when this test was written; the marks leave room for trade-offs between patterns.
+  const auto dev = score("paraphrases_dev.tsv");
+  const auto held = score("paraphrases_heldout.tsv");
+  REQUIRE(dev.at("").total > 900);
+  REQUIRE(held.at("").total > 450);
+  INFO("development " << dev.at("").rate() << ", held out " << held.at("").rate());
+  CHECK(dev.at("").rate() >= 0.78);
+  CHECK(held.at("").rate() >= 0.75);
+  // The simplest patterns stay nearly perfect.
+  for (const auto* p : {"visit", "global_avoidance", "patrolling", "exact_restricted_avoidance"}) {
+    INFO(p);
+    CHECK(dev.at(p).rate() >= 0.80);
+  }
+}
