@@ -1159,6 +1159,9 @@ inline Lexicon make_lexicon(bool preference) {
             "at the end",
             "stop at the"},
            S::filler);
+      many({"from there", "from there on", "from there go", "from here", "from that point",
+            "from that place", "from that location"},
+           S::then);
       for (auto ph : {"continue on to", "continue onto", "proceed to", "proceed on to",
                       "move on to", "go on to", "carry on to", "then continue to",
                       "then proceed to", "continue with", "proceed with"})

@@ -235,6 +235,15 @@ inline void resolve_never_stop(std::vector<Item>& items) {
   };
   const bool repeated =
       std::any_of(items.begin(), items.end(), [](const Item& i) { return i.sym == Sym::repeat; });
+  // "go from a to b to c": a route, in order.
+  bool route = false;
+  for (std::size_t k = 0; k + 1 < items.size(); ++k) {
+    if (items[k].text == "from" && items[k + 1].sym == Sym::prop) route = true;
+    if (route && items[k].sym == Sym::prep && items[k].text == "to" && k > 0 &&
+        items[k - 1].sym == Sym::prop && items[k + 1].sym == Sym::prop)
+      items[k].sym = Sym::then;
+    if (items[k].sym == Sym::stop) route = false;
+  }
   for (std::size_t k = 0; k < items.size(); ++k) {
     // "go around a and b continuously": a round, not a detour.
     if (repeated && items[k].sym == Sym::avoid && items[k].text == "go around")
@@ -452,7 +461,13 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
     }
     // "go to a while avoiding b, then go to b": the avoidance ends at "then" (see
     // scope_avoidance).
-    if (it.sym == Sym::then && has_prop && !pending_sub &&
+    // (only when a place or a verb of visiting follows: "without visiting later ones early"
+    // is no new statement)
+    std::optional<Sym> after_then;
+    for (std::size_t j = k + 1; j < items.size() && !after_then; ++j)
+      if (!is_light(items[j].sym) || items[j].sym == Sym::prop) after_then = items[j].sym;
+    if (it.sym == Sym::then && has_prop && !pending_sub && after_then &&
+        (*after_then == Sym::prop || *after_then == Sym::visit || *after_then == Sym::then) &&
         std::any_of(cur.begin(), cur.end(),
                     [](const Item& i) {
                       return i.sym == Sym::neg || i.sym == Sym::never || i.sym == Sym::avoid;
