@@ -839,9 +839,29 @@ inline Lexicon make_lexicon(bool preference) {
             "a minimum of", "minimum of", "minimum", "at the least", "at minimum", "at a minimum",
             "but no fewer than", "but no less than", "but not less than", "but not fewer than"},
            S::at_least);
-      many({"at most", "no more than", "not more than", "a maximum of", "maximum of", "maximum",
-            "up to", "at the most", "at maximum", "at a maximum", "max", "not over",
-            "but no more than", "but not more than", "and no more than", "and not more than"},
+      many({"at most",
+            "no more than",
+            "not more than",
+            "a maximum of",
+            "maximum of",
+            "maximum",
+            "up to",
+            "at the most",
+            "at maximum",
+            "at a maximum",
+            "max",
+            "not over",
+            "but no more than",
+            "but not more than",
+            "and no more than",
+            "and not more than",
+            "not exceed",
+            "not exceeding",
+            "never exceed",
+            "without exceeding",
+            "maximally",
+            "tops",
+            "at the maximum"},
            S::at_most);
       many({"exactly", "precisely", "strictly"}, S::exactly);
       many({"more than", "over", "greater than", "above"}, S::more_than);
@@ -857,7 +877,9 @@ inline Lexicon make_lexicon(bool preference) {
       add("a couple", {S::number}, 2);
       add("twice", {S::number}, 2);
       add("thrice", {S::number}, 3);
-      many({"times", "time", "visits", "occasions", "rounds", "trips", "instances"}, S::times);
+      many({"times", "time", "visits", "occasions", "rounds", "trips", "instances", "occasion",
+            "separate occasions", "different occasions", "distinct occasions"},
+           S::times);
       many({"only", "solely", "merely"}, S::only);
       add("just once", {S::only, S::number}, 1);
       add("only once", {S::only, S::number}, 1);

@@ -235,6 +235,27 @@ inline void resolve_never_stop(std::vector<Item>& items) {
   };
   const bool repeated =
       std::any_of(items.begin(), items.end(), [](const Item& i) { return i.sym == Sym::repeat; });
+  // "go to d via a and b", "reach d by way of a": the places passed come first.
+  for (std::size_t k = 1; k + 1 < items.size(); ++k) {
+    const bool via = items[k].text == "via" || items[k].text == "by way of";
+    if (!via || items[k - 1].sym != Sym::prop) continue;
+    std::size_t end = k + 1;
+    while (end < items.size() && (items[end].sym == Sym::prop || items[end].sym == Sym::comma ||
+                                  items[end].sym == Sym::and_ || items[end].sym == Sym::article))
+      ++end;
+    while (end > k + 1 && items[end - 1].sym != Sym::prop) --end;
+    if (end == k + 1) continue;
+    std::vector<Item> moved(items.begin() + static_cast<std::ptrdiff_t>(k + 1),
+                            items.begin() + static_cast<std::ptrdiff_t>(end));
+    Item then = items[k];
+    then.sym = Sym::then;
+    moved.push_back(then);
+    moved.push_back(items[k - 1]);
+    items.erase(items.begin() + static_cast<std::ptrdiff_t>(k - 1),
+                items.begin() + static_cast<std::ptrdiff_t>(end));
+    items.insert(items.begin() + static_cast<std::ptrdiff_t>(k - 1), moved.begin(), moved.end());
+    k = k - 1 + moved.size();
+  }
   // "go from a to b to c": a route, in order.
   bool route = false;
   for (std::size_t k = 0; k + 1 < items.size(); ++k) {
@@ -625,7 +646,7 @@ class StatementReader {
                                   items_[j].sym == Sym::exactly)) {
           continue;  // "once at most": read at the marker
         } else if (j < items_.size() && items_[j].sym == Sym::or_more) {
-          min = n;
+          (negated ? max : min) = negated ? n - 1 : n;  // "do not go to a 4 or more times"
         } else if (j < items_.size() && items_[j].sym == Sym::or_fewer) {
           max = n;
         } else {
@@ -645,6 +666,8 @@ class StatementReader {
       }
     }
     if (!found) return std::nullopt;
+    // "a can be visited three times but not more": a permission of up to three.
+    if (min == max && min > 0 && has_permission() && !has(Sym::exactly)) min = -1;
     std::vector<Construction> out;
     const bool sequence_words =
         any_of({Sym::then, Sym::after, Sym::before, Sym::in_order, Sym::first, Sym::until});
