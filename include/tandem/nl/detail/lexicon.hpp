@@ -488,6 +488,11 @@ inline Lexicon make_lexicon(bool preference) {
             "do not forget to", "never forget", "never forget to", "without forgetting",
             "not forgetting", "remember to", "keep sure", "keep in view"},
            S::modal);
+      many({"unvisited", "untouched", "unentered", "remain unvisited", "stay unvisited",
+            "steer clear from", "stay clear from", "keep clear from", "do not go there",
+            "do not go in there", "do not enter them", "no-go", "no go", "a no-go", "a no go",
+            "no-go zones", "no go zones", "no-go zone", "no go zone", "out of reach"},
+           S::avoid);
       many({"forget about", "forget", "nowhere near", "go nowhere near", "stay out", "keep out"},
            S::avoid);
       // "do not go to b before that", "not too early": a release that is the place named

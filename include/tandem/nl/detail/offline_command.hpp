@@ -1996,6 +1996,21 @@ inline ltl::Formula translate_command(std::string_view text,
         continue;
       }
     }
+    // "a, b and c are dangerous: do not go there": a prohibition with no place, after places
+    // named without a verb, avoids them.
+    if (props.empty() && negated && stmt_index >= 2 && !all.empty() &&
+        all.back().kind == Construction::Kind::visit && !all.back().disjunctive &&
+        !has(Sym::before) && !has(Sym::until) && !has(Sym::after) && !has(Sym::in_order)) {
+      const auto& prev = stmts[stmt_index - 2];
+      const bool verb = std::any_of(prev.begin(), prev.end(), [](const Item& i) {
+        return i.sym == Sym::visit || i.sym == Sym::stay || i.sym == Sym::revisit ||
+               i.sym == Sym::repeat;
+      });
+      if (!verb) {
+        all.back().kind = Construction::Kind::avoid;
+        continue;
+      }
+    }
     // "visit a, b and c, and repeat forever": a repetition with no place repeats the
     // visits named before it.
     if (props.empty() && !negated && (has(Sym::repeat) || has(Sym::always)) &&
