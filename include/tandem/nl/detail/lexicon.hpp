@@ -443,7 +443,10 @@ inline Lexicon make_lexicon(bool preference) {
       many({"hold off on", "hold off", "wait with", "hold back from", "put off", "postpone",
             "delay", "hold off visiting", "hold off going to"},
            S::avoid);
-      many({"earlier", "sooner", "previously", "prior", "beforehand"}, S::filler);
+      many({"earlier", "sooner", "previously", "prior"}, S::filler);
+      many({"sooner than", "no later than"}, S::before);
+      // "b is to be visited, but a must be visited beforehand": a comes first.
+      many({"beforehand", "in advance", "ahead of time first"}, S::first);
       // Nouns and verbs of the run itself, never places: "for the rest of the trip", "with
       // nothing in between", "one visit per place", "the place that comes after it".
       many({"in between",
@@ -488,10 +491,26 @@ inline Lexicon make_lexicon(bool preference) {
             "do not forget to", "never forget", "never forget to", "without forgetting",
             "not forgetting", "remember to", "keep sure", "keep in view"},
            S::modal);
-      many({"unvisited", "untouched", "unentered", "remain unvisited", "stay unvisited",
-            "steer clear from", "stay clear from", "keep clear from", "do not go there",
-            "do not go in there", "do not enter them", "no-go", "no go", "a no-go", "a no go",
-            "no-go zones", "no go zones", "no-go zone", "no go zone", "out of reach"},
+      many({"unvisited",
+            "untouched",
+            "unentered",
+            "remain unvisited",
+            "stay unvisited",
+            "steer clear from",
+            "stay clear from",
+            "keep clear from",
+            "do not go there",
+            "do not go in there",
+            "do not enter them",
+            "no-go",
+            "no go",
+            "a no-go",
+            "a no go",
+            "no-go zones",
+            "no go zones",
+            "no-go zone",
+            "no go zone",
+            "out of reach"},
            S::avoid);
       many({"forget about", "forget", "nowhere near", "go nowhere near", "stay out", "keep out"},
            S::avoid);

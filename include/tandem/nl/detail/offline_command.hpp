@@ -789,8 +789,9 @@ class StatementReader {
   std::optional<Construction> read_reaction() const {
     if (props_.size() < 2) return std::nullopt;
     // "once you have visited a, you can visit b": a gate (read_avoid_until), no reaction.
-    if (has_permission() && !has(Sym::neg) && !has(Sym::never) && !has(Sym::avoid) &&
-        (has(Sym::once_conj) || has(Sym::after)) && !has(Sym::whenever) && !has(Sym::immediately))
+    if ((has_permission() || has(Sym::only)) && !has(Sym::neg) && !has(Sym::never) &&
+        !has(Sym::avoid) && (has(Sym::once_conj) || has(Sym::after)) && !has(Sym::whenever) &&
+        !has(Sym::immediately))
       return std::nullopt;
     // "after leaving a, do not go back to it before b": one visit, not a reaction.
     for (std::size_t k = 0; k < items_.size(); ++k)
@@ -1124,7 +1125,7 @@ class StatementReader {
     const bool permission = has_permission();
     // "once you have visited a, you can visit b", "after a you may go to b": a gate.
     auto gate = after_pos;
-    if (!gate && permission) gate = find(Sym::once_conj);
+    if (!gate && (permission || only)) gate = find(Sym::once_conj);
     if ((only || permission) && gate && !negp) {
       // "visit b only after a", "only after a, visit b", "c only after b, b only after a".
       std::vector<Construction> out;
@@ -1134,7 +1135,7 @@ class StatementReader {
         if (s == Sym::prop) {
           if (std::find(pending.begin(), pending.end(), items_[k].prop) == pending.end())
             pending.push_back(items_[k].prop);
-        } else if (s == Sym::after || (permission && s == Sym::once_conj)) {
+        } else if (s == Sym::after || ((permission || only) && s == Sym::once_conj)) {
           auto release = prop_after(k + 1);
           if (!release) break;
           std::size_t r = k + 1;
@@ -1883,10 +1884,15 @@ inline ltl::Formula translate_command(std::string_view text,
     if (negated && !last_prop.empty() && !props.empty()) {
       std::size_t k = 0;
       while (k < stmt.size() && is_light(stmt[k].sym)) ++k;
-      if (k + 2 < stmt.size() && (stmt[k].sym == Sym::neg || stmt[k].sym == Sym::never) &&
+      std::size_t release = k + 2;  // "not until (you visit) a"
+      while (release < stmt.size() &&
+             (is_light(stmt[release].sym) || stmt[release].sym == Sym::visit) &&
+             stmt[release].sym != Sym::prop)
+        ++release;
+      if (release < stmt.size() && (stmt[k].sym == Sym::neg || stmt[k].sym == Sym::never) &&
           (stmt[k + 1].sym == Sym::before || stmt[k + 1].sym == Sym::until) &&
-          stmt[k + 2].sym == Sym::prop && stmt[k + 2].prop != last_prop) {
-        Item subject = stmt[k + 2];
+          stmt[release].sym == Sym::prop && stmt[release].prop != last_prop) {
+        Item subject = stmt[release];
         subject.prop = last_prop;
         subject.text = last_prop;
         stmt.insert(stmt.begin() + static_cast<std::ptrdiff_t>(k + 1), subject);
