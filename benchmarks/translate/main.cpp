@@ -513,6 +513,12 @@ int run_commands(T& translator, Equal& equal, const std::vector<Row>& rows, std:
               t_valid.pct().c_str(), t_fold4.pct().c_str());
   std::printf("%-28s %8zu %8s\n", "overall, duplicates removed", t_dedup.total,
               t_dedup.pct().c_str());
+  std::printf("right: %zu of %zu rows (%.2f %%), %zu of %zu valid rows, %zu of %zu fold-4 rows\n",
+              t_all.right, t_all.total,
+              t_all.total
+                  ? 100.0 * static_cast<double>(t_all.right) / static_cast<double>(t_all.total)
+                  : 0.0,
+              t_valid.right, t_valid.total, t_fold4.right, t_fold4.total);
   std::cout << "\nPublished (data README; exact-or-equivalent, Spot, infinite traces):\n"
                "  model                               utterance holdout  formula holdout  "
                "type holdout (fold 4)\n"
