@@ -449,6 +449,9 @@ inline Lexicon make_lexicon(bool preference) {
       many({"beforehand", "in advance", "ahead of time first"}, S::first);
       // Nouns and verbs of the run itself, never places: "for the rest of the trip", "with
       // nothing in between", "one visit per place", "the place that comes after it".
+      many({"keeping to", "keep to", "sticking to", "stick to", "adhering to", "adhere to",
+            "respecting", "respect"},
+           S::filler);
       many({"in between",
             "between",
             "per",

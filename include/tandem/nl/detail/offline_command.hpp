@@ -1766,19 +1766,46 @@ inline void resolve_free_order(std::vector<Item>& items) {
   for (std::size_t k = 0; k < items.size(); ++k) {
     if (items[k].sym != Sym::in_order) continue;
     const std::string& t = items[k].text;
-    const bool noun = t == "order" || t == "sequence" || t == "succession" || t == "sequential" ||
-                      t == "ordered" || t == "sequential order";
+    auto ends = [&t](std::string_view w) {
+      return t.size() >= w.size() && t.compare(t.size() - w.size(), w.size(), w) == 0;
+    };
+    const bool article = t.rfind("the ", 0) == 0 || t.rfind("this ", 0) == 0 ||
+                         t.rfind("that ", 0) == 0 || t.find(' ') == std::string::npos;
+    const bool noun = (article && (ends("order") || ends("sequence"))) || t == "succession" ||
+                      t == "sequential" || t == "ordered" || t == "sequential order";
     if (!noun) continue;
+    // "the order matters", "order is important": words of weight that free the order only
+    // with a negation ("does not matter", "is not important").
+    auto weighty = [](const std::string& w) {
+      return w.find("matter") != std::string::npos || w.find("important") != std::string::npos;
+    };
+    auto negative = [](const std::string& w) {
+      return w == "not" || w == "no" || w.rfind("not ", 0) == 0 ||
+             w.find(" not ") != std::string::npos || w.rfind("no ", 0) == 0 ||
+             w.find("unimportant") != std::string::npos;
+    };
     bool free = false;
+    bool weighed = false, negation = false;
     for (std::size_t j = k >= 4 ? k - 4 : 0; j < k && !free; ++j) {
       if (items[j].sym == Sym::prop || items[j].sym == Sym::stop) free = false;
-      free = items[j].sym != Sym::prop && is_free_word(items[j].text);
+      negation = negation || items[j].sym == Sym::neg || negative(items[j].text);
+      if (weighty(items[j].text)) {
+        weighed = true;
+        continue;
+      }
+      free = items[j].sym != Sym::prop && is_free_word(items[j].text) && items[j].text != "not";
     }
     for (std::size_t j = k + 1; j < items.size() && j <= k + 4 && !free; ++j) {
       if (items[j].sym == Sym::prop || items[j].sym == Sym::stop || items[j].sym == Sym::comma)
         break;
+      negation = negation || items[j].sym == Sym::neg || negative(items[j].text);
+      if (weighty(items[j].text)) {
+        weighed = true;
+        continue;
+      }
       free = is_free_word(items[j].text) || items[j].sym == Sym::neg;
     }
+    if (weighed && negation) free = true;
     if (free) items[k].sym = Sym::filler;
   }
 }
@@ -1812,6 +1839,7 @@ inline ltl::Formula translate_command(std::string_view text,
   std::vector<std::size_t> statement_of;      // of each construction in `all`
   std::vector<std::string> only_as_response;  // "never go to b otherwise"
   bool patrol_all = false;                    // "..., and repeat forever"
+  bool order_visits = false;                  // "in this order:" with no place
   std::size_t stmt_index = 0;
   for (auto& stmt : stmts) {
     statement_of.resize(all.size(), stmt_index);
@@ -2017,6 +2045,16 @@ inline ltl::Formula translate_command(std::string_view text,
         continue;
       }
     }
+    // "follow this exact order: a, b, c", "go to a. go to b. go to c. in that order": an order
+    // with no place orders the visits of the statements next to it.
+    if (props.empty() && !negated && has(Sym::in_order) &&
+        std::none_of(stmt.begin(), stmt.end(), [](const Item& i) {
+          return i.text.find("not") != std::string::npos || i.text.find("matter") != std::string::npos ||
+                 i.text.find("any") != std::string::npos || i.text.find("up to") != std::string::npos;
+        })) {
+      order_visits = true;
+      continue;
+    }
     // "visit a, b and c, and repeat forever": a repetition with no place repeats the
     // visits named before it.
     if (props.empty() && !negated && (has(Sym::repeat) || has(Sym::always)) &&
@@ -2097,6 +2135,23 @@ inline ltl::Formula translate_command(std::string_view text,
       all.erase(all.begin() + static_cast<std::ptrdiff_t>(j));
       statement_of.erase(statement_of.begin() + static_cast<std::ptrdiff_t>(j));
     }
+  if (order_visits) {
+    // The plain visits, in the order of mention, become one sequence.
+    std::vector<std::string> places;
+    std::size_t visits = 0;
+    for (const auto& c : all)
+      if (c.kind == Construction::Kind::visit && !c.disjunctive) {
+        ++visits;
+        places.insert(places.end(), c.chain[0].begin(), c.chain[0].end());
+      }
+    if (places.size() >= 2 && visits == all.size()) {
+      Construction seq;
+      seq.kind = Construction::Kind::sequence;
+      for (const auto& p : places) seq.chain.push_back({p});
+      all = {seq};
+      statement_of = {stmt_index};
+    }
+  }
   if (patrol_all)
     for (auto& c : all)
       if ((c.kind == Construction::Kind::visit && !c.disjunctive) ||
