@@ -2049,8 +2049,10 @@ inline ltl::Formula translate_command(std::string_view text,
     // with no place orders the visits of the statements next to it.
     if (props.empty() && !negated && has(Sym::in_order) &&
         std::none_of(stmt.begin(), stmt.end(), [](const Item& i) {
-          return i.text.find("not") != std::string::npos || i.text.find("matter") != std::string::npos ||
-                 i.text.find("any") != std::string::npos || i.text.find("up to") != std::string::npos;
+          return i.text.find("not") != std::string::npos ||
+                 i.text.find("matter") != std::string::npos ||
+                 i.text.find("any") != std::string::npos ||
+                 i.text.find("up to") != std::string::npos;
         })) {
       order_visits = true;
       continue;
@@ -2065,11 +2067,16 @@ inline ltl::Formula translate_command(std::string_view text,
     if (props.empty()) {
       // A constraint on every place named: "never visit a place out of order", "visit each
       // of them only once".
-      const bool once = std::any_of(stmt.begin(), stmt.end(), [](const Item& i) {
-        return (i.sym == Sym::number && i.value == 1 && i.text != "one") || i.sym == Sym::revisit ||
-               (i.sym == Sym::repeat && i.text == "again") ||
+      bool once = false;
+      for (std::size_t k = 0; k < stmt.size(); ++k) {
+        const Item& i = stmt[k];
+        // "at least once" is no "once": a visit, not one visit only.
+        const bool at_least_before = k > 0 && stmt[k - 1].sym == Sym::at_least;
+        once = once ||
+               (i.sym == Sym::number && i.value == 1 && i.text != "one" && !at_least_before) ||
+               i.sym == Sym::revisit || (i.sym == Sym::repeat && i.text == "again") ||
                (i.sym == Sym::at_least && i.value == 2);
-      });
+      }
       // "do not visit any place twice", "no location may be visited twice": once each.
       const bool not_twice = negated && std::any_of(stmt.begin(), stmt.end(), [](const Item& i) {
                                return (i.sym == Sym::number && i.value == 2) ||
