@@ -16,16 +16,25 @@
 /// | wait             | "stay at a until b", "do not leave a before b"      | a U b                |
 /// | avoid until      | "do not go to a until you see b"                    | !a U b               |
 /// | only after       | "visit b only after a"                              | !b U a & F b         |
+/// | gate             | "you may go to b only after a", "once a, you can b" | !b U a               |
+/// | bound delay      | "b right after a, and only right after a"           | G(a <-> X b)         |
 /// | avoidance        | "never visit a", "avoid a and b"                    | G !a & G !b          |
 /// | patrol           | "keep visiting a", "patrol a and b forever"         | G F a & G F b        |
 /// | sequence         | "a, then b", "b after a", "first a, finally b"      | F(a & F b)           |
 /// | ordered sequence | "visit a before b"                                  | !b U a & F b         |
 /// | visit            | "go to a and b"                                     | F a & F b            |
 ///
-/// Statements are conjoined. Two facts combine across statements: a chain of "not x until y"
-/// constraints is a tour ("do not visit c until b, do not visit b until a": c is visited
-/// last), and "only once" on places of an ordered tour makes it strict (each place is one
-/// visit, before the next place).
+/// Statements are conjoined. Facts combine across statements:
+/// - a chain of "not x until y" constraints is a tour ("do not visit c until b, do not visit b
+///   until a": c is visited last), and "only once" on places of an ordered tour makes it
+///   strict (each place is one visit, before the next place);
+/// - an avoidance of a place that is visited later is scoped to the visit it accompanies
+///   ("go to a while avoiding b, then go to b": `!b U a`, not `G !b`), and of a place visited
+///   before, it is one visit ("then go to b while avoiding a": a once before b);
+/// - a statement that starts with "then" continues the sequence before it; a statement with
+///   no place qualifies the places named ("..., and repeat forever", "..., but not more than
+///   3 times", "in this order:", "never the other way round", "..., never go to b otherwise").
+/// The benchmark `bench_translate --confusion` shows what wrong answers mean by pattern.
 
 #include <algorithm>
 #include <cstddef>
