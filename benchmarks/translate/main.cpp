@@ -44,6 +44,7 @@
 #include <tandem/nl/translator.hpp>
 
 #include "support/ltlf_eval.hpp"
+#include "support/paraphrase_set.hpp"
 
 #if defined(TANDEM_HAS_LLM_CLIENT) && __has_include(<tandem/nl/llm_translator.hpp>)
 #include <tandem/nl/llm_translator.hpp>
@@ -561,8 +562,8 @@ int run_commands(T& translator, Equal& equal, const std::vector<Row>& rows, std:
 /// same equivalence; `show` prints the wrong ones of a set (our own sentences, not the data).
 template <class T, class Equal>
 void run_paraphrases(T& translator, Equal& equal, const std::string& path, std::size_t show) {
-  std::ifstream in(path);
-  if (!in) {
+  const auto rows = tandem::testing::read_paraphrase_set(path);
+  if (!rows) {
     std::cout << "\nparaphrases: no set at " << path << " (skipped)\n";
     return;
   }
@@ -570,14 +571,7 @@ void run_paraphrases(T& translator, Equal& equal, const std::string& path, std::
   std::map<std::string, Tally> by_pattern;
   Tally total;
   std::size_t shown = 0;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::stringstream ss(line);
-    std::string pattern, text, expected;
-    std::getline(ss, pattern, '\t');
-    std::getline(ss, text, '\t');
-    std::getline(ss, expected, '\t');
+  for (const auto& [pattern, text, expected] : *rows) {
     auto want = tandem::ltl::try_parse(expected);
     if (!want) throw tandem::Error(path + ": unreadable formula '" + expected + "'");
     std::string got = "(refused)";

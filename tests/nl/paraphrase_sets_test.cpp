@@ -4,9 +4,7 @@
 /// who saw only the patterns' meanings. Scored exactly, by language equivalence of minimal
 /// DFAs over finite traces (an independent check of the translator, by the automata layer).
 
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,6 +14,8 @@
 #include <tandem/automata/to_dfa.hpp>
 #include <tandem/ltl/parse.hpp>
 #include <tandem/nl/offline_translator.hpp>
+
+#include "support/paraphrase_set.hpp"
 
 namespace {
 
@@ -28,18 +28,12 @@ struct Score {
 
 /// Per pattern, and over all rows ("" key).
 std::map<std::string, Score> score(const std::string& name) {
-  std::ifstream in(std::string(TANDEM_TEST_DATA) + "/" + name);
-  REQUIRE(in);
+  const auto rows =
+      tandem::testing::read_paraphrase_set(std::string(TANDEM_TEST_DATA) + "/" + name);
+  REQUIRE(rows);
   const std::vector<std::string> vocab = {"a", "b", "c", "d", "h"};
   std::map<std::string, Score> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::stringstream ss(line);
-    std::string pattern, text, expected;
-    std::getline(ss, pattern, '\t');
-    std::getline(ss, text, '\t');
-    std::getline(ss, expected, '\t');
+  for (const auto& [pattern, text, expected] : *rows) {
     const auto want = tandem::ltl::try_parse(expected);
     INFO(name << ": " << expected);
     REQUIRE(want);
@@ -63,8 +57,8 @@ std::map<std::string, Score> score(const std::string& name) {
 
 TEST_CASE("Offline: the writers' paraphrase sets stay above their marks",
           "[nl][offline][heldout]") {
-  // Development set (used to extend the grammar) and held-out third (never used): 80.7 % and
-  // 80.5 % when this test was written; the marks leave room for trade-offs between patterns.
+  // Development set (used to extend the grammar) and held-out third (never used): 81.6 % and
+  // 81.1 % at the end of the session that wrote it; the marks leave room for trade-offs between patterns.
   const auto dev = score("paraphrases_dev.tsv");
   const auto held = score("paraphrases_heldout.tsv");
   REQUIRE(dev.at("").total > 900);
