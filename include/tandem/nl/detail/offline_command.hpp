@@ -79,9 +79,10 @@ struct Construction {
   std::string a, b;          ///< reaction: trigger, response; wait: a U b; avoid_until: !a U b
   std::vector<std::string> responses;  ///< reaction: every response place
   Response response = Response::eventually;
-  int min = -1, max = -1;  ///< count: visits (-1: no bound)
-  bool once_mark = false;  ///< count: "only once" / "exactly once"
-  bool continues = false;  ///< visit: "then go to b" after an earlier statement
+  int min = -1, max = -1;     ///< count: visits (-1: no bound)
+  bool once_mark = false;     ///< count: "only once" / "exactly once"
+  bool continues = false;     ///< visit: "then go to b" after an earlier statement
+  std::size_t statement = 0;  ///< the statement it was read from (1-based; 0: none yet)
 };
 
 /// The formula builders of the constructions.
@@ -1444,9 +1445,7 @@ class StatementReader {
 /// avoided and visited later in the same command is avoided only until the place being
 /// visited while avoiding it (of the same statement, else the one visited just before; else
 /// the next one visited): `!b U a`, not `G !b` (which the later visit contradicts).
-/// `statement_of[i]` is the statement of `cs[i]`.
-inline void scope_avoidance(std::vector<Construction>& cs,
-                            const std::vector<std::size_t>& statement_of) {
+inline void scope_avoidance(std::vector<Construction>& cs) {
   using K = Construction::Kind;
   auto visited_places = [](const Construction& c) {
     std::vector<std::string> out;
@@ -1465,7 +1464,7 @@ inline void scope_avoidance(std::vector<Construction>& cs,
     for (const auto& x : cs[i].chain[0]) {
       bool later = false;
       for (std::size_t j = 0; j < cs.size() && !later; ++j) {
-        if (statement_of[j] <= statement_of[i] || j == i) continue;
+        if (cs[j].statement <= cs[i].statement || j == i) continue;
         const auto v = visited_places(cs[j]);
         later = std::find(v.begin(), v.end(), x) != v.end();
       }
@@ -1478,11 +1477,11 @@ inline void scope_avoidance(std::vector<Construction>& cs,
       };
       if (later) {
         for (std::size_t j = 0; j < cs.size() && !target; ++j)
-          if (j != i && statement_of[j] == statement_of[i]) target = pick(cs[j]);
+          if (j != i && cs[j].statement == cs[i].statement) target = pick(cs[j]);
         for (std::size_t j = i; j-- > 0 && !target;)
-          if (statement_of[j] < statement_of[i]) target = pick(cs[j]);
+          if (cs[j].statement < cs[i].statement) target = pick(cs[j]);
         for (std::size_t j = i + 1; j < cs.size() && !target; ++j)
-          if (statement_of[j] > statement_of[i]) {
+          if (cs[j].statement > cs[i].statement) {
             const auto v = visited_places(cs[j]);
             for (const auto& p : v)
               if (p != x) {
@@ -1494,16 +1493,16 @@ inline void scope_avoidance(std::vector<Construction>& cs,
       bool earlier = false;
       if (!later)
         for (std::size_t j = 0; j < cs.size() && !earlier; ++j) {
-          if (statement_of[j] >= statement_of[i]) continue;
+          if (cs[j].statement >= cs[i].statement) continue;
           const auto v = visited_places(cs[j]);
           earlier = std::find(v.begin(), v.end(), x) != v.end();
         }
       if (earlier) {
         // "go to a, then go to b while avoiding a": a is not visited again before b.
         for (std::size_t j = 0; j < cs.size() && !target; ++j)
-          if (j != i && statement_of[j] == statement_of[i]) target = pick(cs[j]);
+          if (j != i && cs[j].statement == cs[i].statement) target = pick(cs[j]);
         for (std::size_t j = i; j-- > 0 && !target;)
-          if (statement_of[j] + 1 == statement_of[i]) target = pick(cs[j]);
+          if (cs[j].statement + 1 == cs[i].statement) target = pick(cs[j]);
         if (target) {
           Construction o;
           o.kind = K::once_before;
@@ -1819,6 +1818,17 @@ inline void resolve_free_order(std::vector<Item>& items) {
   }
 }
 
+/// A place the text leaves implicit ("stay there", "..., but not more than 3 times"), read
+/// as if named at `column`.
+inline Item place_item(const std::string& name, std::size_t column) {
+  Item it;
+  it.sym = Sym::prop;
+  it.prop = name;
+  it.text = name;
+  it.column = column;
+  return it;
+}
+
 /// Translates a command (see the file comment).
 inline ltl::Formula translate_command(std::string_view text,
                                       const std::vector<std::string>& vocabulary) {
@@ -1845,13 +1855,17 @@ inline ltl::Formula translate_command(std::string_view text,
   bool ordered_all = false;  // "never visit a place out of order"
   bool strict_all = false;   // "visit each place only once", "never revisit any of them"
   std::string last_prop;     // of the statements read so far
-  std::vector<std::size_t> statement_of;      // of each construction in `all`
   std::vector<std::string> only_as_response;  // "never go to b otherwise"
   bool patrol_all = false;                    // "..., and repeat forever"
   bool order_visits = false;                  // "in this order:" with no place
   std::size_t stmt_index = 0;
+  // Marks the constructions read since the last call with the statement they came from.
+  auto stamp = [&all, &stmt_index] {
+    for (auto& c : all)
+      if (c.statement == 0) c.statement = stmt_index;
+  };
   for (auto& stmt : stmts) {
-    statement_of.resize(all.size(), stmt_index);
+    stamp();
     ++stmt_index;
     auto has = [&stmt](Sym sym) {
       return std::any_of(stmt.begin(), stmt.end(), [sym](const Item& i) { return i.sym == sym; });
@@ -1889,11 +1903,8 @@ inline ltl::Formula translate_command(std::string_view text,
         !last_prop.empty() && last_prop != props[0] && (has(Sym::until) || has(Sym::before))) {
       for (std::size_t k = 0; k < stmt.size(); ++k)
         if (stmt[k].sym == Sym::leave || stmt[k].sym == Sym::stay) {
-          Item held;
-          held.sym = Sym::prop;
-          held.prop = last_prop;
-          held.text = last_prop;
-          stmt.insert(stmt.begin() + static_cast<std::ptrdiff_t>(k + 1), held);
+          stmt.insert(stmt.begin() + static_cast<std::ptrdiff_t>(k + 1),
+                      place_item(last_prop, stmt[k].column));
           props.insert(props.begin(), last_prop);
           break;
         }
@@ -2015,10 +2026,7 @@ inline ltl::Formula translate_command(std::string_view text,
                  i.sym == Sym::more_than || i.sym == Sym::fewer_than || i.sym == Sym::times ||
                  (i.sym == Sym::number && (i.text == "twice" || i.text == "thrice"));
         })) {
-      Item place;
-      place.sym = Sym::prop;
-      place.prop = named[0];
-      place.text = named[0];
+      const Item place = place_item(named[0], stmt.empty() ? 0 : stmt.front().column);
       std::vector<Item> counted = stmt;
       std::size_t at = 0;
       while (at < counted.size() && (is_light(counted[at].sym) || counted[at].sym == Sym::visit ||
@@ -2028,13 +2036,10 @@ inline ltl::Formula translate_command(std::string_view text,
       counted.insert(counted.begin() + static_cast<std::ptrdiff_t>(at), place);
       auto cs = StatementReader(counted).read();
       if (!cs.empty() && cs[0].kind == Construction::Kind::count) {
-        statement_of.resize(all.size(), stmt_index - 1);
-        for (std::size_t j = all.size(); j-- > 0;)
-          if (all[j].kind == Construction::Kind::visit && all[j].chain[0].size() == 1 &&
-              all[j].chain[0][0] == named[0]) {
-            all.erase(all.begin() + static_cast<std::ptrdiff_t>(j));
-            statement_of.erase(statement_of.begin() + static_cast<std::ptrdiff_t>(j));
-          }
+        std::erase_if(all, [&named](const Construction& c) {
+          return c.kind == Construction::Kind::visit && c.chain[0].size() == 1 &&
+                 c.chain[0][0] == named[0];
+        });
         all.insert(all.end(), cs.begin(), cs.end());
         continue;
       }
@@ -2138,19 +2143,16 @@ inline ltl::Formula translate_command(std::string_view text,
     for (const auto& it : stmt)
       if (it.sym == Sym::prop) last_prop = it.prop;
   }
-  statement_of.resize(all.size(), stmt_index);
+  stamp();
   // "go to a and stay there until b": the stay (a U b) holds a from the start; the visit of
   // a is part of it.
   std::vector<std::string> held;
   for (const auto& w : all)
     if (w.kind == Construction::Kind::wait) held.push_back(w.a);
-  for (std::size_t j = all.size(); j-- > 0;)
-    if (all[j].kind == Construction::Kind::visit && !all[j].disjunctive &&
-        all[j].chain[0].size() == 1 &&
-        std::find(held.begin(), held.end(), all[j].chain[0][0]) != held.end()) {
-      all.erase(all.begin() + static_cast<std::ptrdiff_t>(j));
-      statement_of.erase(statement_of.begin() + static_cast<std::ptrdiff_t>(j));
-    }
+  std::erase_if(all, [&held](const Construction& c) {
+    return c.kind == Construction::Kind::visit && !c.disjunctive && c.chain[0].size() == 1 &&
+           std::find(held.begin(), held.end(), c.chain[0][0]) != held.end();
+  });
   if (order_visits) {
     // The plain visits, in the order of mention, become one sequence.
     std::vector<std::string> places;
@@ -2164,8 +2166,8 @@ inline ltl::Formula translate_command(std::string_view text,
       Construction seq;
       seq.kind = Construction::Kind::sequence;
       for (const auto& p : places) seq.chain.push_back({p});
+      seq.statement = stmt_index;
       all = {seq};
-      statement_of = {stmt_index};
     }
   }
   if (patrol_all)
@@ -2189,11 +2191,11 @@ inline ltl::Formula translate_command(std::string_view text,
       Construction v;  // no reaction to restrict: the place is avoided
       v.kind = Construction::Kind::avoid;
       v.chain = {{p}};
+      v.statement = stmt_index;
       all.push_back(v);
-      statement_of.push_back(stmt_index);
     }
   }
-  scope_avoidance(all, statement_of);
+  scope_avoidance(all);
   continue_sequences(all);
   if (ordered_all || strict_all) {
     bool any_sequence = false;
