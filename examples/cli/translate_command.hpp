@@ -294,9 +294,9 @@ inline int run_translate_command(const std::vector<std::string>& argv, std::istr
     options.api_key = key != nullptr ? key : "";
     const detail::translate::Shown shown{*options.api_key};
     options.on_retry_wait = [&](const llm_client::RetryWait& w) {
-      err << "note: waiting " << llm_client::detail::seconds_text(w.wait) << " before attempt "
-          << w.next_attempt << " of " << w.max_attempts << " ("
-          << (w.server_asked ? "as the server asked: " : "") << shown(w.reason) << ")\n"
+      err << "note: waiting " << nl::seconds_text(w.wait) << " before attempt " << w.next_attempt
+          << " of " << w.max_attempts << " (" << (w.server_asked ? "as the server asked: " : "")
+          << shown(w.reason) << ")\n"
           << std::flush;
     };
     llm_client::OpenAiClient client(options);

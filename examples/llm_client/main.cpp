@@ -126,8 +126,8 @@ int main(int argc, char** argv) {
     if (options.stream)
       options.on_delta = [&](std::string_view piece) { std::cerr << shown(piece) << std::flush; };
     options.on_retry_wait = [&](const tandem::llm_client::RetryWait& w) {
-      std::cerr << "note: waiting " << tandem::llm_client::detail::seconds_text(w.wait)
-                << " before attempt " << w.next_attempt << " of " << w.max_attempts << " ("
+      std::cerr << "note: waiting " << tandem::nl::seconds_text(w.wait) << " before attempt "
+                << w.next_attempt << " of " << w.max_attempts << " ("
                 << (w.server_asked ? "as the server asked: " : "") << shown(w.reason) << ")\n";
     };
     tandem::llm_client::OpenAiClient client(options);

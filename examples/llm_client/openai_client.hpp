@@ -344,22 +344,6 @@ inline std::string OpenAiClient::safe(std::string_view text) const {
   return nl::masked(nl::printable(text), api_key_);
 }
 
-namespace detail {
-
-/// "5 s", "0.25 s", "100000 s".
-inline std::string seconds_text(std::chrono::milliseconds ms) {
-  std::string t = std::to_string(ms.count() / 1000);
-  if (const long long frac = ms.count() % 1000; frac != 0) {
-    std::string f = std::to_string(frac);
-    f = std::string(3 - f.size(), '0') + f;
-    while (f.back() == '0') f.pop_back();
-    t += "." + f;
-  }
-  return t + " s";
-}
-
-}  // namespace detail
-
 inline nl::ChatResponse OpenAiClient::complete(const nl::ChatRequest& request) {
   using clock = std::chrono::steady_clock;
   const std::string body = request_body(request);
@@ -393,11 +377,11 @@ inline nl::ChatResponse OpenAiClient::complete(const nl::ChatRequest& request) {
       if (r.retry_after) wait = std::min(*r.retry_after, options_.max_retry_after);
       if (request.deadline && clock::now() + wait >= *request.deadline) {
         const std::string asked =
-            r.retry_after ? "the server asks to wait " + detail::seconds_text(*r.retry_after) +
+            r.retry_after ? "the server asks to wait " + nl::seconds_text(*r.retry_after) +
                                 " (Retry-After) before another attempt"
-                          : "another attempt would follow a wait of " + detail::seconds_text(wait);
+                          : "another attempt would follow a wait of " + nl::seconds_text(wait);
         throw TimeoutError(where + ": " + reason + "; " + asked + ", but only " +
-                           detail::seconds_text(std::max(left(), std::chrono::milliseconds(0))) +
+                           nl::seconds_text(std::max(left(), std::chrono::milliseconds(0))) +
                            " of the time budget are left (gave up after " +
                            std::to_string(attempt_no) +
                            (attempt_no == 1 ? " attempt)" : " attempts)"));

@@ -86,4 +86,16 @@ constexpr bool check_llm_client() {
   return detail::HasComplete<C>;
 }
 
+/// A duration as the LLM path writes it in its messages: "5 s", "0.25 s", "100000 s".
+inline std::string seconds_text(std::chrono::milliseconds ms) {
+  std::string t = std::to_string(ms.count() / 1000);
+  if (const long long frac = ms.count() % 1000; frac != 0) {
+    std::string f = std::to_string(frac);
+    f = std::string(3 - f.size(), '0') + f;
+    while (f.back() == '0') f.pop_back();
+    t += "." + f;
+  }
+  return t + " s";
+}
+
 }  // namespace tandem::nl

@@ -92,22 +92,6 @@ class LlmTranslator {
 
 // Implementation
 
-namespace detail {
-
-/// "5 s", "0.25 s", "120 s".
-inline std::string budget_text(std::chrono::milliseconds ms) {
-  std::string t = std::to_string(ms.count() / 1000);
-  if (const long long frac = ms.count() % 1000; frac != 0) {
-    std::string f = std::to_string(frac);
-    f = std::string(3 - f.size(), '0') + f;
-    while (f.back() == '0') f.pop_back();
-    t += "." + f;
-  }
-  return t + " s";
-}
-
-}  // namespace detail
-
 inline bool is_preference_formula(ltl::Formula f) {
   if (f.is_tt() || f.is_literal()) return true;
   if (f.op() != ltl::Op::conjunction) return false;
@@ -228,7 +212,7 @@ ltl::Formula LlmTranslator<Client>::translate(const TranslationRequest& request)
   for (int attempt = 0; attempt < max_attempts; ++attempt) {
     if (chat.deadline && clock::now() >= *chat.deadline)
       throw TranslationError(request.text,
-                             "the time budget of " + detail::budget_text(*options_.time_budget) +
+                             "the time budget of " + seconds_text(*options_.time_budget) +
                                  " ran out after " + std::to_string(attempt) +
                                  (attempt == 1 ? " answer" : " answers"),
                              std::move(attempts));
