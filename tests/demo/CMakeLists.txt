@@ -33,3 +33,9 @@ if(TANDEM_BUILD_EXAMPLES)
   tandem_add_command_test(NAME "demo: a bad --robots is a usage error" EXIT 2
     EXPECT "--robots must be a whole number from 1 to 6" COMMAND $<TARGET_FILE:tandem_cli> demo --robots 0)
 endif()
+
+# The demo's parts: the report page's escaped slots, running Graphviz without a shell.
+tandem_add_test_suite(demo_tests demo_parts_test.cpp)
+target_include_directories(demo_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples
+  ${PROJECT_SOURCE_DIR}/examples/grid_world)
+target_link_libraries(demo_tests PRIVATE Boost::json)
