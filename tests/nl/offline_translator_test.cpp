@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// \file Tests of the embedded offline translator: constructions, grounding, refusals,
 /// preferences, robustness, the person's own part in a command (the demo's sentence), and
-/// held-out paraphrases. Meanings are compared by DFA equivalence (`automata::equivalent`).
+/// held-out paraphrases. Meanings are compared by DFA equivalence (`tandem::testing::same_language`).
 
 #include <algorithm>
 #include <chrono>
@@ -12,11 +12,11 @@
 
 #include <catch2/catch.hpp>
 
-#include <tandem/automata/equivalence.hpp>
-#include <tandem/automata/to_dfa.hpp>
 #include <tandem/ltl/parse.hpp>
 #include <tandem/ltl/print.hpp>
 #include <tandem/nl/offline_translator.hpp>
+
+#include "support/same_language.hpp"
 
 namespace {
 
@@ -27,12 +27,7 @@ using tandem::nl::TranslationError;
 
 const std::vector<std::string> placeholders = {"a", "b", "c", "d", "e", "h"};
 
-/// Same meaning over finite traces: the minimal DFAs are equivalent.
-bool same_meaning(Formula f, Formula g) {
-  using tandem::automata::Semantics;
-  return tandem::automata::equivalent(tandem::automata::to_dfa(f, Semantics::finite),
-                                      tandem::automata::to_dfa(g, Semantics::finite));
-}
+using tandem::testing::same_language;
 
 std::vector<std::pair<std::string, std::string>> read_tsv(const std::string& name) {
   std::ifstream in(std::string(TANDEM_TEST_DATA) + "/" + name);
@@ -63,7 +58,7 @@ TEST_CASE("Offline: models the Translator concept", "[nl][offline]") {
   STATIC_REQUIRE(tandem::nl::Translator<OfflineTranslator>);
   OfflineTranslator t;
   const Formula g = t.translate({"go to a, then b", TextKind::command, {"a", "b"}});
-  CHECK(same_meaning(g, f("F(a & F b)")));
+  CHECK(same_language(g, f("F(a & F b)")));
 }
 
 TEST_CASE("Offline: every construction of the development set", "[nl][offline][grammar]") {
@@ -73,32 +68,32 @@ TEST_CASE("Offline: every construction of the development set", "[nl][offline][g
     INFO(text << "  (want " << expected << ")");
     Formula got = command(text);
     INFO("got " << tandem::ltl::to_string(got));
-    CHECK(same_meaning(got, f(expected)));
+    CHECK(same_language(got, f(expected)));
   }
 }
 
 TEST_CASE("Offline: one construction each, spelled out", "[nl][offline][grammar]") {
-  CHECK(same_meaning(command("visit a"), f("F a")));
-  CHECK(same_meaning(command("go to a and b"), f("F a & F b")));
-  CHECK(same_meaning(command("go to a, then b, and finally c"), f("F(a & F(b & F c))")));
-  CHECK(same_meaning(command("go to b after a"), f("F(a & F b)")));
-  CHECK(same_meaning(command("visit a before b"), f("(!b U a) & F b")));
-  CHECK(same_meaning(command("never go to a"), f("G !a")));
-  CHECK(same_meaning(command("keep visiting a"), f("G F a")));
-  CHECK(same_meaning(command("visit a at least twice"), f("F(a & (a U (!a & F a)))")));
-  CHECK(same_meaning(command("visit a at most once"), f("!F(a & (a U (!a & F a)))")));
-  CHECK(same_meaning(command("visit a exactly once"), f("F a & !F(a & (a U (!a & F a)))")));
-  CHECK(same_meaning(command("whenever you see a, go to b"), f("G(a -> F b)")));
-  CHECK(same_meaning(command("go to b immediately after a"), f("G(a -> X b)")));
-  CHECK(same_meaning(command("once you visit a, never go to b"), f("G(a -> X G !b)")));
-  CHECK(same_meaning(command("stay at a until b"), f("a U b")));
-  CHECK(same_meaning(command("do not go to a until b"), f("!a U b")));
-  CHECK(same_meaning(command("do not visit c until b, do not visit b until a"),
-                     f("(!b U a) & (!c U b) & F c")));
-  CHECK(same_meaning(command("visit a only once and do not visit b until you visit a"),
-                     f("(!b U a) & F b & (!a U (a U (!a U b)))")));
-  CHECK(same_meaning(command("visit a right before b and b right after a"), f("G(a <-> X b)")));
-  CHECK(same_meaning(command("go to a while avoiding b"), f("F a & G !b")));
+  CHECK(same_language(command("visit a"), f("F a")));
+  CHECK(same_language(command("go to a and b"), f("F a & F b")));
+  CHECK(same_language(command("go to a, then b, and finally c"), f("F(a & F(b & F c))")));
+  CHECK(same_language(command("go to b after a"), f("F(a & F b)")));
+  CHECK(same_language(command("visit a before b"), f("(!b U a) & F b")));
+  CHECK(same_language(command("never go to a"), f("G !a")));
+  CHECK(same_language(command("keep visiting a"), f("G F a")));
+  CHECK(same_language(command("visit a at least twice"), f("F(a & (a U (!a & F a)))")));
+  CHECK(same_language(command("visit a at most once"), f("!F(a & (a U (!a & F a)))")));
+  CHECK(same_language(command("visit a exactly once"), f("F a & !F(a & (a U (!a & F a)))")));
+  CHECK(same_language(command("whenever you see a, go to b"), f("G(a -> F b)")));
+  CHECK(same_language(command("go to b immediately after a"), f("G(a -> X b)")));
+  CHECK(same_language(command("once you visit a, never go to b"), f("G(a -> X G !b)")));
+  CHECK(same_language(command("stay at a until b"), f("a U b")));
+  CHECK(same_language(command("do not go to a until b"), f("!a U b")));
+  CHECK(same_language(command("do not visit c until b, do not visit b until a"),
+                      f("(!b U a) & (!c U b) & F c")));
+  CHECK(same_language(command("visit a only once and do not visit b until you visit a"),
+                      f("(!b U a) & F b & (!a U (a U (!a U b)))")));
+  CHECK(same_language(command("visit a right before b and b right after a"), f("G(a <-> X b)")));
+  CHECK(same_language(command("go to a while avoiding b"), f("F a & G !b")));
 }
 
 TEST_CASE("Offline: names of the vocabulary are grounded as words", "[nl][offline][grounding]") {
@@ -119,11 +114,11 @@ TEST_CASE("Offline: a pronoun after a task's verb names the task of the last pla
   // Task names verb + place (`mop_room3`): "mop it" is the mop of the room just named.
   const std::vector<std::string> tasks = {"vacuum_room1", "mop_room1", "vacuum_room3",
                                           "mop_room3",    "room3",     "trash"};
-  CHECK(same_meaning(command("Vacuum room 3 before you mop it", tasks),
-                     f("(!mop_room3 U vacuum_room3) & F mop_room3")));
-  CHECK(same_meaning(command("vacuum room 1, then mop it", tasks),
-                     f("F(vacuum_room1 & F mop_room1)")));
-  CHECK(same_meaning(command("go to room 3 and vacuum it", tasks), f("F room3 & F vacuum_room3")));
+  CHECK(same_language(command("Vacuum room 3 before you mop it", tasks),
+                      f("(!mop_room3 U vacuum_room3) & F mop_room3")));
+  CHECK(same_language(command("vacuum room 1, then mop it", tasks),
+                      f("F(vacuum_room1 & F mop_room1)")));
+  CHECK(same_language(command("go to room 3 and vacuum it", tasks), f("F room3 & F vacuum_room3")));
   // With no place named before it, "it" grounds nothing: the text is refused, not guessed.
   CHECK_THROWS_AS(command("mop it", tasks), TranslationError);
 }
@@ -142,10 +137,10 @@ TEST_CASE("Offline: the person's own part in a command is set aside, the rest ke
   const auto r = OfflineTranslator{}.read(text, TextKind::command, demo);
   INFO(tandem::ltl::to_string(r.formula));
   CHECK(r.reader == "grammar");
-  CHECK(same_meaning(r.formula,
-                     f("(!mop_room1 U vacuum_room1) & F mop_room1 & (!mop_room2 U vacuum_room2) & "
-                       "F mop_room2 & (!mop_room3 U vacuum_room3) & F mop_room3 & "
-                       "(!mop_room4 U vacuum_room4) & F mop_room4 & G !room1 & G !room2")));
+  CHECK(same_language(r.formula,
+                      f("(!mop_room1 U vacuum_room1) & F mop_room1 & (!mop_room2 U vacuum_room2) & "
+                        "F mop_room2 & (!mop_room3 U vacuum_room3) & F mop_room3 & "
+                        "(!mop_room4 U vacuum_room4) & F mop_room4 & G !room1 & G !room2")));
   // "clean them": the tasks of cleaning at both rooms of "room 1 or room 2", said aside.
   CHECK(r.persons_part ==
         std::vector<std::string>{"vacuum_room1", "mop_room1", "vacuum_room2", "mop_room2"});
@@ -171,7 +166,7 @@ TEST_CASE("Offline: the person's own part in a command is set aside, the rest ke
     INFO(sentence);
     const Formula got = command(sentence, demo);
     INFO(tandem::ltl::to_string(got));
-    CHECK(same_meaning(got, f(gold)));
+    CHECK(same_language(got, f(gold)));
   }
   // The person's part alone leaves the robots nothing: refused, never `true`.
   CHECK_THROWS_WITH(command("I will clean room 1 myself.", demo), Catch::Contains("myself"));
@@ -222,7 +217,7 @@ TEST_CASE("Offline: empty, odd and huge texts are errors, never crashes or hangs
 
   // A count is a formula (and an automaton) of its size: large ones are refused, fast.
   CHECK_THROWS_WITH(command("visit a exactly 9999 times"), Catch::Contains("count 9999"));
-  CHECK(same_meaning(command("visit a exactly 100 times"), command("visit a exactly 100 times")));
+  CHECK(same_language(command("visit a exactly 100 times"), command("visit a exactly 100 times")));
 
   const std::string too_long(tandem::nl::detail::max_offline_text_length + 1, 'x');
   CHECK_THROWS_WITH(command(too_long), Catch::Contains("too long"));
@@ -234,7 +229,7 @@ TEST_CASE("Offline: empty, odd and huge texts are errors, never crashes or hangs
   const Formula g = command("go to a, " + many + "and finally c");
   const auto secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   CHECK(secs < 10.0);
-  CHECK(same_meaning(g, f("F(a & F(b & F c))")));
+  CHECK(same_language(g, f("F(a & F(b & F c))")));
 }
 
 TEST_CASE("Offline: preferences of the paper and the development set", "[nl][offline][pref]") {
@@ -296,7 +291,7 @@ TEST_CASE("Offline: held-out paraphrases are mostly right", "[nl][offline][heldo
   std::size_t right = 0;
   for (const auto& [text, expected] : rows) {
     try {
-      if (same_meaning(command(text), f(expected))) ++right;
+      if (same_language(command(text), f(expected))) ++right;
     } catch (const TranslationError&) {
     }
   }

@@ -10,12 +10,11 @@
 
 #include <catch2/catch.hpp>
 
-#include <tandem/automata/equivalence.hpp>
-#include <tandem/automata/to_dfa.hpp>
 #include <tandem/ltl/parse.hpp>
 #include <tandem/nl/offline_translator.hpp>
 
 #include "support/paraphrase_set.hpp"
+#include "support/same_language.hpp"
 
 namespace {
 
@@ -40,9 +39,7 @@ std::map<std::string, Score> score(const std::string& name) {
     bool ok = false;
     try {
       const auto got = tandem::nl::OfflineTranslator{}.command(text, vocab);
-      using tandem::automata::Semantics;
-      ok = tandem::automata::equivalent(tandem::automata::to_dfa(got, Semantics::finite),
-                                        tandem::automata::to_dfa(*want.formula, Semantics::finite));
+      ok = tandem::testing::same_language(got, *want.formula);
     } catch (const tandem::nl::TranslationError&) {
     }
     for (const auto& key : {pattern, std::string()}) {
