@@ -186,8 +186,8 @@ inline int run_demo_command(const std::vector<std::string>& argv, std::istream&,
   report.second = dd::second_text;
   report.planner = choice.name;
   report.planner_title = choice.name == "anytime"
-                             ? "the anytime planner (the default: greedy improved by rollouts "
-                               "within " +
+                             ? "the anytime planner (the default: greedy, improved by rollouts, "
+                               "neighbourhood search and a bounded A* within " +
                                    dd::fmt(choice.budget * 1000) + " ms)"
                              : "the " + choice.name + " planner";
 

@@ -134,8 +134,9 @@ struct Planned {
 inline void usage_common(std::ostream& out) {
   out << "  --scenario FILE   the scenario JSON (CLI.md: map, regions, tasks, robots, human,\n"
          "                    task or command, preference or preference_text)\n"
-         "  --planner NAME    anytime (default: greedy improved by rollouts and neighbourhood\n"
-         "                    search within --budget), greedy (the paper's Algorithm 1),\n"
+         "  --planner NAME    anytime (default: greedy, improved by rollouts, neighbourhood\n"
+         "                    search and a bounded A* within --budget), greedy (the paper's\n"
+         "                    Algorithm 1),\n"
          "                    optimal (least makespan: A*, anytime within 10 s and 256 MiB),\n"
          "                    random (the paper's baseline)\n"
          "  --budget SECONDS  wall-clock budget of the anytime planner (default "
