@@ -619,3 +619,28 @@ TEST_CASE("Simulation: a new command mid-run is conjoined and the team replans f
   const auto whole = automata::to_dfa(ltl::parse("F(a & F b) & F d"));
   CHECK_FALSE(violates(whole, r));
 }
+
+TEST_CASE("Simulation: motion that cannot exist stops the run at once, naming who blocks whom",
+          "[grid_world][simulate][motion]") {
+  // A one-cell-wide corridor; the human, idle, stands between the robot and its goal. The
+  // plan exists (the planner's travel ignores other agents), the motion does not: the
+  // complete solver proves it, and the run stops with its reason, without retries.
+  const Grid g = grid_from_rows({"........."});
+  const std::string text =
+      scenario_text(g, {{"c", Rect{8, 0, 8, 0}}}, {}, {Cell{0, 0}}, Cell{4, 0}, "F c");
+  const Scenario s = parse_scenario(text);
+  const GridWorld world(s);
+  const automata::Dfa dfa = automata::to_dfa(*s.task_formula);
+  plan::Planner planner(world);
+  const auto p = planner.plan(dfa, plan::Greedy{});
+  REQUIRE(p);
+  const SimulationResult r = simulate(world, dfa, p);
+  INFO(r.failure);
+  CHECK_FALSE(r.satisfied);
+  CHECK_FALSE(violates(dfa, r));
+  CHECK_THAT(r.failure, Catch::Contains("cannot move on") &&
+                            Catch::Contains("no solution exists") && Catch::Contains("r1") &&
+                            Catch::Contains("human"));
+  CHECK(r.motion_plans == 1);
+  CHECK(r.steps.size() == 1);
+}

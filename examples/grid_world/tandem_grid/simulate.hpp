@@ -22,12 +22,15 @@
 ///     that region is closed it waits at the nearest cell outside ("staging") and enters
 ///     when it opens. Closed regions are motion constraints for every robot (a robot may
 ///     always leave the regions it stands in). The human makes no region true.
-///  4. Motion. When goals or constraints change, prioritized planning (`mapf.hpp`) plans
-///     every agent from where it stands. The paths are executed by their dependencies, as
-///     an action dependency graph (Hönig et al. 2019): an agent moves into a cell only
-///     after every agent planned to pass it earlier has left it, so an agent held up (a
-///     delay, a closed region) holds up exactly those behind it and nobody collides,
-///     whatever the timing. An agent blocked for a few ticks gets a new motion plan.
+///  4. Motion. When goals or constraints change, the motion layer's complete solver
+///     (`solve_mapf`: prioritized planning, then LaCAM*) plans every agent from where it
+///     stands. When it proves that no motion exists, it says who blocks whom and the run
+///     stops with that reason; a search that ran out of time is tried again, a few ticks
+///     at most. The paths are executed by their dependencies, as an action dependency
+///     graph (Hönig et al. 2019): an agent moves into a cell only after every agent planned
+///     to pass it earlier has left it, so an agent held up (a delay, a closed region) holds
+///     up exactly those behind it and nobody collides, whatever the timing. An agent
+///     blocked for a few ticks gets a new motion plan.
 ///  5. The shield. Before the move, the letter it would make is checked: a move that would
 ///     leave the plan is held back (the robots entering or leaving regions, one at a time,
 ///     with whoever waits behind them), and a letter that would violate the task is never
@@ -443,6 +446,39 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
     return s.empty() ? std::string("no agent has work left") : s;
   };
 
+  // Replanning from where everyone stands at tick `at`: the situation, and taking on the
+  // new plan (an error message when it cannot be followed, else empty).
+  auto situation_at = [&](plan::Mission mission, std::size_t at) {
+    plan::Situation<Cell> s;
+    s.mission = std::move(mission);
+    s.preferences = preferences;
+    s.team.time = static_cast<double>(at);
+    s.team.at_start = false;
+    s.team.place = pos;
+    s.team.ready.assign(n, static_cast<double>(at));
+    return s;
+  };
+  auto switch_to = [&](plan::Mission mission, const plan::Plan<Cell>& p,
+                       std::size_t at) -> std::string {
+    if (auto bad = adopt(std::move(mission), p); !bad.empty()) return bad;
+    res.plans.emplace_back(at, p);
+    ++res.replans;
+    res.final_planned_makespan = p.makespan;
+    last_replan = at;
+    replan_now = false;
+    motion.clear();
+    lateness = 0.0;
+    return {};
+  };
+  // Plans `mission` from tick `at` and follows the new plan; why not (after `why`) if it
+  // cannot.
+  auto replan_at = [&](plan::Mission mission, std::size_t at,
+                       const std::string& why) -> std::string {
+    const plan::Plan<Cell> p = options.replan(situation_at(mission, at));
+    if (!p) return why + p.failure;
+    return switch_to(std::move(mission), p, at);
+  };
+
   for (std::size_t t = 0;; ++t) {
     SimStep step;
     step.positions = pos;
@@ -591,36 +627,19 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
     }
     if (options.command) {
       if (auto extra = options.command(t, res)) {
-        plan::Mission m = ex->mission();
-        m.conjoin(std::move(*extra));
-        plan::Situation<Cell> s;
-        s.mission = m;
         if (!options.replan) {
           res.failure = "a new command arrived at step " + std::to_string(t) +
                         " but the run has no replanner";
           break;
         }
-        s.preferences = preferences;
-        s.team.time = static_cast<double>(t);
-        s.team.at_start = false;
-        s.team.place = pos;
-        s.team.ready.assign(n, static_cast<double>(t));
-        plan::Plan<Cell> p = options.replan(s);
-        if (!p) {
-          res.failure = "after the new command at step " + std::to_string(t) + ": " + p.failure;
-          break;
-        }
-        if (auto bad = adopt(std::move(m), p); !bad.empty()) {
+        plan::Mission m = ex->mission();
+        m.conjoin(std::move(*extra));
+        if (auto bad = replan_at(std::move(m), t,
+                                 "after the new command at step " + std::to_string(t) + ": ");
+            !bad.empty()) {
           res.failure = bad;
           break;
         }
-        res.plans.emplace_back(t, p);
-        ++res.replans;
-        res.final_planned_makespan = p.makespan;
-        last_replan = t;
-        replan_now = false;
-        motion.clear();
-        lateness = 0.0;
       }
     }
     if (replan_now) {
@@ -630,29 +649,12 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
                       "task holds) and the run has no replanner";
         break;
       }
-      plan::Situation<Cell> s;
-      s.mission = ex->mission();
-      s.preferences = preferences;
-      s.team.time = static_cast<double>(t);
-      s.team.at_start = false;
-      s.team.place = pos;
-      s.team.ready.assign(n, static_cast<double>(t));
-      plan::Plan<Cell> p = options.replan(s);
-      if (!p) {
-        res.failure = replan_why + " and no new plan exists from there: " + p.failure;
-        break;
-      }
-      if (auto bad = adopt(ex->mission(), p); !bad.empty()) {
+      if (auto bad =
+              replan_at(ex->mission(), t, replan_why + " and no new plan exists from there: ");
+          !bad.empty()) {
         res.failure = bad;
         break;
       }
-      res.plans.emplace_back(t, p);
-      ++res.replans;
-      res.final_planned_makespan = p.makespan;
-      last_replan = t;
-      replan_now = false;
-      motion.clear();
-      lateness = 0.0;
     }
 
     // 3. Targets and closed regions (from the DFA state now).
@@ -767,12 +769,14 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
       mp.goals = goal;
       mp.agent_forbidden = mask;
       // An agent stopped by a delay stays where it is in this motion plan.
+      bool pinned = false;
       for (std::size_t i = 0; i < n; ++i) {
         if (disturbance.stopped_until(i) <= t + 1 || mp.goals[i] == pos[i]) continue;
         if (std::find(mp.goals.begin(), mp.goals.end(), pos[i]) != mp.goals.end()) continue;
         mp.goals[i] = pos[i];
         mp.agent_forbidden[i].assign(g.size(), 1);
         mp.agent_forbidden[i][g.index(pos[i])] = 0;
+        pinned = true;
       }
       mp.time_offset = t;
       mp.speeds.resize(n, 1.0);
@@ -780,13 +784,22 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
       MapfOptions mo;
       mo.time_budget = options.motion_budget;
       mo.seed = seed;
-      MapfResult r = solve_prioritized(g, mp, mo);
+      MapfResult r = solve_mapf(g, mp, mo);
       ++res.motion_plans;
+      if (!r && r.status == MapfStatus::unsolvable && pinned) {
+        // Perhaps only the agents a delay keeps in place are in the way: plan without
+        // pinning them (the paths wait for them by their dependencies).
+        mp.goals = goal;
+        mp.agent_forbidden = mask;
+        r = solve_mapf(g, mp, mo);
+        ++res.motion_plans;
+      }
       if (!r) {
         motion.clear();
         ++seed;
-        ++failed_motion;
-        if (r.status == MapfStatus::invalid || failed_motion > 3) {
+        // Only a search that ran out of time is worth another try (a few ticks in a row);
+        // a proof that no motion exists (unsolvable, unreachable, invalid) stops the run.
+        if (r.status != MapfStatus::budget_exhausted || ++failed_motion > 3) {
           res.failure = "the robots cannot move on (step " + std::to_string(t) +
                         "): " + detail::name_agents(r.message, res.agents) + "; " +
                         describe_waits();
@@ -925,27 +938,13 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
         delayed = held[i] != 0 && !jobs[i].empty() && blocked[i] == 1 &&
                   dist.stops.ticks >= options.replan_after_delay;
       if (delayed) {
-        plan::Situation<Cell> s;
-        s.mission = ex->mission();
-        s.preferences = preferences;
-        s.team.time = static_cast<double>(t + 1);
-        s.team.at_start = false;
-        s.team.place = pos;
-        s.team.ready.assign(n, static_cast<double>(t + 1));
+        plan::Situation<Cell> s = situation_at(ex->mission(), t + 1);
         for (std::size_t i = 0; i < n; ++i)
           if (held[i] != 0) s.team.ready[i] += static_cast<double>(dist.stops.ticks);
         const double estimate = current.makespan + lateness + static_cast<double>(dist.stops.ticks);
         plan::Plan<Cell> p = options.replan(s);
+        if (p && p.makespan + 1.0 < estimate) switch_to(ex->mission(), p, t + 1);
         last_replan = t;
-        if (p && p.makespan + 1.0 < estimate) {
-          if (adopt(ex->mission(), p).empty()) {
-            res.plans.emplace_back(t + 1, p);
-            ++res.replans;
-            res.final_planned_makespan = p.makespan;
-            motion.clear();
-            lateness = 0.0;
-          }
-        }
       }
     }
     // Nothing moves, nothing happens, nobody is held by a delay: nothing ever will.
