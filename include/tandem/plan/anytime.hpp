@@ -16,6 +16,10 @@
 /// 3. Large-neighbourhood search: the best plan so far is cut at a seeded random step, a
 ///    different step is taken there, greedy completes it, and the result is kept when it is
 ///    better; until `patience` tries in a row improve nothing.
+/// 4. The exact phase: the optimal strategy's A*, seeded with the best plan so far, for at
+///    most `exact_nodes` expansions in what is left of the time budget: on small instances
+///    it finds the optimum (or proves the plan is one, `Plan::proven_optimal`), on large
+///    ones the budget ends it and the best plan stands.
 /// Complete plans are compared as the optimal strategy compares them: least makespan, then
 /// least travel. Budgets: `max_rollouts` completions (deterministic: the same plan on every
 /// machine) and `max_seconds` of wall time (a bound that holds whatever the instance; when it
@@ -47,6 +51,9 @@ struct Anytime {
   std::size_t patience = 64;        ///< search tries in a row without improvement before stopping
   std::uint64_t seed = 1;           ///< of the neighbourhood search
   std::size_t max_candidates = 64;  ///< as Greedy::max_candidates
+  /// The exact phase: A* expansions at most (0: no exact phase), within what is left of
+  /// `max_seconds`.
+  std::size_t exact_nodes = 5000;
 };
 
 namespace detail {
@@ -210,6 +217,36 @@ Plan<typename W::Place> run(const Engine<W>& e, typename Engine<W>::Node root, c
     idle = improved ? 0 : idle + 1;
   }
 
+  // 4. The exact phase: the optimal strategy's A*, with the best plan as the one to beat,
+  //    in what is left of the time budget. On small instances it proves the plan optimal
+  //    or finds a better one (rollouts and the neighbourhood search can miss an
+  //    assignment that starts from a different robot); on large ones the budget ends it.
+  bool proven = false;
+  double bound = 0.0;
+  if (best.found && options.exact_nodes > 0 && Clock::now() < deadline) {
+    Plan<Place> seed = plan;
+    seed.steps = best.plan_steps;
+    finish_plan(seed);
+    Optimal exact;
+    exact.max_nodes = options.exact_nodes;
+    exact.max_generated = 40 * options.exact_nodes;
+    exact.max_bytes = std::size_t{64} << 20;
+    exact.max_seconds = std::chrono::duration<double>(deadline - Clock::now()).count();
+    NullVisitor quiet;
+    Plan<Place> r =
+        search_optimal(e, root, exact, quiet, plan, std::optional<Plan<Place>>(seed), Clock::now());
+    if (r.found && better(r.makespan, r.travel)) {
+      best.makespan = r.makespan;
+      best.travel = r.travel;
+      best.plan_steps = std::move(r.steps);
+      report();
+    }
+    proven = r.found && r.proven_optimal;
+    bound = r.found ? r.lower_bound : 0.0;
+    if (!proven && ended.empty() && Clock::now() >= deadline)
+      ended = "its time budget (" + std::to_string(options.max_seconds) + " s)";
+  }
+
   if (!best.found) {
     plan.failure = greedy_failure.empty()
                        ? "anytime: no plan found within " + (ended.empty() ? "its search" : ended)
@@ -227,6 +264,12 @@ Plan<typename W::Place> run(const Engine<W>& e, typename Engine<W>::Node root, c
   plan.lower_bound = Clock::now() < deadline
                          ? std::min(plan.makespan, root.time + lower_bound_to_go(e, root))
                          : root.time;
+  plan.lower_bound = std::min(plan.makespan, std::max(plan.lower_bound, bound));
+  if (proven) {
+    plan.proven_optimal = true;
+    plan.lower_bound = plan.makespan;
+    plan.budget_ended.clear();
+  }
   visit_plan(vis, plan);
   return plan;
 }

@@ -78,22 +78,20 @@ std::string node_key(const typename Engine<W>::Node& n) {
   return k;
 }
 
-template <class W, class C, class V>
-Plan<typename W::Place> run(const Engine<W>& e, typename Engine<W>::Node root, const C& cost,
-                            const Optimal& options, V& vis, Plan<typename W::Place> plan) {
+/// The A* search from `root`, with `incumbent` (if any) as the plan to beat: the result is
+/// never worse than it (`options.seed_with_greedy` is not read here); `options.max_seconds`
+/// counts from `started`. The search scores plans by makespan, then travel (the Cost policy
+/// only ranks greedy's steps).
+template <class W, class V>
+Plan<typename W::Place> search_optimal(const Engine<W>& e, typename Engine<W>::Node root,
+                                       const Optimal& options, V& vis, Plan<typename W::Place> plan,
+                                       std::optional<Plan<typename W::Place>> incumbent,
+                                       std::chrono::steady_clock::time_point started) {
   using Node = typename Engine<W>::Node;
   using Step = typename Engine<W>::Step;
   using Choice = typename Engine<W>::Choice;
   using Place = typename W::Place;
   constexpr double eps = 1e-9;
-  const auto started = std::chrono::steady_clock::now();
-
-  std::optional<Plan<Place>> incumbent;
-  if (options.seed_with_greedy) {
-    NullVisitor quiet;
-    auto g = run(e, root, cost, Greedy{}, quiet, plan);
-    if (g.found) incumbent = std::move(g);
-  }
   auto better_than_incumbent = [&](double makespan, double travel) {
     if (!incumbent) return true;
     if (makespan < incumbent->makespan - eps) return true;
@@ -270,6 +268,20 @@ Plan<typename W::Place> run(const Engine<W>& e, typename Engine<W>::Node root, c
   result.lower_bound = result.proven_optimal ? result.makespan : std::min(bound, result.makespan);
   visit_plan(vis, result);
   return result;
+}
+
+template <class W, class C, class V>
+Plan<typename W::Place> run(const Engine<W>& e, typename Engine<W>::Node root, const C& cost,
+                            const Optimal& options, V& vis, Plan<typename W::Place> plan) {
+  const auto started = std::chrono::steady_clock::now();  // greedy's seed is in the budget
+  std::optional<Plan<typename W::Place>> incumbent;
+  if (options.seed_with_greedy) {
+    NullVisitor quiet;
+    auto g = run(e, root, cost, Greedy{}, quiet, plan);
+    if (g.found) incumbent = std::move(g);
+  }
+  return search_optimal(e, std::move(root), options, vis, std::move(plan), std::move(incumbent),
+                        started);
 }
 
 }  // namespace detail
