@@ -644,3 +644,25 @@ TEST_CASE("Simulation: motion that cannot exist stops the run at once, naming wh
   CHECK(r.motion_plans == 1);
   CHECK(r.steps.size() == 1);
 }
+
+TEST_CASE("Simulation: an idle robot waits outside the task's regions and holds nobody up",
+          "[grid_world][simulate][execution]") {
+  // Under G(a -> F b), a robot that stayed in a after visiting it would keep a true at every
+  // tick, and the robot in b could never leave for w1 (each step out of b would need b
+  // again): the run would wait until max_ticks. The idle robot steps out instead.
+  const Grid g = grid_from_rows(
+      {"............", "............", "............", "............", "............"});
+  const std::string text = scenario_text(
+      g, {{"a", Rect{1, 1, 1, 1}}, {"b", Rect{10, 1, 10, 1}}, {"ws1", Rect{10, 3, 10, 3}}},
+      {{"w1", {"ws1", 2}}}, {Cell{1, 3}, Cell{8, 1}}, std::nullopt,
+      "F a & G(a -> F b) & F b & F w1 & (!w1 U b)");
+  for (Strategy s : {Strategy::greedy, Strategy::anytime, Strategy::optimal, Strategy::random}) {
+    const Checked c = run_checked(text, s, 3);
+    INFO("strategy " << static_cast<int>(s) << ": " << c.failure);
+    REQUIRE(c.planned);
+    CHECK(c.satisfied);
+    CHECK_FALSE(c.violated);
+    CHECK(c.check == "");
+    CHECK(c.makespan <= c.planned_makespan + 4);
+  }
+}

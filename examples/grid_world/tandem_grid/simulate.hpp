@@ -604,7 +604,8 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
     if (t >= max_ticks) {
       res.failure = "the task was not accomplished within " + std::to_string(max_ticks) +
                     " steps (" + std::to_string(ex->done_count()) + " of " +
-                    std::to_string(ex->step_count()) + " plan steps done)";
+                    std::to_string(ex->step_count()) + " plan steps done; " + describe_waits() +
+                    ")";
       break;
     }
     if (options.progress != nullptr) {
@@ -704,14 +705,17 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
           }
         }
       } else if (robot) {
-        // Idle: stay, unless standing where the task does not want a robot to wait.
+        // Idle: wait outside the task's regions. A robot that stays in a region keeps its
+        // proposition true at every tick, which can hold the others up for good: under
+        // `G(a -> F b)`, nobody may leave b while a robot stands in a. (The shield still
+        // keeps it in while leaving would take the run off the plan.)
         Letter here = 0;
         for (std::size_t r = 0; r < sc.regions.size(); ++r)
           if (sc.regions[r].contains(pos[i])) here |= region_bit[r];
-        if (here != 0 && (ex->closed(regions_now & ~here, here) & here) != 0) {
-          const auto& m = closed_mask(closed | here);
-          if (auto out = detail::nearest(g, pos[i], [&](std::size_t c) { return m[c] == 0; }))
-            goal[i] = *out;
+        if (here != 0) {
+          const auto& m = closed_mask(all_regions);
+          auto outside = [&](std::size_t c) { return m[c] == 0 && lab[c] == area[i]; };
+          if (auto out = detail::nearest(g, pos[i], outside)) goal[i] = *out;
         }
       }
       if (robot && (closed & ~own_open) != 0) {

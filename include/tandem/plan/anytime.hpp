@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// \file The anytime strategy (the default of the `tandem` tool): greedy, then improved by
-/// rollouts and large-neighbourhood search within a budget.
+/// rollouts, large-neighbourhood search and a bounded exact search within a budget.
 ///
 /// 1. Greedy (the paper's Algorithm 1) gives the first plan: the anytime plan is never
 ///    worse than greedy's, and exists whenever greedy's does.
