@@ -34,6 +34,15 @@
 
 namespace tandem::nl::grammar {
 
+/// The parses the chart gives the preference reader: the cheapest whose meaning can be built
+/// is read, and the next one that means something else is the other reading.
+inline constexpr std::size_t preference_parses = 8;
+
+/// The derivations the chart may keep for one preference; past it the preference is refused
+/// as too long or too ambiguous (tests/nl/chart_test.cpp checks the development sentences
+/// need at most half of it: 247,000 the longest, 28,000 on average).
+inline constexpr std::size_t preference_chart_budget = 500000;
+
 /// One reading of a preference.
 struct PreferenceReading {
   ltl::Formula formula;
@@ -757,7 +766,8 @@ inline PreferenceReadings read_preference(std::string_view text, const Vocabular
   std::vector<ParseTree> trees;
   try {
     trees = parse_chart(preference_chart_rules(), static_cast<int>(PTerm::count_),
-                        static_cast<int>(PNt::text), lx.edges, lx.skip, 8, 1500000);
+                        static_cast<int>(PNt::text), lx.edges, lx.skip, preference_parses,
+                        preference_chart_budget);
   } catch (const ChartBudgetExceeded& e) {
     throw TranslationError(whole, e.what());
   }

@@ -1,0 +1,398 @@
+// SPDX-License-Identifier: MIT
+/// \file The chart parser against a reference: the plain weighted Earley chart it replaced
+/// (every edge at a position tried for each item waiting for a terminal, every derivation
+/// kept until it is finalised) gives the same parses, tree for tree and cost for cost, on
+/// random grammars with many ties and on every development sentence of the command and
+/// preference grammars; and the budgets the readers give the chart cover those sentences.
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <queue>
+#include <random>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include <tandem/nl/grammar/chart.hpp>
+#include <tandem/nl/grammar/preference_reader.hpp>
+#include <tandem/nl/grammar/preference_rules.hpp>
+#include <tandem/nl/grammar/reader.hpp>
+#include <tandem/nl/grammar/rules.hpp>
+#include <tandem/nl/vocabulary.hpp>
+
+#include "support/household_set.hpp"
+
+namespace {
+
+using tandem::nl::grammar::ChartRule;
+using tandem::nl::grammar::LexEdge;
+using tandem::nl::grammar::ParseTree;
+
+// The reference: the chart before edges were indexed and hopeless derivations dropped.
+namespace reference {
+
+struct Deriv {
+  double cost = 0;
+  int rule = 0;
+  int dot = 0;
+  std::size_t origin = 0, pos = 0;
+  int prev = -1, child = -1, edge = -1;
+  bool skip = false;
+};
+
+std::uint64_t key(int rule, int dot, std::size_t origin) {
+  return (static_cast<std::uint64_t>(rule) << 40) | (static_cast<std::uint64_t>(dot) << 32) |
+         static_cast<std::uint64_t>(origin);
+}
+
+void build(const std::vector<Deriv>& ds, int id, const std::vector<LexEdge>& edges,
+           ParseTree& out) {
+  const Deriv& top = ds[static_cast<std::size_t>(id)];
+  out.rule = top.rule;
+  out.cost = top.cost;
+  out.to = top.pos;
+  out.from = top.origin;
+  for (int d = id; d >= 0; d = ds[static_cast<std::size_t>(d)].prev) {
+    const Deriv& x = ds[static_cast<std::size_t>(d)];
+    if (x.skip) {
+      out.skipped.push_back(x.pos - 1);
+    } else if (x.child >= 0) {
+      out.kids.emplace_back();
+      build(ds, x.child, edges, out.kids.back());
+    } else if (x.edge >= 0) {
+      ParseTree leaf;
+      leaf.edge = x.edge;
+      leaf.from = edges[static_cast<std::size_t>(x.edge)].from;
+      leaf.to = edges[static_cast<std::size_t>(x.edge)].to;
+      leaf.cost = edges[static_cast<std::size_t>(x.edge)].cost;
+      out.kids.push_back(std::move(leaf));
+    }
+  }
+  std::reverse(out.kids.begin(), out.kids.end());
+  std::reverse(out.skipped.begin(), out.skipped.end());
+}
+
+struct TooBig {};
+
+std::vector<ParseTree> parse(const std::vector<ChartRule>& rules, int terminals, int root,
+                             const std::vector<LexEdge>& edges,
+                             const std::vector<double>& skip_cost, std::size_t max_parses,
+                             std::size_t budget) {
+  const std::size_t n = skip_cost.size();
+  std::vector<Deriv> ds;
+  std::vector<std::vector<int>> rules_of;
+  for (std::size_t r = 0; r < rules.size(); ++r) {
+    const auto lhs = static_cast<std::size_t>(rules[r].lhs - terminals);
+    if (rules_of.size() <= lhs) rules_of.resize(lhs + 1);
+    rules_of[lhs].push_back(static_cast<int>(r));
+  }
+  std::vector<std::vector<std::size_t>> edges_at(n + 1);
+  for (std::size_t e = 0; e < edges.size(); ++e) edges_at[edges[e].from].push_back(e);
+  using Entry = std::pair<double, int>;
+  std::vector<std::priority_queue<Entry, std::vector<Entry>, std::greater<>>> agenda(n + 1);
+  std::vector<std::unordered_map<std::uint64_t, std::size_t>> done(n + 1);
+  std::vector<std::unordered_map<int, std::vector<int>>> waiting(n + 1);
+  std::vector<std::vector<int>> scanning(n + 1);
+  std::vector<std::vector<bool>> predicted(n + 1, std::vector<bool>(rules_of.size(), false));
+  auto push = [&](Deriv d) {
+    if (ds.size() >= budget) throw TooBig{};
+    ds.push_back(d);
+    agenda[d.pos].emplace(d.cost, static_cast<int>(ds.size() - 1));
+  };
+  auto predict = [&](int sym, std::size_t k) {
+    const auto nt = static_cast<std::size_t>(sym - terminals);
+    if (nt >= rules_of.size() || predicted[k][nt]) return;
+    predicted[k][nt] = true;
+    for (int r : rules_of[nt]) push({rules[static_cast<std::size_t>(r)].weight, r, 0, k, k});
+  };
+  predict(root, 0);
+  std::vector<int> roots;
+  for (std::size_t k = 0; k <= n; ++k) {
+    while (!agenda[k].empty()) {
+      const int id = agenda[k].top().second;
+      agenda[k].pop();
+      const Deriv d = ds[static_cast<std::size_t>(id)];
+      std::size_t& count = done[k][key(d.rule, d.dot, d.origin)];
+      if (count >= max_parses) continue;
+      ++count;
+      const ChartRule& rule = rules[static_cast<std::size_t>(d.rule)];
+      const bool complete = static_cast<std::size_t>(d.dot) == rule.rhs.size();
+      const bool is_root = rule.lhs == root;
+      if (complete) {
+        if (is_root && d.origin == 0 && k == n) roots.push_back(id);
+        if (auto it = waiting[d.origin].find(rule.lhs); it != waiting[d.origin].end())
+          for (int w : it->second) {
+            Deriv next = ds[static_cast<std::size_t>(w)];
+            next.cost += d.cost;
+            ++next.dot;
+            next.pos = k;
+            next.prev = w;
+            next.child = id;
+            next.edge = -1;
+            next.skip = false;
+            push(next);
+          }
+      } else {
+        const int sym = rule.rhs[static_cast<std::size_t>(d.dot)];
+        if (sym >= terminals) {
+          waiting[k][sym].push_back(id);
+          predict(sym, k);
+        } else {
+          scanning[k].push_back(id);
+        }
+      }
+      if (k < n && ((d.dot > 0 && !complete) || is_root)) {
+        Deriv next = d;
+        next.cost += skip_cost[k];
+        next.pos = k + 1;
+        next.prev = id;
+        next.child = next.edge = -1;
+        next.skip = true;
+        push(next);
+      }
+    }
+    for (int id : scanning[k]) {
+      const Deriv d = ds[static_cast<std::size_t>(id)];
+      const int sym = rules[static_cast<std::size_t>(d.rule)].rhs[static_cast<std::size_t>(d.dot)];
+      for (std::size_t e : edges_at[k]) {
+        if (edges[e].term != sym) continue;
+        Deriv next = d;
+        next.cost += edges[e].cost;
+        ++next.dot;
+        next.pos = edges[e].to;
+        next.prev = id;
+        next.child = -1;
+        next.edge = static_cast<int>(e);
+        next.skip = false;
+        push(next);
+      }
+    }
+  }
+  std::vector<ParseTree> out;
+  for (int id : roots) {
+    if (out.size() == max_parses) break;
+    out.emplace_back();
+    build(ds, id, edges, out.back());
+  }
+  return out;
+}
+
+}  // namespace reference
+
+/// A tree as text: rule or edge, span, exact cost, skipped words, children.
+void show(const ParseTree& t, std::string& out) {
+  char cost[40];
+  std::snprintf(cost, sizeof cost, "%.17g", t.cost);
+  out += t.rule >= 0 ? "(r" + std::to_string(t.rule) : "(e" + std::to_string(t.edge);
+  out += " " + std::to_string(t.from) + "-" + std::to_string(t.to) + " " + cost;
+  for (std::size_t s : t.skipped) out += " s" + std::to_string(s);
+  for (const auto& k : t.kids) {
+    out += " ";
+    show(k, out);
+  }
+  out += ")";
+}
+
+std::string show(const std::vector<ParseTree>& trees) {
+  std::string out;
+  for (const auto& t : trees) {
+    show(t, out);
+    out += "\n";
+  }
+  return out;
+}
+
+/// One sentence's chart input, as a reader gives it to the chart.
+struct Input {
+  std::string sentence;
+  std::vector<LexEdge> edges;
+  std::vector<double> skip;
+};
+
+// The readers' calls: the command grammar keeps 6 parses (reader.hpp) in the default budget,
+// the preference grammar `preference_parses` in `preference_chart_budget`.
+constexpr std::size_t command_parses = 6;
+
+struct DevSentences {
+  std::vector<Input> household_commands, navigation_commands, preferences;
+};
+
+const DevSentences& dev_sentences() {
+  static const DevSentences loaded = [] {
+    using tandem::nl::Vocabulary;
+    DevSentences s;
+    const std::string dir = TANDEM_TEST_DATA;
+    auto worlds = tandem::testing::read_household_worlds(dir + "/household_worlds.tsv");
+    if (!worlds) throw tandem::testing::HouseholdSetError("household_worlds.tsv is missing");
+    std::map<std::string, std::vector<std::string>> names;
+    for (const auto& e : *worlds) names[e.world].push_back(e.name);
+    std::map<std::string, Vocabulary> vocab;
+    for (const auto& [w, n] : names) vocab[w] = Vocabulary::from_names(n);
+    for (const bool prefs : {false, true}) {
+      const std::string file =
+          std::string("household_") + (prefs ? "preferences" : "commands") + "_dev.tsv";
+      auto rows = tandem::testing::read_household_set(dir + "/" + file);
+      if (!rows) throw tandem::testing::HouseholdSetError(file + " is missing in " + dir);
+      for (const auto& r : *rows) {
+        if (prefs) {
+          auto lx = tandem::nl::grammar::preference_detail::lex(r.sentence, vocab[r.world]);
+          s.preferences.push_back({r.sentence, std::move(lx.edges), std::move(lx.skip)});
+        } else {
+          auto lx = tandem::nl::grammar::lex_command(r.sentence, vocab[r.world]);
+          s.household_commands.push_back({r.sentence, std::move(lx.edges), std::move(lx.skip)});
+        }
+      }
+    }
+    // The navigation paraphrases (pattern, sentence, formula) over the letters a, b, c, d, h.
+    const Vocabulary letters = Vocabulary::from_names({"a", "b", "c", "d", "h"});
+    std::ifstream in(dir + "/paraphrases_dev.tsv");
+    if (!in) throw tandem::testing::HouseholdSetError("paraphrases_dev.tsv is missing");
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      std::stringstream ss(line);
+      std::string pattern, sentence;
+      std::getline(ss, pattern, '\t');
+      std::getline(ss, sentence, '\t');
+      auto lx = tandem::nl::grammar::lex_command(sentence, letters);
+      s.navigation_commands.push_back({sentence, std::move(lx.edges), std::move(lx.skip)});
+    }
+    return s;
+  }();
+  return loaded;
+}
+
+/// What one set of sentences cost the chart.
+struct Tally {
+  std::size_t sentences = 0, compared = 0, over_budget = 0, most = 0, total = 0;
+};
+
+/// Parses `inputs` with the chart in `budget` and, where the reference finishes within
+/// `reference_budget` derivations (the test's time), compares the parses with its parses. A
+/// sentence past the chart's budget is past the reference's too (it keeps every derivation
+/// the chart keeps).
+Tally compare(const std::vector<Input>& inputs, const std::vector<ChartRule>& rules, int terminals,
+              int root, std::size_t parses, std::size_t budget, std::size_t reference_budget) {
+  Tally tally;
+  for (const auto& in : inputs) {
+    INFO(in.sentence);
+    ++tally.sentences;
+    tandem::nl::grammar::ChartStats stats;
+    std::vector<ParseTree> got;
+    try {
+      got = tandem::nl::grammar::parse_chart(rules, terminals, root, in.edges, in.skip, parses,
+                                             budget, &stats);
+    } catch (const tandem::nl::grammar::ChartBudgetExceeded&) {
+      ++tally.over_budget;
+      CHECK_THROWS_AS(reference::parse(rules, terminals, root, in.edges, in.skip, parses, budget),
+                      reference::TooBig);
+      continue;
+    }
+    CHECK(stats.finalised <= stats.derivations);
+    tally.most = std::max(tally.most, stats.derivations);
+    tally.total += stats.derivations;
+    try {
+      const auto want =
+          reference::parse(rules, terminals, root, in.edges, in.skip, parses, reference_budget);
+      CHECK(show(got) == show(want));
+      ++tally.compared;
+    } catch (const reference::TooBig&) {
+    }
+  }
+  return tally;
+}
+
+std::string report(const char* what, const Tally& t) {
+  return std::string(what) + ": " + std::to_string(t.sentences) + " sentences, " +
+         std::to_string(t.compared) + " compared, " + std::to_string(t.over_budget) +
+         " over budget, derivations kept at most " + std::to_string(t.most) + ", mean " +
+         std::to_string(t.total / std::max<std::size_t>(1, t.sentences - t.over_budget));
+}
+
+}  // namespace
+
+TEST_CASE("Chart: random grammars with ties parse as with the reference chart",
+          "[nl][grammar][chart]") {
+  std::mt19937 rng(12);
+  auto pick = [&rng](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  int tables = 0;
+  for (int round = 0; round < 400; ++round) {
+    const int terminals = pick(1, 3), nonterminals = pick(1, 4);
+    std::vector<ChartRule> rules;
+    for (int r = pick(2, 9); r > 0; --r) {
+      ChartRule rule{terminals + pick(0, nonterminals - 1), {}, static_cast<double>(pick(0, 2))};
+      for (int k = pick(1, 3); k > 0; --k)
+        rule.rhs.push_back(pick(0, terminals + nonterminals - 1));
+      rules.push_back(rule);
+    }
+    try {
+      tandem::nl::grammar::check_rules(rules, terminals);
+    } catch (const tandem::Error&) {
+      continue;
+    }
+    ++tables;
+    const auto n = static_cast<std::size_t>(pick(1, 7));
+    std::vector<double> skip;
+    for (std::size_t i = 0; i < n; ++i) skip.push_back(pick(0, 3) * 0.5);
+    std::vector<LexEdge> edges;
+    for (std::size_t from = 0; from < n; ++from)
+      for (int e = pick(0, 3); e > 0; --e) {
+        const std::size_t to = std::min(n, from + static_cast<std::size_t>(pick(1, 2)));
+        edges.push_back({from, to, pick(0, terminals - 1), static_cast<double>(pick(0, 1))});
+      }
+    const auto parses = static_cast<std::size_t>(pick(1, 5));
+    const std::vector<ParseTree> want = [&] {
+      try {
+        return reference::parse(rules, terminals, terminals, edges, skip, parses, 200000);
+      } catch (const reference::TooBig&) {
+        return std::vector<ParseTree>{};
+      }
+    }();
+    if (want.empty()) continue;
+    INFO("round " << round);
+    CHECK(show(tandem::nl::grammar::parse_chart(rules, terminals, terminals, edges, skip,
+                                                parses)) == show(want));
+  }
+  CHECK(tables > 200);
+}
+
+TEST_CASE("Chart: every development sentence parses as with the reference chart, in budget",
+          "[nl][grammar][chart]") {
+  using namespace tandem::nl::grammar;
+  const auto& dev = dev_sentences();
+  const std::size_t reference_budget = 100000;
+  auto commands = [&](const std::vector<Input>& in) {
+    return compare(in, command_chart_rules(), static_cast<int>(Term::count_),
+                   static_cast<int>(Nt::text), command_parses, default_chart_budget,
+                   reference_budget);
+  };
+  const Tally household = commands(dev.household_commands);
+  const Tally navigation = commands(dev.navigation_commands);
+  const Tally preferences = compare(dev.preferences, preference_chart_rules(),
+                                    static_cast<int>(PTerm::count_), static_cast<int>(PNt::text),
+                                    preference_parses, preference_chart_budget, reference_budget);
+  WARN(report("household commands", household));
+  WARN(report("navigation commands", navigation));
+  WARN(report("household preferences", preferences));
+  // The household sentences fit with room; a few long navigation paraphrases (five places in
+  // order, each not before the last, each not again before the next: 40 words and more) are
+  // past the budget and refused as too long or too ambiguous.
+  CHECK(household.over_budget == 0);
+  CHECK(household.most * 2 <= default_chart_budget);
+  CHECK(preferences.over_budget == 0);
+  CHECK(preferences.most * 2 <= preference_chart_budget);
+  CHECK(navigation.over_budget * 50 <= navigation.sentences);
+  // Most sentences are compared with the reference.
+  CHECK(household.compared * 10 >= household.sentences * 9);
+  CHECK(navigation.compared * 4 >= navigation.sentences * 3);
+  CHECK(preferences.compared * 4 >= preferences.sentences * 3);
+}
