@@ -17,12 +17,12 @@
 /// terminal meets only the edges that fit it; and a derivation is kept only while it can
 /// still be one of its item's `max_parses` cheapest at its position (one that cannot would
 /// be dropped when finalised, so dropping it when made changes no parse). The budget counts
-/// the derivations kept.
+/// the derivations kept. Each thread keeps the memory of its last parse for its next one
+/// (what is past about 16 MiB goes back), so `parse_chart` may run in several threads at once.
 
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <queue>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -115,48 +115,140 @@ inline std::uint64_t key(std::int32_t rule, std::int32_t dot, std::uint32_t orig
 }
 
 /// The slots by key: open addressing, linear probing, a power of two places, at most half
-/// full.
+/// full. `clear` is a new generation (the places stay), or a small table again after a large
+/// one.
 class SlotIndex {
  public:
-  SlotIndex() : keys_(1024, empty), values_(1024) {}
+  SlotIndex() : places_(1024) {}
   /// The slot of `k`, or `fresh` (then recorded as `k`'s) when `k` has none.
   std::uint32_t find_or_add(std::uint64_t k, std::uint32_t fresh, bool& added) {
-    if (2 * (size_ + 1) > keys_.size()) grow();
+    if (2 * (size_ + 1) > places_.size()) grow();
     std::size_t i = place(k);
-    while (keys_[i] != empty && keys_[i] != k) i = (i + 1) & (keys_.size() - 1);
-    added = keys_[i] == empty;
+    while (places_[i].generation == generation_ && places_[i].key != k)
+      i = (i + 1) & (places_.size() - 1);
+    added = places_[i].generation != generation_;
     if (added) {
-      keys_[i] = k;
-      values_[i] = fresh;
+      places_[i] = {k, fresh, generation_};
       ++size_;
     }
-    return values_[i];
+    return places_[i].value;
+  }
+  void clear() {
+    size_ = 0;
+    if (places_.size() > (std::size_t{1} << 16) || ++generation_ == 0) {
+      places_.assign(1024, {});
+      generation_ = 1;
+    }
   }
 
  private:
-  static constexpr std::uint64_t empty = ~std::uint64_t{0};
+  struct Place {
+    std::uint64_t key = 0;
+    std::uint32_t value = 0;
+    std::uint32_t generation = 0;  ///< the place is used in this generation only
+  };
   std::size_t place(std::uint64_t k) const {
     k ^= k >> 29;
     k *= 0xbf58476d1ce4e5b9ULL;
     k ^= k >> 32;
-    return static_cast<std::size_t>(k) & (keys_.size() - 1);
+    return static_cast<std::size_t>(k) & (places_.size() - 1);
   }
   void grow() {
-    std::vector<std::uint64_t> keys(keys_.size() * 2, empty);
-    std::vector<std::uint32_t> values(keys.size());
-    keys_.swap(keys);
-    values_.swap(values);
-    for (std::size_t j = 0; j < keys.size(); ++j)
-      if (keys[j] != empty) {
-        std::size_t i = place(keys[j]);
-        while (keys_[i] != empty) i = (i + 1) & (keys_.size() - 1);
-        keys_[i] = keys[j];
-        values_[i] = values[j];
+    std::vector<Place> old(places_.size() * 2);
+    old.swap(places_);
+    for (const Place& x : old)
+      if (x.generation == generation_) {
+        std::size_t i = place(x.key);
+        while (places_[i].generation == generation_) i = (i + 1) & (places_.size() - 1);
+        places_[i] = x;
       }
   }
-  std::vector<std::uint64_t> keys_;
-  std::vector<std::uint32_t> values_;
+  std::vector<Place> places_;
+  std::uint32_t generation_ = 1;
   std::size_t size_ = 0;
+};
+
+/// An agenda entry: a derivation and its cost, ordered by cost, then by the order made.
+struct Entry {
+  double cost = 0;
+  std::int32_t id = 0;
+};
+
+inline bool before(const Entry& a, const Entry& b) {
+  return a.cost < b.cost || (a.cost == b.cost && a.id < b.id);
+}
+
+/// A 4-ary min-heap on a vector (the order is total: ids differ).
+inline void heap_push(std::vector<Entry>& h, Entry x) {
+  std::size_t i = h.size();
+  h.push_back(x);
+  while (i > 0) {
+    const std::size_t parent = (i - 1) / 4;
+    if (!before(x, h[parent])) break;
+    h[i] = h[parent];
+    i = parent;
+  }
+  h[i] = x;
+}
+
+inline Entry heap_pop(std::vector<Entry>& h) {
+  const Entry top = h.front();
+  const Entry x = h.back();
+  h.pop_back();
+  const std::size_t n = h.size();
+  if (n == 0) return top;
+  std::size_t i = 0;
+  for (;;) {
+    const std::size_t first = 4 * i + 1;
+    if (first >= n) break;
+    std::size_t m = first;
+    const std::size_t last = std::min(first + 4, n);
+    for (std::size_t c = first + 1; c < last; ++c)
+      if (before(h[c], h[m])) m = c;
+    if (!before(h[m], x)) break;
+    h[i] = h[m];
+    i = m;
+  }
+  h[i] = x;
+  return top;
+}
+
+/// The memory of a parse, kept by each thread for its next parse (up to a size).
+struct Workspace {
+  std::vector<Deriv> ds;
+  std::vector<Slot> slots;
+  std::vector<double> best;  // max_parses costs per slot
+  SlotIndex slot_of;
+  std::vector<std::vector<Entry>> agenda;
+  // Per position: waiting items per nonterminal, scanners, the nonterminals predicted.
+  std::vector<std::unordered_map<int, std::vector<std::int32_t>>> waiting;
+  std::vector<std::vector<std::int32_t>> scanning;
+  std::vector<std::vector<bool>> predicted;
+
+  /// Empty for `positions` positions; memory past about 16 MiB goes back.
+  void reset(std::size_t positions, std::size_t nonterminals) {
+    constexpr std::size_t keep = std::size_t{1} << 18;  // derivations
+    if (ds.capacity() > keep) {
+      std::vector<Deriv>().swap(ds);
+      std::vector<Slot>().swap(slots);
+      std::vector<double>().swap(best);
+      agenda.clear();
+    }
+    ds.clear();
+    slots.clear();
+    best.clear();
+    slot_of.clear();
+    if (agenda.size() < positions) agenda.resize(positions);
+    if (waiting.size() < positions) waiting.resize(positions);
+    if (scanning.size() < positions) scanning.resize(positions);
+    if (predicted.size() < positions) predicted.resize(positions);
+    for (std::size_t k = 0; k < positions; ++k) {
+      agenda[k].clear();
+      waiting[k].clear();
+      scanning[k].clear();
+      predicted[k].assign(nonterminals, false);
+    }
+  }
 };
 
 /// One chart over one text.
@@ -164,7 +256,7 @@ class Chart {
  public:
   Chart(const std::vector<ChartRule>& rules, int terminals, int root,
         const std::vector<LexEdge>& edges, const std::vector<double>& skip_cost,
-        std::size_t max_parses, std::size_t budget)
+        std::size_t max_parses, std::size_t budget, Workspace& workspace)
       : rules_(rules),
         edges_(edges),
         skip_(skip_cost),
@@ -172,7 +264,16 @@ class Chart {
         root_(root),
         n_(skip_cost.size()),
         k_(max_parses),
-        budget_(budget) {
+        budget_(budget),
+        ds_(workspace.ds),
+        slots_(workspace.slots),
+        best_(workspace.best),
+        slot_of_(workspace.slot_of),
+        agenda_(workspace.agenda),
+        waiting_(workspace.waiting),
+        scanning_(workspace.scanning),
+        predicted_(workspace.predicted),
+        workspace_(workspace) {
     if (rules.size() >= (std::size_t{1} << 24) || n_ >= (std::size_t{1} << 16))
       throw Error("chart parser: at most 2^24 rules and 2^16 words (" +
                   std::to_string(rules.size()) + " rules, " + std::to_string(n_) + " words)");
@@ -215,17 +316,16 @@ class Chart {
   std::size_t n_, k_, budget_;
   std::vector<std::vector<std::int32_t>> rules_of_;
   std::vector<std::size_t> edge_first_, edge_order_;
-  std::vector<Deriv> ds_;
   std::size_t finalised_ = 0;
-  std::vector<Slot> slots_;
-  std::vector<double> best_;  // k_ costs per slot
-  SlotIndex slot_of_;
-  using Entry = std::pair<double, std::int32_t>;
-  std::vector<std::priority_queue<Entry, std::vector<Entry>, std::greater<>>> agenda_;
-  // Per position: waiting items per nonterminal, scanners, the nonterminals predicted.
-  std::vector<std::unordered_map<int, std::vector<std::int32_t>>> waiting_;
-  std::vector<std::vector<std::int32_t>> scanning_;
-  std::vector<std::vector<bool>> predicted_;
+  std::vector<Deriv>& ds_;
+  std::vector<Slot>& slots_;
+  std::vector<double>& best_;
+  SlotIndex& slot_of_;
+  std::vector<std::vector<Entry>>& agenda_;
+  std::vector<std::unordered_map<int, std::vector<std::int32_t>>>& waiting_;
+  std::vector<std::vector<std::int32_t>>& scanning_;
+  std::vector<std::vector<bool>>& predicted_;
+  Workspace& workspace_;
 };
 
 // Keeps `d` unless its item at its position has `k_` kept derivations as cheap: a derivation
@@ -253,7 +353,7 @@ inline void Chart::push(Deriv d) {
                               " partial parses); say it in shorter sentences");
   d.slot = slot;
   ds_.push_back(d);
-  agenda_[d.pos].emplace(d.cost, static_cast<std::int32_t>(ds_.size() - 1));
+  heap_push(agenda_[d.pos], {d.cost, static_cast<std::int32_t>(ds_.size() - 1)});
 }
 
 inline void Chart::predict(int sym, std::size_t k) {
@@ -270,20 +370,13 @@ inline void Chart::predict(int sym, std::size_t k) {
 }
 
 inline std::vector<std::int32_t> Chart::run() {
-  ds_.reserve(1024);
-  slots_.reserve(1024);
-  best_.reserve(1024 * k_);
-  agenda_.resize(n_ + 1);
-  waiting_.resize(n_ + 1);
-  scanning_.resize(n_ + 1);
-  predicted_.assign(n_ + 1, std::vector<bool>(rules_of_.size(), false));
+  workspace_.reset(n_ + 1, rules_of_.size());
   const auto terms = static_cast<std::size_t>(terminals_);
   predict(root_, 0);
   std::vector<std::int32_t> roots;
   for (std::size_t k = 0; k <= n_; ++k) {
     while (!agenda_[k].empty()) {
-      const std::int32_t id = agenda_[k].top().second;
-      agenda_[k].pop();
+      const std::int32_t id = heap_pop(agenda_[k]).id;
       const Deriv d = ds_[static_cast<std::size_t>(id)];
       std::size_t& count = slots_[d.slot].finalised;
       if (count >= k_) continue;
@@ -385,7 +478,9 @@ inline std::vector<ParseTree> parse_chart(const std::vector<ChartRule>& rules, i
                                           ChartStats* stats) {
   if (stats != nullptr) *stats = {};
   if (max_parses == 0) return {};
-  chart_detail::Chart chart(rules, terminals, root, edges, skip_cost, max_parses, budget);
+  thread_local chart_detail::Workspace workspace;
+  chart_detail::Chart chart(rules, terminals, root, edges, skip_cost, max_parses, budget,
+                            workspace);
   const std::vector<std::int32_t> roots = chart.run();
   if (stats != nullptr) {
     stats->derivations = chart.derivations().size();
