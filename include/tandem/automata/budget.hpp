@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// \file The budgets of an automaton construction, the error that says which one ran out,
-/// and the progress report of a long construction.
+/// \file Keeping an automaton construction within its budgets (the `max_*` members of
+/// options.hpp's `DfaOptions`), and reporting the progress of a long one.
 ///
 /// A construction (to_dfa, and the products and minimizations it runs) is bounded by the
 /// states it explores, the decision-diagram nodes it holds, the memory of its tables and
@@ -22,38 +22,10 @@
 #include <vector>
 
 #include <tandem/automata/errors.hpp>
+#include <tandem/automata/options.hpp>
 #include <tandem/config.hpp>
 
 namespace tandem::automata {
-
-/// What a long construction reports to `Budget::progress`.
-struct DfaProgress {
-  std::size_t states = 0;     ///< states explored so far (before minimization)
-  std::size_t frontier = 0;   ///< of which not yet expanded
-  std::size_t bdd_nodes = 0;  ///< decision-diagram nodes in use
-  std::size_t memory = 0;     ///< bytes of the construction's tables (an estimate)
-  double seconds = 0;         ///< wall time since the construction started
-  std::string_view phase;     ///< "exploring", "minimizing", "product", ...
-};
-
-/// The limits of a construction (every one is checked inside the work of a state too).
-struct Budget {
-  /// States explored before minimization.
-  std::size_t max_states = 1'000'000;
-  /// Decision-diagram nodes held at once (a node takes about 40 bytes with its tables).
-  std::size_t max_nodes = 100'000'000;
-  /// Bytes of the construction's tables (an estimate, from the capacities of its arrays).
-  std::size_t max_memory = std::size_t{4} << 30U;
-  /// Wall-clock seconds; 0: no limit.
-  double max_seconds = 0;
-  /// Atomic propositions of the formula (letters and guards have no fixed width).
-  std::size_t max_propositions = 100'000;
-  /// Called with the progress of a construction that runs past `progress_after` seconds,
-  /// then every `progress_every` seconds (e.g. to print a line on a terminal).
-  std::function<void(const DfaProgress&)> progress{};
-  double progress_after = 1.0;
-  double progress_every = 0.5;
-};
 
 namespace detail {
 
@@ -61,17 +33,17 @@ namespace detail {
 /// construction then switches to a slower way that counts states as it finds them).
 struct SoftLimitReached {};
 
-/// Checks a Budget during a construction. Node stores call `on_nodes()` every
+/// Checks the budgets of a DfaOptions during a construction. Node stores call `on_nodes()` every
 /// `check_period` nodes they create; explorers set `states`/`frontier` and call `check()`.
 class BudgetTracker {
  public:
   static constexpr std::uint32_t check_period = 4096;
   using Clock = std::chrono::steady_clock;
 
-  explicit BudgetTracker(const Budget& b)
+  explicit BudgetTracker(const DfaOptions& b)
       : budget_(b), start_(Clock::now()), next_progress_(b.progress_after) {}
 
-  const Budget& budget() const { return budget_; }
+  const DfaOptions& budget() const { return budget_; }
   std::size_t states = 0;
   std::size_t frontier = 0;
   std::string_view phase = "exploring";
@@ -124,7 +96,7 @@ class BudgetTracker {
   }
 
  private:
-  const Budget& budget_;
+  const DfaOptions& budget_;
   Clock::time_point start_;
   double next_progress_;
   std::size_t soft_limit_ = 0;

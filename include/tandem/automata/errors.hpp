@@ -29,7 +29,7 @@ enum class Resource {
   propositions,  ///< atomic propositions of the formula
 };
 
-/// `max_states`, ...: the member of `Budget` (and so of DfaOptions) that sets the limit.
+/// `max_states`, ...: the member of `DfaOptions` (options.hpp) that sets the limit.
 constexpr std::string_view option_name(Resource r) {
   switch (r) {
     case Resource::states:

@@ -52,6 +52,7 @@
 #include <tandem/automata/detail/derivatives.hpp>
 #include <tandem/automata/dfa.hpp>
 #include <tandem/automata/errors.hpp>
+#include <tandem/automata/options.hpp>
 #include <tandem/config.hpp>
 #include <tandem/ltl/formula.hpp>
 #include <tandem/ltl/print.hpp>
@@ -61,51 +62,6 @@ namespace tandem::automata {
 enum class Semantics {
   finite,  ///< LTLf on non-empty finite traces (X weak, X[!] strong)
   cosafe,  ///< the good prefixes of a co-safe LTL formula (infinite words)
-};
-
-/// How to_dfa builds the automaton (the result is the same minimal DFA either way).
-enum class Construction {
-  automatic,      ///< compositional where the formula's shape suggests it pays, else direct
-  direct,         ///< derivatives of the whole formula
-  compositional,  ///< split at every boolean top with two temporal operands (finite only)
-};
-
-/// The budgets of a construction (as budget.hpp's Budget: every one is checked inside the
-/// work of a state too) and its choices. A plain aggregate, so that `{.max_states = 100}`
-/// works.
-struct DfaOptions {
-  /// States explored before minimization.
-  std::size_t max_states = 1'000'000;
-  /// Decision-diagram nodes held at once (a node takes about 40 bytes with its tables).
-  std::size_t max_nodes = 100'000'000;
-  /// Bytes of the construction's tables (an estimate, from the capacities of its arrays).
-  std::size_t max_memory = std::size_t{4} << 30U;
-  /// Wall-clock seconds; 0: no limit.
-  double max_seconds = 0;
-  /// Atomic propositions of the formula (letters and guards have no fixed width).
-  std::size_t max_propositions = 100'000;
-  /// Called with the progress of a construction that runs past `progress_after` seconds,
-  /// then every `progress_every` seconds (e.g. to print a line on a terminal).
-  std::function<void(const DfaProgress&)> progress{};
-  double progress_after = 1.0;
-  double progress_every = 0.5;
-  /// Give each state of the result its formula (DfaState::formula).
-  bool state_formulas = true;
-  Construction construction = Construction::automatic;
-
-  /// The budgets alone.
-  Budget budget() const {
-    Budget b;
-    b.max_states = max_states;
-    b.max_nodes = max_nodes;
-    b.max_memory = max_memory;
-    b.max_seconds = max_seconds;
-    b.max_propositions = max_propositions;
-    b.progress = progress;
-    b.progress_after = progress_after;
-    b.progress_every = progress_every;
-    return b;
-  }
 };
 
 /// The minimal DFA (no rejecting sink) of `f`. Every state can reach acceptance, except
@@ -217,8 +173,7 @@ inline Dfa to_dfa(ltl::Formula f, Semantics semantics, const DfaOptions& options
     auto [op, where] = detail::cosafe_culprit(f, true);
     throw detail::automata_errors::not_cosafe(op, where);
   }
-  const Budget budget = options.budget();
-  detail::BudgetTracker tracker(budget);
+  detail::BudgetTracker tracker(options);
   tracker.formula_size = f.tree_size();
   return detail::with_memory_guard(tracker, [&] {
     const bool finite = semantics == Semantics::finite;

@@ -557,7 +557,7 @@ class DfaBuilder {
   bool finite_;
   bool state_formulas_;
   BudgetTracker& tracker_;
-  const Budget& budget_;
+  const DfaOptions& budget_;
   Bdd bdd_;
   std::vector<std::string> aps_;
   U32Map ap_var_{16};  // keyed by id: every key is a subformula of root_, which holds it
