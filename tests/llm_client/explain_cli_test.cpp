@@ -11,9 +11,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "cli/explain_command.hpp"
-#include "cli/translate_command.hpp"
 #include "grid_world/tandem_grid/vocabulary.hpp"
+#include "llm_client/cli_commands.hpp"
 
 using Catch::Matchers::Contains;
 
@@ -35,11 +34,11 @@ Run run(Command command, const std::vector<std::string>& args, const std::string
 }
 
 Run explain(const std::vector<std::string>& args, const std::string& input = "") {
-  return run(tandem::cli::run_explain_command, args, input);
+  return run(tandem::testing::explain_command, args, input);
 }
 
 Run translate(const std::vector<std::string>& args, const std::string& input = "") {
-  return run(tandem::cli::run_translate_command, args, input);
+  return run(tandem::testing::translate_command, args, input);
 }
 
 const char* const house = R"({

@@ -8,8 +8,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "cli/translate_command.hpp"
 #include "grid_world/tandem_grid/scenario.hpp"
+#include "llm_client/cli_commands.hpp"
 
 using Catch::Matchers::Contains;
 
@@ -25,7 +25,7 @@ Run translate(const std::vector<std::string>& args, const std::string& input = "
   std::istringstream in(input);
   std::ostringstream out;
   std::ostringstream err;
-  const int status = tandem::cli::run_translate_command(args, in, out, err);
+  const int status = tandem::testing::translate_command(args, in, out, err);
   return {status, out.str(), err.str()};
 }
 

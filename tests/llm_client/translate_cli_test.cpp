@@ -12,11 +12,10 @@
 #include <boost/json.hpp>
 #include <catch2/catch.hpp>
 
-#include "cli/translate_command.hpp"
+#include "llm_client/cli_commands.hpp"
 #include "llm_client/test_server.hpp"
 
 using Catch::Matchers::Contains;
-using tandem::cli::run_translate_command;
 using tandem::test::Connection;
 using tandem::test::http_response;
 using tandem::test::TestServer;
@@ -44,7 +43,7 @@ Run run(const std::vector<std::string>& args, const std::string& input = "") {
   std::istringstream in(input);
   std::ostringstream out;
   std::ostringstream err;
-  const int status = run_translate_command(args, in, out, err);
+  const int status = tandem::testing::translate_command(args, in, out, err);
   return {status, out.str(), err.str()};
 }
 
