@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: MIT
 /// \file Translation accuracy: commands (Lang2LTL, scored by meaning) and preferences.
 ///
-/// Usage: bench_translate [--data FILE] [--limit N] [--brute] [--show-errors N] [--show-dev-errors N] [--confusion]
+/// Usage: bench_translate [--data FILE] [--limit N] [--brute] [--show-errors N] [--show-dev-errors N]
+///                        [--dev-only] [--confusion]
 ///                        [--preferences FILE] [--household DIR] [--llm URL [--model NAME]]
 ///
 /// Then the household sets of issue 12 (commands and preferences, development and held-out
 /// scored separately; `--household DIR` reads them from DIR instead of tests/nl/data), and
 /// the own paraphrase sets of tests/nl/data (development and held-out halves) per
-/// pattern; `--show-dev-errors N` prints the first N wrong sentences of the development half.
+/// pattern; `--show-dev-errors N` prints the first N wrong sentences of the development half,
+/// and `--dev-only` scores no held-out set at all (for a development loop: the held-out scores
+/// are for measuring, never a guide).
 /// `--confusion` adds, per pattern, what the wrong answers mean: which pattern's form over
 /// the row's places they are equivalent to (or stronger/weaker/incomparable); about a minute.
 ///
@@ -739,6 +742,7 @@ int main(int argc, char** argv) {
   std::size_t show_dev = 0;
   std::size_t limit = 0, show = 0;
   bool brute = false;
+  bool dev_only = false;  // --dev-only: no held-out set is scored (a development loop)
   std::optional<std::string> llm;
   std::string model;
   for (int i = 1; i < argc; ++i) {
@@ -764,13 +768,16 @@ int main(int argc, char** argv) {
       brute = true;
     else if (a == "--show-dev-errors")
       show_dev = std::stoul(value());
+    else if (a == "--dev-only")
+      dev_only = true;
     else if (a == "--confusion")
       show_confusion = true;
     else if (a == "--llm")
       llm = value();
     else {
       std::cerr << "usage: bench_translate [--data FILE] [--limit N] [--brute] "
-                   "[--show-errors N] [--show-dev-errors N] [--confusion] [--preferences FILE] "
+                   "[--show-errors N] [--show-dev-errors N] [--dev-only] [--confusion] "
+                   "[--preferences FILE] "
                    "[--household DIR] "
                    "[--llm URL]\n";
       return 2;
@@ -840,16 +847,18 @@ int main(int argc, char** argv) {
   {
     DfaEquivalence eq;
     run_paraphrases(offline, eq, para_dev, show_dev);
-    run_paraphrases(offline, eq, para_heldout, 0);  // held out: scores only
+    if (!dev_only) run_paraphrases(offline, eq, para_heldout, 0);  // held out: scores only
   }
   run_preferences(offline, prefs, show);
   {
     DfaEquivalence eq;
     using tandem::nl::TextKind;
     run_household(eq, household, "household_commands_dev.tsv", TextKind::command, show_dev);
-    run_household(eq, household, "household_commands_heldout.tsv", TextKind::command, 0);
+    if (!dev_only)
+      run_household(eq, household, "household_commands_heldout.tsv", TextKind::command, 0);
     run_household(eq, household, "household_preferences_dev.tsv", TextKind::preference, show_dev);
-    run_household(eq, household, "household_preferences_heldout.tsv", TextKind::preference, 0);
+    if (!dev_only)
+      run_household(eq, household, "household_preferences_heldout.tsv", TextKind::preference, 0);
   }
   return 0;
 }
