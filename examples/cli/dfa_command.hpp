@@ -30,6 +30,7 @@
 #include <tandem/automata/transition_based.hpp>
 #include <tandem/ltl/parse.hpp>
 #include <tandem/ltl/print.hpp>
+#include <tandem/nl/safe_text.hpp>
 
 #include "args.hpp"
 
@@ -264,7 +265,7 @@ inline int run_dfa_command(const std::vector<std::string>& argv, std::istream& i
     try {
       ok = one(line, number) && ok;
     } catch (const Error& e) {
-      err << "error: " << number << ": " << e.what() << '\n';
+      err << "error: " << number << ": " << nl::printable(e.what()) << '\n';
       ok = false;
     }
   }

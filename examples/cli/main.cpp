@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <tandem/nl/safe_text.hpp>
 #include <tandem/version.hpp>
 
 #include "args.hpp"
@@ -47,11 +48,13 @@ int main(int argc, char** argv) {
     try {
       return c.run(args, std::cin, std::cout, std::cerr);
     } catch (const tandem::cli::UsageError& e) {
-      std::cerr << "tandem " << name << ": " << e.what() << "\n(try 'tandem " << name
-                << " --help')\n";
+      // An error's text may quote its input (a file name, a field, a formula): escaped.
+      std::cerr << "tandem " << name << ": "
+                << tandem::nl::printable(e.what(), tandem::nl::Newlines::keep) << "\n(try 'tandem "
+                << name << " --help')\n";
       return 2;
     } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << "\n";
+      std::cerr << "error: " << tandem::nl::printable(e.what(), tandem::nl::Newlines::keep) << "\n";
       return 1;
     }
   }

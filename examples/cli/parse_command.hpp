@@ -12,6 +12,7 @@
 
 #include <tandem/ltl/parse.hpp>
 #include <tandem/ltl/print.hpp>
+#include <tandem/nl/safe_text.hpp>
 
 #include "args.hpp"
 
@@ -41,6 +42,27 @@ byte-order mark at the start of the input is skipped.
 X is weak next and X[!] strong next (LTLf, as Spot reads it). Names starting with
 F, G or X glue as in Spot (Fbook = F(book)): quote them, "Fridge".
 )";
+
+/// `e.caret_line()` for the source line as `nl::printable(line, Newlines::keep)` shows it:
+/// the caret stays under the offending character when characters before it are escaped
+/// (an ESC is shown as the four characters `\x1b`).
+inline std::string printable_caret_line(const ltl::ParseError& e) {
+  const std::string& src = e.source_line();
+  std::size_t end = 0;  // the bytes of the columns before the caret, as caret_line counts them
+  std::size_t col = 1;
+  while (end < src.size() && col < e.column()) {
+    ++end;
+    while (end < src.size() && (static_cast<unsigned char>(src[end]) & 0xC0U) == 0x80U) ++end;
+    ++col;
+  }
+  const std::string shown = nl::printable(std::string_view(src).substr(0, end), nl::Newlines::keep);
+  std::string caret;
+  for (const char c : shown)
+    if ((static_cast<unsigned char>(c) & 0xC0U) != 0x80U) caret.push_back(c == '\t' ? '\t' : ' ');
+  caret.append(e.column() - col, ' ');  // past the end of the line
+  caret.push_back('^');
+  return caret;
+}
 
 inline int run_parse_command(const std::vector<std::string>& args, std::istream& in,
                              std::ostream& out, std::ostream& err) {
@@ -77,10 +99,12 @@ inline int run_parse_command(const std::vector<std::string>& args, std::istream&
     failed = true;
     const ltl::ParseError& e = *r.error;
     out.flush();  // keep the outputs in input order when both go to one terminal
-    err << "error: " << first_line + e.line() - 1 << ':' << e.column() << ": " << e.message()
-        << '\n'
-        << e.source_line() << '\n'
-        << e.caret_line() << '\n';
+    // The input is echoed escaped (a formula holding ESC [ 2 J must not clear the screen),
+    // with the caret moved to stay under the escaped column.
+    err << "error: " << first_line + e.line() - 1 << ':' << e.column() << ": "
+        << nl::printable(e.message()) << '\n'
+        << nl::printable(e.source_line(), nl::Newlines::keep) << '\n'
+        << printable_caret_line(e) << '\n';
   };
   const std::vector<std::string>& formulas = a.positional();
   if (!formulas.empty()) {

@@ -3,9 +3,11 @@
 
 #include "tandem_grid/mapf.hpp"
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -99,7 +101,9 @@ TEST_CASE("Grid: rows, MovingAI text and their errors", "[grid_world][grid]") {
   const Grid m = parse_movingai_map("type octile\nheight 2\nwidth 3\nmap\n.@.\nWS.\n");
   CHECK(m.width() == 3);
   CHECK(m.height() == 2);
-  CHECK(m.free_count() == 3);  // S (swamp) is blocked
+  CHECK(m.free_count() == 4);  // S (swamp) is passable, W (water) is not
+  CHECK(m.free(Cell{1, 1}));
+  CHECK_FALSE(m.free(Cell{0, 1}));
   CHECK_THROWS_WITH(parse_movingai_map("type octile\nheight 2\nwidth 3\nmap\n...\n", "x.map"),
                     Catch::Contains("x.map") && Catch::Contains("expected 2 rows"));
   CHECK_THROWS_WITH(parse_movingai_map("type octile\nheight 1\nwidth 3\nmap\n..\n", "x.map"),
@@ -110,6 +114,110 @@ TEST_CASE("Grid: rows, MovingAI text and their errors", "[grid_world][grid]") {
                     Catch::Contains("height"));
   CHECK_THROWS_WITH(grid_from_rows({"...", ".."}), Catch::Contains("row 1"));
   CHECK_THROWS_AS(load_movingai_map("/nonexistent/x.map"), MapError);
+}
+
+TEST_CASE("Grid: MovingAI characters by the format's definition; others are errors",
+          "[grid_world][grid][errors]") {
+  // . G S passable; @ O T W obstacles.
+  const Grid g = grid_from_rows({".GS", "@OT", "W.."});
+  CHECK(g.free_count() == 5);
+  for (const Cell c : {Cell{0, 0}, Cell{1, 0}, Cell{2, 0}, Cell{1, 2}, Cell{2, 2}})
+    CHECK(g.free(c));
+  for (const Cell c : {Cell{0, 1}, Cell{1, 1}, Cell{2, 1}, Cell{0, 2}}) CHECK_FALSE(g.free(c));
+  // An unknown character names the line and the column of the file (1-based), and is shown
+  // safely: an ESC byte is never printed raw.
+  CHECK_THROWS_WITH(parse_movingai_map("type octile\nheight 2\nwidth 3\nmap\n...\n.#.\n", "x.map"),
+                    Catch::Contains("x.map: line 6, column 2: unknown map character '#'") &&
+                        Catch::Contains("passable: . G S"));
+  try {
+    parse_movingai_map("type octile\nheight 1\nwidth 2\nmap\n.\x1b\n", "e.map");
+    FAIL("accepted");
+  } catch (const MapError& e) {
+    const std::string w = e.what();
+    CHECK_THAT(w, Catch::Contains("line 5, column 2: unknown map character byte 0x1b"));
+    CHECK(w.find('\x1b') == std::string::npos);
+  }
+  // Inline rows: row and column from 0.
+  CHECK_THROWS_WITH(grid_from_rows({"...", "..x"}, "s.json: map"),
+                    Catch::Contains("s.json: map: row 1, column 2: unknown map character 'x'"));
+  // The header's limit is said, and the value given.
+  CHECK_THROWS_WITH(parse_movingai_map("type octile\nheight 2\nwidth 200000\nmap\n", "x.map"),
+                    Catch::Contains("x.map:3: 'width' must be a whole number from 1 to 100000") &&
+                        Catch::Contains("not '200000'"));
+  CHECK_THROWS_WITH(parse_movingai_map("type octile\nheight \x1b[2J\nwidth 2\nmap\n"),
+                    Catch::Contains("not '\\x1b[2J'"));
+  // A byte-order mark before the header is skipped.
+  CHECK(parse_movingai_map("\xEF\xBB\xBFtype octile\nheight 1\nwidth 2\nmap\n.S\n").free_count() ==
+        2);
+}
+
+TEST_CASE("Grid: a map file is read up to its limit; a directory says so",
+          "[grid_world][grid][errors]") {
+  CHECK(max_map_bytes == std::size_t{256} << 20);
+  std::string text;
+  CHECK_FALSE(read_bounded("/dev/zero", 1000, text));  // an endless stream stops at the limit
+  CHECK(text.size() == 1001);
+  CHECK_THAT(too_large_message("/dev/zero", std::size_t{256} << 20, "a map file"),
+             Catch::Contains("is larger than 256 MiB, the limit for a map file") &&
+                 Catch::Contains("does not end"));
+  const auto file = std::filesystem::temp_directory_path() / "tandem_mapf_test_limit.map";
+  std::ofstream(file) << "type octile\nheight 1\nwidth 1\nmap\n.\n";
+  CHECK(read_bounded(file, 1000, text));
+  CHECK(text.size() == 35);
+  CHECK_FALSE(read_bounded(file, 10, text));
+  CHECK_THAT(too_large_message(file, std::size_t{10}, "a map file"),
+             Catch::Contains("larger than 10 bytes") && Catch::Contains("it holds 35 bytes"));
+  CHECK(load_movingai_map(file).free_count() == 1);
+  std::filesystem::remove(file);
+  CHECK_THROWS_WITH(load_movingai_map(std::filesystem::temp_directory_path()),
+                    Catch::Contains("is a directory, not a map file"));
+}
+
+TEST_CASE("Grid: obstacles take a bit a cell", "[grid_world][grid]") {
+  Grid g(1000, 1000);
+  CHECK(g.memory_bytes() == 125000);  // 10^6 bits (a byte a cell took 10^6 bytes)
+  CHECK(g.free_count() == 1000000);
+  g.set_blocked({999, 999});
+  g.set_blocked({63, 0});
+  g.set_blocked({64, 0});
+  CHECK(g.free_count() == 999997);
+  CHECK_FALSE(g.free(Cell{64, 0}));
+  CHECK(g.free(Cell{65, 0}));
+  g.set_blocked({64, 0}, false);
+  CHECK(g.free(Cell{64, 0}));
+  const auto mask = g.blocked_mask();
+  CHECK(mask.size() == g.size());
+  CHECK(mask[g.index(Cell{63, 0})] == 1);
+  CHECK(mask[g.index(Cell{64, 0})] == 0);
+  CHECK(g.obstacles() == std::vector<Cell>{Cell{63, 0}, Cell{999, 999}});
+  std::array<std::size_t, 4> nb{};
+  CHECK(g.neighbors(g.index(Cell{998, 999}), nb) == 2);  // left and up; right is blocked
+}
+
+TEST_CASE("Distance: two bytes a cell, widened past 65,534 moves", "[grid_world][distance]") {
+  // A serpentine corridor of 100 lanes of 700 cells: the far end is about 70,000 moves away.
+  const int w = 700;
+  const int lanes = 100;
+  Grid g(w, 2 * lanes - 1);
+  for (int k = 0; k + 1 < lanes; ++k)
+    for (int x = 0; x < w; ++x)
+      if (x != (k % 2 == 0 ? w - 1 : 0)) g.set_blocked({x, 2 * k + 1});
+  const DistanceField f(g, Cell{0, 0});
+  const Cell end{(lanes - 1) % 2 == 0 ? w - 1 : 0, 2 * lanes - 2};
+  const int expected = lanes * (w - 1) + 2 * (lanes - 1);
+  CHECK(f.at(end) == expected);
+  CHECK(expected > 65535);
+  CHECK(f.memory_bytes() == g.size() * 4);  // widened
+  CHECK_FALSE(f.reachable(Cell{0, 1}));     // a wall
+  const std::vector<std::uint8_t> none;
+  for (const Cell c : {Cell{350, 90}, Cell{699, 150}, Cell{10, 196}})
+    CHECK(f.at(c) == bfs_distance(g, c, Cell{0, 0}, none));
+  // An open map stays at two bytes a cell.
+  const Grid plain(300, 200);
+  const DistanceField small(plain, Cell{5, 5});
+  CHECK(small.memory_bytes() == plain.size() * 2);
+  CHECK(small.at(Cell{299, 199}) == 294 + 194);
+  CHECK(small.values()(199, 299) == 294 + 194);
 }
 
 TEST_CASE("Grid: the shared MovingAI maps load", "[grid_world][grid][data]") {

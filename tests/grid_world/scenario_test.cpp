@@ -5,11 +5,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include <catch2/catch.hpp>
 
 #include <tandem/ltl/print.hpp>
+
+#include "cli/parse_command.hpp"
 
 using namespace tandem::grid;
 
@@ -159,4 +162,60 @@ TEST_CASE("Scenario: a MovingAI map file is read relative to the scenario",
   }
   CHECK_THROWS_AS(load_scenario(dir / "absent.json"), ScenarioError);
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("Scenario: a file is read up to its limit; a byte-order mark is skipped",
+          "[grid_world][scenario][errors]") {
+  CHECK(max_scenario_bytes == std::size_t{64} << 20);
+  // Issue 14: `--scenario /dev/zero` ended in a bare std::bad_alloc after 19 s.
+  try {
+    load_scenario("/dev/zero");
+    FAIL("accepted");
+  } catch (const ScenarioError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("/dev/zero: is larger than 64 MiB, the limit for a "
+                                         "scenario file"));
+  }
+  CHECK_THROWS_WITH(load_scenario(std::filesystem::temp_directory_path()),
+                    Catch::Contains("is a directory, not a scenario file"));
+  const Scenario s = parse_scenario("\xEF\xBB\xBF" + std::string(good));
+  CHECK(s.robots.size() == 2);
+  // After the mark, a JSON error's column counts from the first character of the JSON.
+  std::string message;
+  CHECK(error_field("\xEF\xBB\xBF{]", &message).empty());
+  CHECK_THAT(message, Catch::Contains("malformed JSON at 1:"));
+  // An unknown map character in inline rows names its row and column.
+  CHECK(error_field(with("\".@@...\"", "\".@x...\""), &message) == "map.rows[1]");
+  CHECK_THAT(message, Catch::Contains("map.rows[1]: column 2: unknown map character 'x'"));
+}
+
+TEST_CASE("Scenario and parse errors never print raw control characters from the input",
+          "[grid_world][scenario][errors]") {
+  // Issue 14: a region named `\x1b[2Jx` printed `regions.^[[2Jx` raw: a terminal clears.
+  std::string message;
+  const std::string field = error_field(with("\"room1\"", "\"\\u001b[2Jx\""), &message);
+  CHECK(field == "regions.\\x1b[2Jx");
+  CHECK(message.find('\x1b') == std::string::npos);
+  CHECK_THAT(message, Catch::Contains("regions.\\x1b[2Jx: '\\x1b[2Jx' cannot be a proposition"));
+  // A formula's error quotes the formula: escaped too (and a C1 control, U+009B).
+  error_field(with("\"F(vacuum & F mop) & G !dock\"", "\"F \\u009b2J \\u0007\""), &message);
+  CHECK(message.find('\x07') == std::string::npos);
+  CHECK(message.find("\xC2\x9B") == std::string::npos);
+  // `tandem parse`: the message and the echoed line escaped, the caret under the column.
+  std::istringstream in("\x1b]0;x\x07 & (\n");
+  std::ostringstream out, err;
+  CHECK(tandem::cli::run_parse_command({}, in, out, err) == 1);
+  const std::string e = err.str();
+  CHECK(e.find('\x1b') == std::string::npos);
+  CHECK(e.find('\x07') == std::string::npos);
+  const auto first = e.find('\n');
+  REQUIRE(first != std::string::npos);
+  const auto second = e.find('\n', first + 1);
+  REQUIRE(second != std::string::npos);
+  const std::string shown = e.substr(first + 1, second - first - 1);
+  const std::string caret = e.substr(second + 1, e.find('\n', second + 1) - second - 1);
+  INFO(e);
+  CHECK(shown.rfind("\\x1b]0;x\\x07", 0) == 0);
+  REQUIRE(caret.size() >= 1);
+  CHECK(caret.back() == '^');
+  CHECK(caret.size() <= shown.size() + 1);  // the caret stays on the shown line (or one past)
 }

@@ -277,11 +277,11 @@ TEST_CASE("Simulation: with one robot and nothing in the way, the plan's times a
   // Two rooms behind doors, the robot far outside: the planner's travel to a room is the
   // travel to its nearest entrance, where the run starts working (not to the room's centre).
   const Grid g = grid_from_rows({"...........",  //
-                                 ".###.#####.",  //
-                                 ".#...#...#.",  //
-                                 ".#...#...#.",  //
-                                 ".#####...#.",  //
-                                 ".....##.##.",  //
+                                 ".@@@.@@@@@.",  //
+                                 ".@...@...@.",  //
+                                 ".@...@...@.",  //
+                                 ".@@@@@...@.",  //
+                                 ".....@@.@@.",  //
                                  "..........."});
   const std::string text =
       scenario_text(g, {{"room_a", Rect{2, 2, 4, 3}}, {"room_b", Rect{6, 2, 8, 4}}},

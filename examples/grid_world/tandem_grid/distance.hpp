@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// \file Distance fields: 4-connected BFS distances to one target, on an Eigen array.
+/// \file Distance fields: 4-connected BFS distances to one target, two bytes a cell.
 ///
 /// A field gives every free cell its number of moves to the target (or `unreachable`),
 /// avoiding obstacles and, optionally, a mask of forbidden cells. It is the travel cost
 /// the planner sees, the admissible heuristic of the space-time search, and the gradient
 /// the paper's navigation follows (`downhill`). `DistanceCache` keeps one field per target.
+///
+/// A field holds two bytes a cell while every distance is below 65,535 (an open 10,000 x
+/// 10,000 map: 200 MB a field, not 400 MB) and widens to four bytes a cell when the BFS goes
+/// further (a long maze). Only the BFS frontier is held while it runs, not a queue of every
+/// cell.
 
 #include <array>
 #include <cstddef>
@@ -25,7 +30,7 @@ namespace tandem::grid {
 
 class DistanceField {
  public:
-  /// Distances in moves; row-major so that `data()[index(cell)]` is the cell's value.
+  /// Distances in moves, rows = height and columns = width (`values()(y, x)`).
   using Array = Eigen::Array<std::int32_t, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   /// The value of cells that cannot reach the target (and of obstacles).
   static constexpr std::int32_t unreachable = std::numeric_limits<std::int32_t>::max() / 4;
@@ -36,11 +41,24 @@ class DistanceField {
                 const std::vector<std::uint8_t>* forbidden = nullptr);
 
   Cell target() const noexcept { return target_; }
-  std::int32_t at(Cell c) const noexcept { return values_(c.y, c.x); }
-  std::int32_t at(std::size_t index) const noexcept { return values_.data()[index]; }
+  std::int32_t at(Cell c) const noexcept {
+    return at(static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width_) +
+              static_cast<std::size_t>(c.x));
+  }
+  std::int32_t at(std::size_t index) const noexcept {
+    if (wide_.empty()) {
+      const std::uint16_t v = narrow_[index];
+      return v == narrow_unreachable ? unreachable : static_cast<std::int32_t>(v);
+    }
+    return wide_[index];
+  }
   bool reachable(Cell c) const noexcept { return at(c) < unreachable; }
-  /// rows = height, columns = width: `values()(y, x)`.
-  const Array& values() const noexcept { return values_; }
+  /// The whole field as an Eigen array (a copy, four bytes a cell: built when asked).
+  Array values() const;
+  /// The bytes the distances take (two a cell, or four once widened).
+  std::size_t memory_bytes() const noexcept {
+    return narrow_.size() * sizeof(std::uint16_t) + wide_.size() * sizeof(std::int32_t);
+  }
 
   /// The paper's gradient step: a free 4-neighbour of `from` that is one move closer to the
   /// target (the first in the order left, right, up, down), or nullopt at the target or
@@ -48,8 +66,15 @@ class DistanceField {
   std::optional<Cell> downhill(const Grid& grid, Cell from) const;
 
  private:
+  static constexpr std::uint16_t narrow_unreachable = 0xFFFF;
+  /// From two bytes a cell to four (when a distance reaches 65,535).
+  void widen();
+
   Cell target_;
-  Array values_;
+  int width_ = 0;
+  int height_ = 0;
+  std::vector<std::uint16_t> narrow_;  ///< while every distance is below 65,535
+  std::vector<std::int32_t> wide_;     ///< after: `narrow_` is then empty
 };
 
 /// One distance field per target cell, computed on first use (one forbidden mask for all).
@@ -75,27 +100,52 @@ class DistanceCache {
 
 inline DistanceField::DistanceField(const Grid& grid, Cell target,
                                     const std::vector<std::uint8_t>* forbidden)
-    : target_(target), values_(Array::Constant(grid.height(), grid.width(), unreachable)) {
+    : target_(target),
+      width_(grid.width()),
+      height_(grid.height()),
+      narrow_(grid.size(), narrow_unreachable) {
   auto allowed = [&](std::size_t i) {
     return grid.free(i) && (forbidden == nullptr || forbidden->empty() || (*forbidden)[i] == 0);
   };
   if (!grid.in_bounds(target) || !allowed(grid.index(target))) return;
-  std::int32_t* d = values_.data();
-  std::vector<std::size_t> queue;
-  queue.reserve(grid.size());
-  queue.push_back(grid.index(target));
-  d[queue.front()] = 0;
+  // Level by level: only the frontier is held (a few rows' worth of cells), not a queue of
+  // every cell (8 bytes a cell, 800 MB on a 10,000 x 10,000 map).
+  std::vector<std::size_t> frontier{grid.index(target)};
+  std::vector<std::size_t> next;
+  narrow_[frontier.front()] = 0;
   std::array<std::size_t, 4> nb{};
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::size_t u = queue[head];
-    const std::size_t n = grid.neighbors(u, nb);
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t v = nb[k];
-      if (d[v] != unreachable || !allowed(v)) continue;
-      d[v] = d[u] + 1;
-      queue.push_back(v);
+  for (std::int32_t level = 1; !frontier.empty(); ++level) {
+    if (wide_.empty() && level >= static_cast<std::int32_t>(narrow_unreachable)) widen();
+    next.clear();
+    for (const std::size_t u : frontier) {
+      const std::size_t n = grid.neighbors(u, nb);
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t v = nb[k];
+        if (wide_.empty()) {
+          if (narrow_[v] != narrow_unreachable || !allowed(v)) continue;
+          narrow_[v] = static_cast<std::uint16_t>(level);
+        } else {
+          if (wide_[v] != unreachable || !allowed(v)) continue;
+          wide_[v] = level;
+        }
+        next.push_back(v);
+      }
     }
+    frontier.swap(next);
   }
+}
+
+inline void DistanceField::widen() {
+  wide_.resize(narrow_.size());
+  for (std::size_t i = 0; i < narrow_.size(); ++i)
+    wide_[i] = narrow_[i] == narrow_unreachable ? unreachable : narrow_[i];
+  std::vector<std::uint16_t>().swap(narrow_);
+}
+
+inline DistanceField::Array DistanceField::values() const {
+  Array a(height_, width_);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(a.size()); ++i) a.data()[i] = at(i);
+  return a;
 }
 
 inline std::optional<Cell> DistanceField::downhill(const Grid& grid, Cell from) const {

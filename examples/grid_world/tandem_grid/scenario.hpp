@@ -41,6 +41,7 @@
 
 #include <tandem/config.hpp>
 #include <tandem/ltl/formula.hpp>
+#include <tandem/nl/safe_text.hpp>
 // g++ 12 at -O3 gives a false -Wrestrict in the parser's `"..." + std::string` (GCC bug
 // 105329); it is not ours to change, so it is silenced for that header only.
 #if defined(__GNUC__) && !defined(__clang__)
@@ -58,10 +59,14 @@ namespace tandem::grid {
 /// A bad scenario. `what()` is `SOURCE: FIELD: MESSAGE`.
 class ScenarioError : public tandem::Error {
  public:
-  ScenarioError(const std::string& source, std::string field, const std::string& message)
-      : tandem::Error(source + ": " + (field.empty() ? std::string() : field + ": ") + message),
-        field_(std::move(field)) {}
-  /// The offending field, e.g. `robots[1].start` (empty for a JSON syntax error).
+  /// The source, the field and the message quote the file (a region's name, a formula):
+  /// they are kept through `nl::printable`, so `what()` never holds a control character.
+  ScenarioError(const std::string& source, const std::string& field, const std::string& message)
+      : tandem::Error(nl::printable(source) + ": " +
+                      (field.empty() ? std::string() : nl::printable(field) + ": ") +
+                      nl::printable(message)),
+        field_(nl::printable(field)) {}
+  /// The offending field, e.g. `robots[1].start` (empty for a JSON syntax error), escaped.
   const std::string& field() const noexcept { return field_; }
 
  private:
@@ -166,9 +171,10 @@ inline std::vector<std::string> Scenario::task_names() const {
   return out;
 }
 
-/// The largest side of an inline map and the longest task duration a scenario may give.
-inline constexpr long long max_map_side = 100000;
+/// The longest task duration a scenario may give (the largest map side is `max_map_side`).
 inline constexpr long long max_duration = 1000000;
+/// The largest scenario file read: a larger file (or an endless stream) is refused.
+inline constexpr std::size_t max_scenario_bytes = std::size_t{64} << 20;
 
 namespace detail {
 
@@ -299,6 +305,12 @@ class ScenarioReader {
       if (static_cast<long long>(rows.back().size()) != w)
         fail(f,
              std::to_string(rows.back().size()) + " characters, but width is " + std::to_string(w));
+      for (std::size_t x = 0; x < rows.back().size(); ++x) {
+        const char c = rows.back()[x];
+        if (!free_map_char(c) && !blocked_map_char(c))
+          fail(f, "column " + std::to_string(x) + ": unknown map character " + shown_map_char(c) +
+                      " (passable: . G S; obstacles: @ O T W)");
+      }
     }
     return grid_from_rows(rows, source_ + ": map");
   }
@@ -317,6 +329,8 @@ inline bool usable_name(const std::string& name) {
 inline Scenario parse_scenario(std::string_view json, const std::filesystem::path& base_dir,
                                const std::string& source) {
   detail::ScenarioReader rd(source, base_dir);
+  // A UTF-8 byte-order mark (some editors write one) is not part of the JSON.
+  if (json.substr(0, 3) == "\xEF\xBB\xBF") json.remove_prefix(3);
   // JSON syntax, with the line and column of the first error.
   boost::json::stream_parser parser;
   boost::system::error_code ec;
@@ -512,12 +526,16 @@ inline Scenario parse_scenario(std::string_view json, const std::filesystem::pat
 }
 
 inline Scenario load_scenario(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ScenarioError(file.string(), "", "cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), file.parent_path().empty() ? "." : file.parent_path(),
-                        file.string());
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw ScenarioError(file.string(), "", "is a directory, not a scenario file");
+  if (!std::ifstream(file, std::ios::binary))
+    throw ScenarioError(file.string(), "", "cannot open the scenario file");
+  std::string text;
+  if (!read_bounded(file, max_scenario_bytes, text))
+    throw ScenarioError(file.string(), "",
+                        too_large_message(file, max_scenario_bytes, "a scenario file"));
+  return parse_scenario(text, file.parent_path().empty() ? "." : file.parent_path(), file.string());
 }
 
 }  // namespace tandem::grid
