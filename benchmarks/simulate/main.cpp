@@ -8,7 +8,13 @@
 /// validated: 4-moves, no shared cell, no swap, no obstacle), mean makespan, mean sum of
 /// costs (cells moved by all robots), and wall time (planner, motion, total).
 ///
-/// usage: bench_simulate [--seeds N]
+/// The memory row (first, so that the process's peak is its own): an open N x N map
+/// (`--memory-side N`, default 2000; issue 14's figure is `--memory-side 10000`), two
+/// places 3x3 at far corners, two robots at the other corners, the task `F a0 & F a1`:
+/// plan and simulate, then the peak resident memory (getrusage) and the grid's bytes.
+/// `--memory-only` stops after it.
+///
+/// usage: bench_simulate [--seeds N] [--memory-side N] [--memory-only]
 
 #include <algorithm>
 #include <chrono>
@@ -17,6 +23,7 @@
 #include <filesystem>
 #include <random>
 #include <string>
+#include <sys/resource.h>
 #include <vector>
 
 #include <tandem/automata/to_dfa.hpp>
@@ -95,12 +102,70 @@ bool valid(const Grid& g, const SimulationResult& r) {
   return true;
 }
 
+/// Peak resident memory of this process so far, in MiB.
+double peak_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // KiB on Linux
+}
+
+/// Issue 14's memory row: an open `side` x `side` map, a visit of two far places with two
+/// robots, planned and simulated.
+void memory_row(int side) {
+  const auto t0 = Clock::now();
+  Scenario s;
+  s.source = "bench";
+  s.map = "generated";
+  s.grid = Grid(side, side);
+  const int far = side - 1;
+  s.regions.push_back({"a0", {Rect{0, 0, 2, 2}}});
+  s.regions.push_back({"a1", {Rect{far - 2, far - 2, far, far}}});
+  s.robots.push_back({"r1", Cell{far, 0}, 1.0});
+  s.robots.push_back({"r2", Cell{0, far}, 1.0});
+  s.task = "F a0 & F a1";
+  s.task_formula = ltl::parse(*s.task);
+  const GridWorld world(s);
+  const automata::Dfa dfa = automata::to_dfa(*s.task_formula);
+  plan::Planner planner(world);
+  const plan::Plan<Cell> p = planner.plan(dfa, plan::Greedy{});
+  const double pm = ms_since(t0);
+  SimulationResult r;
+  if (p) r = simulate(world, dfa, p);
+  const bool ok = p && r.satisfied && valid(s.grid, r);
+  std::printf("%-24s %6s %8s %10s %10s %10s %10s\n", "memory row", "robots", "success", "makespan",
+              "plan_ms", "total_ms", "peak_MiB");
+  std::printf("%-24s %6d %8s %10zu %10.1f %10.1f %10.1f   (obstacle bits: %.1f MiB)\n",
+              (std::to_string(side) + "x" + std::to_string(side) + " open").c_str(), 2,
+              ok ? "1/1" : "0/1", ok ? r.makespan : std::size_t{0}, pm, ms_since(t0), peak_mib(),
+              static_cast<double>(s.grid.memory_bytes()) / 1048576.0);
+  if (!ok) std::printf("  failed: %s\n", p ? r.failure.c_str() : p.failure.c_str());
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int seeds = 5;
-  for (int i = 1; i + 1 < argc; i += 2)
-    if (std::string(argv[i]) == "--seeds") seeds = std::atoi(argv[i + 1]);
+  int memory_side = 2000;
+  bool memory_only = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--memory-only") {
+      memory_only = true;
+    } else if ((a == "--seeds" || a == "--memory-side") && i + 1 < argc) {
+      (a == "--seeds" ? seeds : memory_side) = std::atoi(argv[++i]);
+    } else {
+      std::fprintf(stderr, "bench_simulate: unknown argument '%s'\n", a.c_str());
+      return 2;
+    }
+  }
+  if (memory_side < 8 || memory_side > 100000) {
+    std::fprintf(stderr, "bench_simulate: --memory-side must be from 8 to 100000\n");
+    return 2;
+  }
+  memory_row(memory_side);  // first: the peak so far is the row's own
+  if (memory_only) return 0;
   struct MapKind {
     std::string name;
     std::vector<Grid> grids;
