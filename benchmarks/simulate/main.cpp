@@ -11,7 +11,8 @@
 /// The memory row (first, so that the process's peak is its own): an open N x N map
 /// (`--memory-side N`, default 2000; issue 14's figure is `--memory-side 10000`), two
 /// places 3x3 at far corners, two robots at the other corners, the task `F a0 & F a1`:
-/// plan and simulate, then the peak resident memory (getrusage) and the grid's bytes.
+/// plan and simulate, then the peak resident memory (getrusage) after planning and after the
+/// run, and the grid's bytes.
 /// `--memory-only` stops after it.
 ///
 /// usage: bench_simulate [--seeds N] [--memory-side N] [--memory-only]
@@ -129,15 +130,16 @@ void memory_row(int side) {
   plan::Planner planner(world);
   const plan::Plan<Cell> p = planner.plan(dfa, plan::Greedy{});
   const double pm = ms_since(t0);
+  const double plan_peak = peak_mib();
   SimulationResult r;
   if (p) r = simulate(world, dfa, p);
   const bool ok = p && r.satisfied && valid(s.grid, r);
-  std::printf("%-24s %6s %8s %10s %10s %10s %10s\n", "memory row", "robots", "success", "makespan",
-              "plan_ms", "total_ms", "peak_MiB");
-  std::printf("%-24s %6d %8s %10zu %10.1f %10.1f %10.1f   (obstacle bits: %.1f MiB)\n",
+  std::printf("%-24s %6s %8s %10s %10s %10s %10s %10s\n", "memory row", "robots", "success",
+              "makespan", "plan_ms", "total_ms", "plan_MiB", "peak_MiB");
+  std::printf("%-24s %6d %8s %10zu %10.1f %10.1f %10.1f %10.1f   (obstacle bits: %.1f MiB)\n",
               (std::to_string(side) + "x" + std::to_string(side) + " open").c_str(), 2,
-              ok ? "1/1" : "0/1", ok ? r.makespan : std::size_t{0}, pm, ms_since(t0), peak_mib(),
-              static_cast<double>(s.grid.memory_bytes()) / 1048576.0);
+              ok ? "1/1" : "0/1", ok ? r.makespan : std::size_t{0}, pm, ms_since(t0), plan_peak,
+              peak_mib(), static_cast<double>(s.grid.memory_bytes()) / 1048576.0);
   if (!ok) std::printf("  failed: %s\n", p ? r.failure.c_str() : p.failure.c_str());
   std::printf("\n");
   std::fflush(stdout);
