@@ -18,6 +18,7 @@
 #include "support/skip.hpp"
 #include "tandem_grid/distance.hpp"
 #include "tandem_grid/grid.hpp"
+#include "tandem_grid/scen.hpp"
 
 using namespace tandem::grid;
 namespace tt = tandem::testing;
@@ -171,6 +172,20 @@ TEST_CASE("Grid: a map file is read up to its limit; a directory says so",
   std::filesystem::remove(file);
   CHECK_THROWS_WITH(load_movingai_map(std::filesystem::temp_directory_path()),
                     Catch::Contains("is a directory, not a map file"));
+}
+
+TEST_CASE("Scen: errors quote the file escaped", "[grid_world][scen][errors]") {
+  for (const char* text : {"\x1b]0;x\x07 1\n", "version 1\n0 m.map 4 4 0 0 1 1 2.0 \x1b[2J\n"}) {
+    try {
+      parse_movingai_scen(text, "x.scen");
+      FAIL("accepted");
+    } catch (const ScenError& e) {
+      const std::string w = e.what();
+      CHECK(w.find('\x1b') == std::string::npos);
+      CHECK(w.find('\x07') == std::string::npos);
+      CHECK_THAT(w, Catch::Contains("\\x1b"));
+    }
+  }
 }
 
 TEST_CASE("Grid: obstacles take a bit a cell", "[grid_world][grid]") {

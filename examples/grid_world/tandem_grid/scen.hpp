@@ -7,7 +7,7 @@
 /// height, start x, start y, goal x, goal y, optimal length (a real number). Coordinates are
 /// columns and rows from 0, as `Cell`. The first k pairs are the instance with k agents.
 /// Blank lines are skipped; anything else that does not parse is an error naming the file,
-/// the line and the field.
+/// the line and the field (what it quotes from the file escaped by `nl::printable`).
 
 #include <cstddef>
 #include <filesystem>
@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <tandem/config.hpp>
+#include <tandem/nl/safe_text.hpp>
 
 #include "grid.hpp"
 #include "motion/problem.hpp"
@@ -58,7 +59,9 @@ inline std::vector<ScenEntry> parse_movingai_scen(std::string_view text, std::st
   std::string line;
   std::size_t line_no = 0;
   auto fail = [&](const std::string& what) {
-    return ScenError(std::string(where) + ":" + std::to_string(line_no) + ": " + what);
+    // The message quotes the file (a header, a field): escaped, never raw control bytes.
+    return ScenError(
+        nl::printable(std::string(where) + ":" + std::to_string(line_no) + ": " + what));
   };
   std::vector<ScenEntry> out;
   bool saw_version = false;
