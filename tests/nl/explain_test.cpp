@@ -205,16 +205,24 @@ TEST_CASE("Explain: the round trip on household formulas", "[nl][explain][round]
     INFO(text << "\n  said: " << r.text << "\n  read: " << r.back);
     CHECK(r.same);
   }
-  // What the typed grammar of fe2c825 misreads: the explanation is right, the reading back
-  // is not (two sequences joined by ";" chain into one, "again and again, forever" and "at
-  // least twice" of a task are dropped or refused; requests.md, nl-lang -> nl-grammar).
-  // Their explanations are checked; the round trip only warns until the grammar reads them.
-  const std::vector<std::pair<std::string, std::string>> misread = {
-      {"F(vacuum_room1 & F mop_room1) & F(vacuum_room2 & F mop_room2)",
-       "vacuum room 1, then mop room 1; vacuum room 2, then mop room 2"},
+  // Counts and repetition of a task read back (the grammar's count and repeat rules).
+  const std::vector<std::pair<std::string, std::string>> counted = {
       {"G F vacuum_room1", "vacuum room 1 again and again, forever"},
       {"F(vacuum_room3 & (vacuum_room3 U (!vacuum_room3 & F vacuum_room3)))",
        "vacuum room 3 at least twice"},
+  };
+  for (const auto& [text, explanation] : counted) {
+    const RoundTrip r = round_trip(parse(text), household());
+    INFO(text << "\n  said: " << r.text << "\n  read: " << r.back);
+    CHECK(r.text == explanation);
+    CHECK(r.same);
+  }
+  // What the typed grammar still misreads: the explanation is right, the reading back is
+  // not (two sequences joined by ";" chain into one). Its explanation is checked; the round
+  // trip only warns until the grammar reads it.
+  const std::vector<std::pair<std::string, std::string>> misread = {
+      {"F(vacuum_room1 & F mop_room1) & F(vacuum_room2 & F mop_room2)",
+       "vacuum room 1, then mop room 1; vacuum room 2, then mop room 2"},
   };
   for (const auto& [text, explanation] : misread) {
     const RoundTrip r = round_trip(parse(text), household());

@@ -6,6 +6,7 @@
 /// equivalence (`automata::equivalent`), never by bounded traces.
 
 #include <algorithm>
+#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include <tandem/automata/to_dfa.hpp>
 #include <tandem/ltl/parse.hpp>
 #include <tandem/ltl/print.hpp>
+#include <tandem/nl/detail/inflect.hpp>
 #include <tandem/nl/grammar/reader.hpp>
 #include <tandem/nl/offline_translator.hpp>
 
@@ -212,6 +214,60 @@ const std::vector<Row> rule_rows = {
     {"response-afterwards", "whenever you enter the kitchen, do the dishes afterwards",
      "G(kitchen -> F dishes)"},
     {"to-place", "go to room 1, then to room 2", "F(room1 & F room2)"},
+    // Counts: each goal done at least that many separate times; repetition.
+    {"count", "vacuum room 3 twice",
+     "F(vacuum_room3 & (vacuum_room3 U (!vacuum_room3 & F vacuum_room3)))"},
+    {"count-word", "do the dishes thrice",
+     "F(dishes & (dishes U (!dishes & F(dishes & (dishes U (!dishes & F dishes))))))"},
+    {"count-times", "water the plants 2 times",
+     "F(water_plants & (water_plants U (!water_plants & F water_plants)))"},
+    {"count-at-least", "mop room 4 at least twice",
+     "F(mop_room4 & (mop_room4 U (!mop_room4 & F mop_room4)))"},
+    {"count-or-more", "take out the trash two or more times",
+     "F(trash & (trash U (!trash & F trash)))"},
+    {"repeat", "vacuum room 1 repeatedly", "G F vacuum_room1"},
+    // Deliveries said without their verb, of the objects, or to a place named before.
+    {"deliver-elided", "book to desk a", "F(book & F desk_a)"},
+    {"deliver-elided-there", "take the juice to desk a, and the cup to the same place",
+     "F(juice & F desk_a) & F(cup & F desk_a)"},
+    {"delivered", "I would like the juice and the cup brought to the kitchen",
+     "F(juice & F kitchen) & F(cup & F kitchen)"},
+    {"be-delivered", "the book needs to be taken to desk b", "F(book & F desk_b)"},
+    {"end-up", "the cup should end up at desk a", "F(cup & F desk_a)"},
+    {"need-end-up", "the book needs to end up in the hall", "F(book & F hall)"},
+    {"deliver-there", "go to the kitchen and take the cup there", "F kitchen & F(cup & F kitchen)"},
+    {"deliver-it-there", "grab the juice, go to desk b and take it there", "F(juice & F desk_b)"},
+    {"picked-up", "if the book gets picked up, take it to desk a", "G(book -> F desk_a)"},
+    // A task said of its thing or its place, then done ("the plants are watered").
+    {"passive-task", "once the plants are watered, do the dishes", "F(water_plants & F dishes)"},
+    {"participle-task", "I need the plants watered", "F water_plants"},
+    {"participle", "I would like room 4 mopped", "F mop_room4"},
+    // Task verbs said together.
+    {"verbs-two", "vacuum and mop room 3", "F vacuum_room3 & F mop_room3"},
+    {"verbs-place", "hoover and mop room 1", "F vacuum_room1 & F mop_room1"},
+    {"verbs-comma-two", "vacuum, mop and hoover room 2", "F vacuum_room2 & F mop_room2"},
+    {"verbs-comma", "vacuum, mop, hoover and mop room 2", "F vacuum_room2 & F mop_room2"},
+    {"verbs-and", "vacuum, mop and hoover room 2", "F vacuum_room2 & F mop_room2"},
+    {"verbs-quantifier", "vacuum and mop all four rooms",
+     "F vacuum_room1 & F vacuum_room2 & F vacuum_room3 & F vacuum_room4 & F mop_room1 & "
+     "F mop_room2 & F mop_room3 & F mop_room4"},
+    {"verbs-pronoun", "go to room 2 and vacuum and mop it",
+     "F room2 & F vacuum_room2 & F mop_room2"},
+    {"passive-verbs", "room 1 needs vacuuming and mopping", "F vacuum_room1 & F mop_room1"},
+    {"participle-verbs", "I would like room 4 vacuumed and mopped", "F vacuum_room4 & F mop_room4"},
+    {"passive-pronoun-verbs", "go to room 3; it needs vacuuming and mopping",
+     "F room3 & F vacuum_room3 & F mop_room3"},
+    {"give-place", "give room four a hoover", "F vacuum_room4"},
+    {"give-pronoun", "go to room 2 and give it a good mop", "F room2 & F mop_room2"},
+    // "First" beside other clauses: before each of them; "and only then": not before.
+    {"first-comma", "vacuum room 2 and mop room 1, but first, do the dishes",
+     "(!vacuum_room2 U dishes) & (!mop_room1 U dishes) & F vacuum_room2 & F mop_room1 & F dishes"},
+    {"only-then", "vacuum room 1, only then mop it", "(!mop_room1 U vacuum_room1) & F mop_room1"},
+    {"and-only-then", "vacuum room 4 and only then mop it",
+     "(!mop_room4 U vacuum_room4) & F mop_room4"},
+    {"last-once-all-done",
+     "mop room 1 and vacuum room 2, and do the dishes last, once all of those are finished",
+     "F(mop_room1 & F dishes) & F(vacuum_room2 & F dishes)"},
 };
 
 bool uses(const tandem::nl::grammar::Reading& r, std::string_view rule) {
@@ -272,6 +328,24 @@ TEST_CASE("Grammar: the household commands of issue 12", "[nl][grammar][househol
       {"take the book to desk a but on the way dont go into room 2",
        "F(book & F desk_a) & (!room2 U desk_a)"},
       {"vaccum room 3 then mop it", "F(vacuum_room3 & F mop_room3)"},
+      // A count inside a sequence: what follows comes after the last time.
+      {"mop room 1 twice, then vacuum room 2",
+       "F(mop_room1 & (mop_room1 U (!mop_room1 & F(mop_room1 & F vacuum_room2))))"},
+      {"vacuum rooms 1 and 2 twice",
+       "F(vacuum_room1 & (vacuum_room1 U (!vacuum_room1 & F vacuum_room1))) & "
+       "F(vacuum_room2 & (vacuum_room2 U (!vacuum_room2 & F vacuum_room2)))"},
+      {"Vacuum room 1 again and again, forever.", "G F vacuum_room1"},
+      {"vacuum room 1 once", "F vacuum_room1"},
+      // "First" beside another clause orders it before that clause.
+      {"mop room 3 and do the laundry, but do the laundry first",
+       "(!mop_room3 U laundry) & F mop_room3 & F laundry"},
+      // "Likewise" repeats every clause before it about the same place.
+      {"Room 2 needs mopping and vacuuming; do not mop it until it is vacuumed. The same for "
+       "room 4.",
+       "F mop_room2 & (!mop_room2 U vacuum_room2) & F mop_room4 & (!mop_room4 U vacuum_room4)"},
+      // "If you could ..." is a request, not a condition.
+      {"the book needs to end up at desk b, so if you could pick it up and take it there",
+       "F(book & F desk_b)"},
   };
   for (const auto& [text, formula] : rows) {
     INFO(text);
@@ -302,6 +376,78 @@ TEST_CASE("Grammar: wrong answers of issue 12 are right or clear refusals",
   CHECK_THROWS_WITH(command("mop rooms 2 and 7"), Catch::Contains("room 7"));
   CHECK_THROWS_WITH(command("Vacuum all five rooms."), Catch::Contains("not 5"));
   CHECK_THROWS_WITH(command("mop it"), Catch::Contains("\"it\""));
+  // A count or a repetition is read or refused, never dropped (`F vacuum_room3` for "twice").
+  CHECK_THROWS_WITH(command("vacuum room 3 at most twice"), Catch::Contains("\"at most\""));
+  CHECK_THROWS_WITH(command("mop room 2 exactly 3 times"), Catch::Contains("\"exactly\""));
+  CHECK_THROWS_WITH(command("vacuum room 1 0 times"), Catch::Contains("asks for nothing"));
+  CHECK_THROWS_WITH(command("vacuum room 1 500 times"), Catch::Contains("too large"));
+  // "Only" before a word of order, and "not", are read or refused, never dropped.
+  CHECK_THROWS_WITH(command("take out the trash, but not before the dishes"),
+                    Catch::Contains("\"not\""));
+  // A list continued by a word that names nothing: refused, not shortened.
+  CHECK_THROWS_WITH(command("take the book and the post to desk a"), Catch::Contains("\"post\""));
+}
+
+TEST_CASE("Grammar: the lexer never corrects a word of English", "[nl][grammar][spelling]") {
+  auto lexed = [](const std::string& text) {
+    std::vector<std::string> out;
+    for (const auto& w : tandem::nl::grammar::lex_command(text, household()).words)
+      out.push_back(w.text);
+    return out;
+  };
+  // Real words one edit from a word of the vocabulary or the lexicon stay as they are.
+  CHECK(lexed("bits putting garage five moped") ==
+        std::vector<std::string>{"bits", "putting", "garage", "five", "moped"});
+  // Misspellings are still read as the word meant.
+  CHECK(lexed("vaccum kitchn hal") == std::vector<std::string>{"vacuum", "kitchen", "hal"});
+  // WordNet as the oracle (Debian's wordnet-base, installed by .ci/install-deps): every
+  // lemma with a sense tagged in SemCor, and its inflections as nl/detail/inflect.hpp makes
+  // them (plurals of nouns, the forms of verbs), leaves the lexer unchanged.
+  std::ifstream in("/usr/share/wordnet/cntlist.rev");
+  if (!in) {
+    WARN("no /usr/share/wordnet/cntlist.rev (wordnet-base): the oracle check is skipped");
+    return;
+  }
+  std::set<std::string> words;
+  std::string line;
+  while (std::getline(in, line)) {
+    const std::string lemma = line.substr(0, line.find('%'));
+    if (lemma.size() < 3 ||
+        lemma.find_first_not_of("abcdefghijklmnopqrstuvwxyz") != std::string::npos)
+      continue;
+    // The sense key's type after '%': 1 a noun, 2 a verb (inflected as one).
+    const char type = line.size() > lemma.size() + 1 ? line[lemma.size() + 1] : '0';
+    words.insert(lemma);
+    if (type == '1') words.insert(tandem::nl::detail::plural(lemma));
+    if (type == '2')
+      for (auto& form : tandem::nl::detail::verb_forms(lemma).all()) words.insert(std::move(form));
+  }
+  // Words the text front end splits ("cannot": "can not") are not one word to correct.
+  for (auto it = words.begin(); it != words.end();) {
+    const auto split = tandem::nl::detail::split_words(*it);
+    it = split.size() == 1 && split.front().text == *it ? std::next(it) : words.erase(it);
+  }
+  REQUIRE(words.size() > 10000);
+  std::vector<std::string> changed;
+  std::vector<std::string> batch;
+  auto flush = [&] {
+    std::string text;
+    for (const auto& w : batch) text += (text.empty() ? "" : " ") + w;
+    const auto out = lexed(text);
+    REQUIRE(out.size() == batch.size());
+    for (std::size_t i = 0; i < out.size(); ++i)
+      if (out[i] != batch[i]) changed.push_back(batch[i] + " -> " + out[i]);
+    batch.clear();
+  };
+  for (const auto& w : words) {
+    batch.push_back(w);
+    if (batch.size() == 100) flush();
+  }
+  if (!batch.empty()) flush();
+  std::string shown;
+  for (std::size_t i = 0; i < changed.size() && i < 20; ++i) shown += changed[i] + "; ";
+  INFO(changed.size() << " of " << words.size() << " words corrected: " << shown);
+  CHECK(changed.empty());
 }
 
 TEST_CASE("Grammar: the other reading of a sentence that has two", "[nl][grammar]") {

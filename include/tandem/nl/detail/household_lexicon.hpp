@@ -111,4 +111,12 @@ inline constexpr std::array<std::string_view, 21> number_words{
      "seven",    "eight",   "nine",    "ten",       "eleven",   "twelve",   "thirteen",
      "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen", "twenty"}};
 
+/// A count said in one word ("vacuum room 3 twice"), and its number.
+struct CountWord {
+  std::string_view word;
+  int count;
+};
+
+inline constexpr std::array<CountWord, 3> count_words{{{"once", 1}, {"twice", 2}, {"thrice", 3}}};
+
 }  // namespace tandem::nl::detail::household

@@ -15,6 +15,8 @@
 /// 4. `set_aside_own_part`: the person's own part ("I will clean them myself") leaves the
 ///    meaning, once its references are resolved; the reading lists its goals.
 /// 5. `order_last`: "do A last" puts A after every other goal of the command.
+/// 6. `order_first`: "do A first" said beside other clauses puts A before each of them (as
+///    "A before B": `!b U a`); in a sequence it is where it is said.
 ///
 /// Each pass throws `Refusal` (with the word it is about) when the text gives it nothing to
 /// resolve with.
@@ -353,9 +355,17 @@ inline void repeat_likewise(Meaning& m, const Vocabulary& v) {
     std::size_t word = 0;
     for_each_goal(part, [&word](const Goal& g) { word = g.word; });
     if (i == 0) throw Refusal{"\"the same\" repeats nothing said before it", word};
-    const Meaning& before = c->parts[i - 1];
-    const std::string from = clause_place(before, v);
+    const std::string from = clause_place(c->parts[i - 1], v);
     if (from.empty()) throw Refusal{"the clause before \"the same\" names no place", word};
+    // The clauses before it about the same place, all of them ("room 1 needs vacuuming and
+    // mopping; do not mop it until it has been vacuumed. Likewise for room 3").
+    std::size_t first = i - 1;
+    while (first > 0 && !c->parts[first - 1].is(Shape::likewise) &&
+           clause_place(c->parts[first - 1], v) == from)
+      --first;
+    std::vector<Meaning> run(c->parts.begin() + static_cast<std::ptrdiff_t>(first),
+                             c->parts.begin() + static_cast<std::ptrdiff_t>(i));
+    const Meaning before = run.size() == 1 ? run.front() : Meaning(Shape::all, std::move(run));
     std::vector<Meaning> copies;
     for_each_goal(part,
                   [&](const Goal& g) { copies.push_back(moved(before, from, g.name, v, g.word)); });
@@ -458,6 +468,38 @@ inline std::vector<std::string> set_aside_own_part(Meaning& m) {
   return own;
 }
 
+/// Pass 6 (see the file comment).
+inline void order_first(Meaning& m) {
+  Compound* c = m.compound();
+  if (c == nullptr) return;
+  if (c->shape == Shape::first) {
+    Meaning inner = std::move(c->parts[0]);
+    m = std::move(inner);
+    order_first(m);
+    return;
+  }
+  if (c->shape == Shape::all && c->parts.size() > 1) {
+    std::size_t firsts = 0, at = 0;
+    for (std::size_t i = 0; i < c->parts.size(); ++i)
+      if (c->parts[i].is(Shape::first)) {
+        ++firsts;
+        at = i;
+      }
+    if (firsts == 1) {
+      Meaning a = std::move(c->parts[at].compound()->parts[0]);
+      c->parts.erase(c->parts.begin() + static_cast<std::ptrdiff_t>(at));
+      Meaning rest = c->parts.size() == 1 ? std::move(c->parts.front()) : std::move(m);
+      order_first(a);
+      order_first(rest);
+      // Every goal of the rest after A; the rest keeps its own shape beside.
+      Meaning before(Shape::order, {a, rest});
+      m = Meaning(Shape::all, {std::move(before), std::move(rest)});
+      return;
+    }
+  }
+  for (auto& p : c->parts) order_first(p);
+}
+
 /// Every pass, in order; returns the goals of the person's own part (`set_aside_own_part`).
 inline std::vector<std::string> resolve_discourse(Meaning& m, const Vocabulary& v) {
   resolve_mentions(m, v);
@@ -465,6 +507,7 @@ inline std::vector<std::string> resolve_discourse(Meaning& m, const Vocabulary& 
   repeat_likewise(m, v);
   std::vector<std::string> own = set_aside_own_part(m);
   order_last(m);
+  order_first(m);
   return own;
 }
 

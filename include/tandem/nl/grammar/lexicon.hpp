@@ -78,6 +78,11 @@ enum class Term : std::uint8_t {
   general_verb,  ///< a verb naming other verbs' tasks: "clean" (household `general_verbs`)
   afterwards,    ///< afterwards, after that, later: "vacuum it afterwards" after a trigger
   may,           ///< a permission, not a task: "you can", "you may" (no rule reads it yet)
+  times,         ///< "times" after a number ("3 times")
+  count_word,    ///< a count in one word: "twice", "thrice" (household `count_words`)
+  at_least,      ///< at least, a minimum of, no fewer than (before a count); or more (after)
+  at_most,       ///< at most, exactly, no more than: a bound no rule reads (refused, not dropped)
+  repeat,        ///< repeatedly, again and again, over and over: `G F a`
   count_,        ///< number of terms
 };
 
@@ -127,6 +132,7 @@ inline constexpr FunctionWord function_words[] = {
     {"return", Term::carry, true},
     {"grab", Term::pick, true},
     {"pick up", Term::pick, true},
+    {"pick", Term::pick, true},  // "pick it up": the particle after the object
     {"fetch", Term::pick, true},
     {"get", Term::pick, true},
     {"collect", Term::pick, true},
@@ -450,6 +456,38 @@ inline constexpr FunctionWord function_words[] = {
     {"not before , not during , not after", Term::ever},
     {"not before , during or after", Term::ever},
 
+    // Counts ("vacuum room 3 twice", "at least 3 times") and repetition.
+    {"times", Term::times},
+    {"at least", Term::at_least},
+    {"a minimum of", Term::at_least},
+    {"no fewer than", Term::at_least},
+    {"no less than", Term::at_least},
+    {"not less than", Term::at_least},
+    {"at most", Term::at_most},
+    {"at the most", Term::at_most},
+    {"exactly", Term::at_most},
+    {"no more than", Term::at_most},
+    {"not more than", Term::at_most},
+    {"a maximum of", Term::at_most},
+    {"or more", Term::at_least},
+    {"or fewer", Term::at_most},
+    {"or less", Term::at_most},
+    {"repeatedly", Term::repeat},
+    {"again and again", Term::repeat},
+    {"over and over", Term::repeat},
+    {"over and over again", Term::repeat},
+    {"time and again", Term::repeat},
+    {"time after time", Term::repeat},
+    {"again and again , forever", Term::repeat},
+    {"again and again forever", Term::repeat},
+    {"continually", Term::repeat},
+    {"continuously", Term::repeat},
+    {"constantly", Term::repeat},
+    {"all the time", Term::ever},
+    {"at all times", Term::ever},
+    {"forever", Term::ever},
+    {"for ever", Term::ever},
+
     // References.
     {"it", Term::pronoun},
     {"them", Term::pronoun},
@@ -619,6 +657,13 @@ inline constexpr FunctionWord function_words[] = {
     {"when you get a moment", Term::filler},
     {"when you have a moment", Term::filler},
     {"when you can", Term::filler},
+    {"when you get the chance", Term::filler},
+    {"when you have the chance", Term::filler},
+    {"when you have a chance", Term::filler},
+    {"when you have time", Term::filler},
+    {"when you get time", Term::filler},
+    {"when you have a minute", Term::filler},
+    {"when you get a minute", Term::filler},
     {"if you can", Term::filler},
     {"if you could", Term::filler},
     {"if you do not mind", Term::filler},
@@ -698,7 +743,8 @@ inline constexpr std::string_view filler_words =
     "sure|go|ahead|just|also|now|have|has|had|done|finished|so|that|this|"
     "these|those|should|must|and|ok|okay|hey|thanks|thank|by|way|be|been|being|is|are|let|"
     "us|we|me|my|mine|yourself|yourselves|some|of|for|with|up|down|out|too|as|"
-    "well|away|quickly|carefully|properly|teh|pls|plz|thx|u|ya|ur|sec|chance";
+    "well|away|quickly|carefully|properly|teh|pls|plz|thx|u|ya|ur|sec|chance|good|quick|proper|"
+    "thorough|nice|little";
 
 /// The cost of skipping a word: filler, a known word the parse did not use, an unknown word.
 inline constexpr double skip_filler = 0.3;

@@ -16,6 +16,9 @@
 /// | Condition   | "if A, B" (the second reading)            | `F a -> F(a & F b)`             |
 /// | Last        | "do A last"                               | `F(b & F a)` for each other b   |
 /// | Own         | "I will clean them myself"                | none: the person's own part     |
+/// | Count       | "vacuum room 3 twice", "at least 3 times" | `F(a & (a U (!a & F a)))` ...   |
+/// | Repeat      | "mop room 1 again and again, forever"     | `G F a`                         |
+/// | First       | "do A first" beside other clauses         | A before each (`order_first`)   |
 ///
 /// Before the discourse passes (`nl/grammar/discourse.hpp`) a goal may still be a
 /// reference ("mop it": a task of the verb mop at a place named before), a quantifier ("all
@@ -76,15 +79,20 @@ enum class Shape {
   condition,
   last,
   likewise,
-  own
+  own,
+  count,
+  repeat,
+  first
 };
 
 /// A composite meaning: `parts` in the order the shape reads them (order: first, then
 /// second; avoid_until: the place avoided, then what ends it; reaction: trigger, response;
-/// likewise: the places the clause before is repeated for; own: what the person does).
+/// likewise: the places the clause before is repeated for; own: what the person does;
+/// count: the goals each done at least `count` times; repeat: the goals done again and again).
 struct Compound {
   Shape shape = Shape::all;
   std::vector<Meaning> parts;
+  int count = 0;  ///< Shape::count: how many separate times, at least
 };
 
 /// A meaning: a goal or a compound.
@@ -122,9 +130,11 @@ inline std::string to_string(const Meaning& m) {
     if (g->ref == Reference::pronoun) return "ref(" + g->verb + ")";
     return "all(" + g->verb + " " + g->noun + ")";
   }
-  static const char* names[] = {"seq",      "and",       "or",   "order",    "avoid", "until",
-                                "reaction", "condition", "last", "likewise", "own"};
+  static const char* names[] = {"seq",   "and",      "or",        "order", "avoid",
+                                "until", "reaction", "condition", "last",  "likewise",
+                                "own",   "count",    "repeat"};
   std::string s = names[static_cast<int>(m.compound()->shape)];
+  if (m.is(Shape::count)) s += std::to_string(m.compound()->count);
   s += "(";
   for (std::size_t i = 0; i < m.compound()->parts.size(); ++i)
     s += (i ? ", " : "") + to_string(m.compound()->parts[i]);
@@ -140,6 +150,14 @@ using ltl::Formula;
 inline Formula to_formula_impl(const Meaning& m);
 
 inline Formula ap(const Goal& g) { return Formula::ap(g.name); }
+
+/// `a` made true at least `n` separate times (a stretch of `a`, then `!a`, then `a` again),
+/// and `rest` after the last: `F(a & (a U (!a & F a)))` for twice, as the explanations and
+/// Lang2LTL write it.
+inline Formula at_least(const Formula& a, int n, const Formula& rest = Formula::tt()) {
+  if (n <= 1) return ltl::finally(a & rest);
+  return ltl::finally(a & ltl::until(a, (!a) & at_least(a, n - 1, rest)));
+}
 
 /// The goals of `m` done "at once" as one step of a sequence (the props it makes true).
 inline void step_props(const Meaning& m, std::vector<Formula>& out) {
@@ -164,6 +182,12 @@ inline Formula then(const Meaning& m, Formula rest) {
       std::vector<Formula> fs;
       for (const auto& p : c.parts) fs.push_back(then(p, rest));
       return ltl::disjunction(fs);
+    }
+    case Shape::count: {
+      std::vector<Formula> fs;
+      for_each_goal(c.parts[0],
+                    [&](const Goal& g) { fs.push_back(at_least(ap(g), c.count, rest)); });
+      return ltl::conjunction(fs);
     }
     default:
       break;
@@ -237,6 +261,15 @@ inline Formula to_formula_impl(const Meaning& m) {
       if (fs.empty()) fs.push_back(to_formula_impl(c.parts[0]));
       return ltl::conjunction(fs);
     }
+    case Shape::count:
+      return then(m, Formula::tt());
+    case Shape::repeat: {
+      std::vector<Formula> fs;
+      for (const auto& p : props(c.parts[0])) fs.push_back(ltl::globally(ltl::finally(p)));
+      return ltl::conjunction(fs);
+    }
+    case Shape::first:  // placed by the discourse passes; alone, just its part
+      return to_formula_impl(c.parts[0]);
     case Shape::likewise:
     case Shape::own:  // set aside by the discourse passes before a formula is made
       break;

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include <tandem/ltl/formula.hpp>
+#include <tandem/nl/detail/english_words.hpp>
 #include <tandem/nl/detail/household_lexicon.hpp>
 #include <tandem/nl/detail/inflect.hpp>
 #include <tandem/nl/detail/offline_text.hpp>
@@ -145,9 +146,13 @@ inline bool is_filler(const std::string& w) {
   return std::find(fillers.begin(), fillers.end(), w) != fillers.end();
 }
 
-/// A word of English the lexicons know (the older reader's lexicon, the household nouns and
-/// number words): never read as a misspelling of another.
+/// A word of English (WordNet's common words and their inflections, the older reader's
+/// lexicon, the household nouns, number and count words): never read as a misspelling of
+/// another ("bits" is not "bins", "putting" not "cutting").
 inline bool is_real_word(const std::string& w) {
+  if (detail::english::is_english(w)) return true;
+  for (const auto& c : detail::household::count_words)
+    if (c.word == w) return true;
   if (detail::command_lexicon().known_words.count(w) != 0 ||
       detail::preference_lexicon().known_words.count(w) != 0)
     return true;
@@ -307,6 +312,13 @@ inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
       v.text = w;
       edge(i, i + 1, Term::number, std::move(v));
     }
+    for (const auto& c : detail::household::count_words)
+      if (w == c.word) {
+        Value v;
+        v.number = c.count;
+        v.text = w;
+        edge(i, i + 1, Term::count_word, std::move(v));
+      }
     if (reader_detail::is_filler(w)) {
       lx.skip[i] = skip_filler;
       lx.unknown[i] = false;
@@ -315,6 +327,23 @@ inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
                        ? 0.2
                        : skip_known;
     }
+  }
+  // "if" opening a phrase that carries nothing ("if you could pick it up") is no condition.
+  {
+    std::vector<bool> filler_at(n, false);
+    for (const auto& e : lx.edges)
+      if (e.term == static_cast<int>(Term::filler)) filler_at[e.from] = true;
+    std::size_t kept = 0;
+    for (std::size_t e = 0; e < lx.edges.size(); ++e) {
+      if (lx.edges[e].term == static_cast<int>(Term::if_) && filler_at[lx.edges[e].from]) continue;
+      if (kept != e) {
+        lx.edges[kept] = lx.edges[e];
+        lx.values[kept] = std::move(lx.values[e]);
+      }
+      ++kept;
+    }
+    lx.edges.resize(kept);
+    lx.values.resize(kept);
   }
   // The words of a phrase that carries nothing ("at some point", "for me") are filler.
   for (const auto& e : lx.edges)
@@ -360,7 +389,7 @@ inline bool opens_slot(const Lexed& lx, std::size_t word) {
     const auto t = static_cast<Term>(lx.edges[e].term);
     if (t == Term::to || t == Term::go || t == Term::carry || t == Term::drop || t == Term::enter ||
         t == Term::avoid || t == Term::task_verb || t == Term::pick || t == Term::avoiding ||
-        t == Term::general_verb)
+        t == Term::general_verb || t == Term::and_)
       return true;
   }
   return false;
@@ -377,6 +406,18 @@ inline void check_own_part(const ParseTree& t) {
       throw Refusal{"the words between \"I\" and what is done are not read", t.kids[0].to};
   }
   for (const auto& k : t.kids) check_own_part(k);
+}
+
+/// Whether a word of order ("after", "then", "once", "when", "before", "if") starts at `word`.
+inline bool precedes_order(const Lexed& lx, std::size_t word) {
+  for (const LexEdge& x : lx.edges) {
+    if (x.from != word) continue;
+    const auto t = static_cast<Term>(x.term);
+    if (t == Term::after || t == Term::then || t == Term::once || t == Term::before ||
+        t == Term::if_ || t == Term::whenever)
+      return true;
+  }
+  return false;
 }
 
 /// A phrase that says how the tasks go together ("on the way", "until it is done", "before",
@@ -413,13 +454,36 @@ inline std::optional<std::string> unread_marker(const Lexed& lx, std::size_t wor
       case Term::in_order:
       case Term::then:
       case Term::may:
+      case Term::first:
+      case Term::once:
+      case Term::times:
+      case Term::count_word:
+      case Term::at_least:
+      case Term::at_most:
+      case Term::repeat:
         if (!marker && all_skipped) marker = span_words(lx.words, x.from, x.to);
+        break;
+      case Term::only:
+        // "only" matters before a word of order ("only after", "only then", "only once").
+        if (!marker && all_skipped && precedes_order(lx, x.to))
+          marker = span_words(lx.words, x.from, x.to);
         break;
       default:
         break;
     }
   }
   return marker;
+}
+
+/// Whether `word` is in a phrase that carries nothing (`Term::filler`) skipped whole.
+inline bool in_skipped_filler(const Lexed& lx, std::size_t word, const std::vector<bool>& skipped) {
+  for (const LexEdge& x : lx.edges) {
+    if (x.term != static_cast<int>(Term::filler) || x.from > word || word >= x.to) continue;
+    bool all = true;
+    for (std::size_t k = x.from; k < x.to; ++k) all = all && skipped[k];
+    if (all) return true;
+  }
+  return false;
 }
 
 inline std::string where(const Lexed& lx, std::size_t word) {
@@ -458,6 +522,9 @@ inline CommandReadings read_command(std::string_view text, const Vocabulary& voc
           throw Refusal{"\"" + *marker + "\" is read by no construction here", s};
         if (lx.unknown[s] && opens_slot(lx, s))
           throw Refusal{"it is no place, task or object of the vocabulary", s};
+        // A word of a phrase that carries nothing, skipped whole ("make sure", "if that
+        // makes sense"), drops nothing.
+        if (in_skipped_filler(lx, s, is_skipped)) continue;
         for (std::size_t e = 0; e < lx.edges.size(); ++e) {
           const auto term = static_cast<Term>(lx.edges[e].term);
           if (lx.edges[e].from == s && term == Term::number)

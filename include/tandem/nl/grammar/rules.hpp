@@ -41,6 +41,8 @@ enum class Nt : int {
   quant,
   own,
   response,
+  count,
+  verbs,
 };
 
 /// A symbol of a rule: a terminal or a nonterminal.
@@ -67,6 +69,7 @@ struct Value {
   std::size_t word = 0;  ///< the first word
   bool has_meaning = false;
   std::vector<std::pair<int, std::size_t>> numbers;  ///< numbers and their words, in order
+  std::vector<std::string> verbs;  ///< task verbs said together ("dust and vacuum"), lemmas
 };
 
 /// What a rule's action may look at.
@@ -439,6 +442,108 @@ inline Value either(std::vector<Value>& k, const ActionContext& cx) {
   return listed(join<Shape::any>(k, cx));
 }
 
+/// Task verbs said together ("dust and vacuum", "sweep, mop and dust"): their lemmas.
+inline Value verb_list(std::vector<Value>& k, const ActionContext&) {
+  Value v;
+  v.word = k.front().word;
+  v.verbs = k.front().verbs.empty() ? std::vector<std::string>{k.front().text} : k.front().verbs;
+  v.verbs.push_back(k.back().text);
+  return v;
+}
+
+/// Each verb of a list done to what follows ("dust and vacuum the bedroom", "... all three
+/// rooms", "... it"): `single` reads one verb and its object.
+template <Value (*single)(std::vector<Value>&, const ActionContext&)>
+Value verbs_each(std::vector<Value>& k, const ActionContext& cx) {
+  std::vector<Meaning> parts;
+  for (const auto& verb : k[0].verbs) {
+    std::vector<Value> kids(2);
+    kids[0].text = verb;
+    kids[0].word = k[0].word;
+    kids[1] = k[1];
+    parts.push_back(single(kids, cx).meaning);
+  }
+  return of(Meaning(Shape::all, std::move(parts)), k[0].word);
+}
+
+/// place + verbs, said of the place ("room 1 needs vacuuming and mopping", "I would like
+/// room 4 vacuumed and mopped"): each verb's task there.
+inline Value passive_verbs(std::vector<Value>& k, const ActionContext& cx) {
+  std::vector<Value> kids{std::move(k.back()), std::move(k.front())};
+  return verbs_each<verb_places>(kids, cx);
+}
+
+/// pronoun + verbs ("it needs dusting and vacuuming").
+inline Value passive_reference_verbs(std::vector<Value>& k, const ActionContext& cx) {
+  std::vector<Value> kids{std::move(k.back()), std::move(k.front())};
+  return verbs_each<verb_reference>(kids, cx);
+}
+
+/// place + participle ("I would like room 4 mopped").
+inline Value participle(std::vector<Value>& k, const ActionContext& cx) {
+  std::vector<Value> kids{std::move(k.back()), std::move(k.front())};
+  return verb_places(kids, cx);
+}
+
+/// "give" + place or pronoun + verb as a noun ("give room 4 a hoover", "give it a hoover"):
+/// the verb done there (`single` reads the verb and the place or pronoun).
+template <Value (*single)(std::vector<Value>&, const ActionContext&)>
+Value given(std::vector<Value>& k, const ActionContext& cx) {
+  std::vector<Value> kids{std::move(k.back()), std::move(k[1])};
+  return single(kids, cx);
+}
+
+/// A task said of its thing, then done ("the car is washed", "the shirts get ironed"): the
+/// task, when the verb is its own (a task named by its thing alone takes any verb).
+inline Value passive_task(std::vector<Value>& k, const ActionContext& cx) {
+  Value v = std::move(k.front());
+  const std::string& verb = k.back().text;
+  const VocabularyEntry* e = cx.vocabulary.find(v.meaning.goal()->name);
+  if (e != nullptr && !e->verb.empty() && e->verb != verb)
+    throw Refusal{"\"" + verb + "\" is not how " + e->name + " is done", k.back().word};
+  return v;
+}
+
+/// carry + objects + a pronoun of a place ("take the ladder there as well").
+inline Value deliver_there(std::vector<Value>& k, const ActionContext& cx) {
+  k.back().meaning.goal()->kind = EntryKind::place;
+  return deliver(k, cx);
+}
+
+/// The largest count a command reads ("vacuum room 3 at least 100 times").
+inline constexpr int max_count = 100;
+
+/// A count: its number ("twice", "3 times", "at least 3 times"), checked.
+inline Value count_value(std::vector<Value>& k, const ActionContext&) {
+  Value v;
+  v.word = k.front().word;
+  for (const auto& x : k)
+    if (x.number >= 0) {
+      v.number = x.number;
+      v.word = x.word;
+    }
+  if (v.number < 1)
+    throw Refusal{"a count of " + std::to_string(v.number) + " times asks for nothing", v.word};
+  if (v.number > max_count)
+    throw Refusal{"the count " + std::to_string(v.number) + " is too large (at most " +
+                      std::to_string(max_count) + ")",
+                  v.word};
+  return v;
+}
+
+/// An action done a number of times: each of its goals at least that often. A count of a
+/// sequence or a condition ("vacuum room 1 then mop it twice") is refused, not guessed.
+inline Value count(std::vector<Value>& k, const ActionContext&) {
+  Meaning& m = k[0].meaning;
+  bool goals = m.goal() != nullptr || m.is(Shape::all);
+  if (const Compound* c = m.compound())
+    for (const auto& p : c->parts) goals = goals && p.goal() != nullptr;
+  if (!goals) throw Refusal{"a count of more than one task at a time is not read", k[1].word};
+  Meaning out(Shape::count, {std::move(m)});
+  out.compound()->count = k[1].number;
+  return of(std::move(out), k[0].word);
+}
+
 }  // namespace actions
 
 /// The rule table.
@@ -584,14 +689,34 @@ inline const std::vector<Rule>& command_rules() {
        0,
        a::wrap<Shape::avoid_until>},
       {"last", N::clause, {N::action, T::last}, 0.1, a::wrap<Shape::last>},
+      // "do the dishes last, once all of those are finished": the same "last", said twice.
+      {"last-once-all-done",
+       N::clause,
+       {N::action, T::last, T::comma, T::once, T::set_ref, T::be, T::done},
+       0,
+       a::wrap<Shape::last>},
       {"likewise", N::clause, {T::same, N::places}, 0, a::wrap<Shape::likewise>},
-      {"first", N::clause, {T::first, N::action}, 0.1, a::pass},
-      {"first-after", N::clause, {N::action, T::first}, 0.1, a::pass},
+      {"first", N::clause, {T::first, N::action}, 0.1, a::wrap<Shape::first>},
+      {"first-comma", N::clause, {T::first, T::comma, N::action}, 0.1, a::wrap<Shape::first>},
+      {"first-after", N::clause, {N::action, T::first}, 0.1, a::wrap<Shape::first>},
+      // "A and only then B": B not before A, as "A before B".
+      {"only-then", N::clause, {N::action, T::only, T::then, N::action}, 0, a::wrap<Shape::order>},
+      {"and-only-then",
+       N::clause,
+       {N::action, T::and_, T::only, T::then, N::action},
+       0,
+       a::wrap<Shape::order>},
       {"not-before",
        N::clause,
        {T::never, N::action, T::before, N::action},
        0,
        a::wrap<Shape::avoid_until>},
+      {"count", N::clause, {N::action, N::count}, 0, a::count},
+      {"count-word", N::count, {T::count_word}, 0, a::count_value},
+      {"count-times", N::count, {T::number, T::times}, 0, a::count_value},
+      {"count-at-least", N::count, {T::at_least, N::count}, 0, a::count_value},
+      {"count-or-more", N::count, {T::number, T::at_least, T::times}, 0, a::count_value},
+      {"repeat", N::clause, {N::action, T::repeat}, 0, a::wrap<Shape::repeat>},
       {"not-until",
        N::clause,
        {T::never, N::action, T::until, N::action},
@@ -619,11 +744,52 @@ inline const std::vector<Rule>& command_rules() {
       {"verb-quantifier", N::action, {T::task_verb, N::quant}, 0.1, a::verb_reference},
       {"passive", N::action, {T::place, T::be, T::task_verb}, 0.1, a::passive},
       {"passive-pronoun", N::action, {T::pronoun, T::be, T::task_verb}, 0.2, a::passive_reference},
+      {"passive-task", N::action, {T::task, T::be, T::task_verb}, 0.1, a::passive_task},
+      {"participle-task", N::action, {T::task, T::task_verb}, 0.3, a::passive_task},
+      {"participle", N::action, {T::place, T::task_verb}, 0.3, a::participle},
+      // Task verbs said together, of one place, a quantifier or a reference.
+      {"verbs-two", N::verbs, {T::task_verb, T::and_, T::task_verb}, 0, a::verb_list},
+      {"verbs-comma-two", N::verbs, {T::task_verb, T::comma, T::task_verb}, 0.1, a::verb_list},
+      {"verbs-comma", N::verbs, {N::verbs, T::comma, T::task_verb}, 0.1, a::verb_list},
+      {"verbs-and", N::verbs, {N::verbs, T::and_, T::task_verb}, 0, a::verb_list},
+      {"verbs-place", N::action, {N::verbs, N::places}, 0.1, a::verbs_each<a::verb_places>},
+      {"verbs-quantifier", N::action, {N::verbs, N::quant}, 0.1, a::verbs_each<a::verb_reference>},
+      {"verbs-pronoun", N::action, {N::verbs, T::pronoun}, 0.1, a::verbs_each<a::verb_reference>},
+      {"passive-verbs", N::action, {T::place, T::be, N::verbs}, 0.1, a::passive_verbs},
+      {"participle-verbs", N::action, {T::place, N::verbs}, 0.3, a::passive_verbs},
+      {"passive-pronoun-verbs",
+       N::action,
+       {T::pronoun, T::be, N::verbs},
+       0.2,
+       a::passive_reference_verbs},
       {"go", N::action, {T::go, N::places}, 0, a::pass},
       {"go-to", N::action, {T::go, T::to, N::places}, 0, a::pass},
       {"go-there", N::action, {T::go, T::pronoun}, 0.1, a::go_reference},
       {"enter", N::action, {T::enter, N::places}, 0.1, a::pass},
       {"deliver", N::action, {T::carry, N::objects, T::to, N::places}, 0, a::deliver},
+      // A delivery said without its verb, or of the objects ("book to desk a", "the cup
+      // brought to the kitchen", "the keys need to end up in the hall").
+      {"deliver-elided", N::action, {N::objects, T::to, N::places}, 0.3, a::deliver},
+      {"deliver-elided-there", N::action, {N::objects, T::to, T::pronoun}, 0.4, a::deliver_there},
+      {"delivered", N::action, {N::objects, T::carry, T::to, N::places}, 0.2, a::deliver},
+      {"be-delivered", N::action, {N::objects, T::be, T::carry, T::to, N::places}, 0.1, a::deliver},
+      {"end-up", N::action, {N::objects, T::end_up, T::to, N::places}, 0.1, a::deliver},
+      {"need-end-up",
+       N::action,
+       {N::objects, T::be, T::to, T::end_up, T::to, N::places},
+       0.1,
+       a::deliver},
+      {"deliver-there", N::action, {T::carry, N::objects, T::pronoun}, 0.1, a::deliver_there},
+      {"deliver-it-there", N::action, {T::carry, T::pronoun, T::pronoun}, 0.2, a::deliver_there},
+      // "give room 4 a hoover", "give the place a good hose down": the verb's task there.
+      {"give-place", N::action, {T::give, T::place, T::task_verb}, 0.1, a::given<a::verb_places>},
+      {"give-pronoun",
+       N::action,
+       {T::give, T::pronoun, T::task_verb},
+       0.2,
+       a::given<a::verb_reference>},
+      // An object said to be picked up (a trigger: "if the book gets picked up").
+      {"picked-up", N::action, {N::objects, T::be, T::pick}, 0.1, a::pass},
       {"deliver-it", N::action, {T::carry, T::pronoun, T::to, N::places}, 0.1, a::deliver},
       {"drop", N::action, {T::drop, N::objects, T::to, N::places}, 0, a::deliver},
       {"drop-it", N::action, {T::drop, T::pronoun, T::to, N::places}, 0.1, a::deliver},
