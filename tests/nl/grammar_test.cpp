@@ -265,6 +265,64 @@ const std::vector<Row> rule_rows = {
     {"only-then", "vacuum room 1, only then mop it", "(!mop_room1 U vacuum_room1) & F mop_room1"},
     {"and-only-then", "vacuum room 4 and only then mop it",
      "(!mop_room4 U vacuum_room4) & F mop_room4"},
+    // What follows a trigger, said with "then"; orders said twice, or after the
+    // clause.
+    {"if-then", "if you go into the hall, then water the plants", "G(hall -> F water_plants)"},
+    {"whenever-then", "whenever you go into the kitchen, then do the dishes afterwards",
+     "G(kitchen -> F dishes)"},
+    {"then-afterwards", "vacuum room 2 first, and then do the dishes afterwards",
+     "F(vacuum_room2 & F dishes)"},
+    {"only-after-that", "take out the trash, and do the dishes only after that",
+     "(!dishes U trash) & F dishes & F trash"},
+    {"last-after", "vacuum room 3 and room 2, and then do the dishes last, after both",
+     "F(vacuum_room3 & F dishes) & F(vacuum_room2 & F dishes)"},
+    {"but-only-after", "do the laundry, but only after you have mopped room 1",
+     "(!laundry U mop_room1) & F laundry & F mop_room1"},
+    {"but-not-until", "water the plants, but not until you have done the dishes",
+     "(!water_plants U dishes) & F water_plants & F dishes"},
+    {"but-not-before", "mop room 2, but not before you have vacuumed it",
+     "(!mop_room2 U vacuum_room2) & F mop_room2 & F vacuum_room2"},
+    {"not-until-after", "mop room 3 not until you have vacuumed it",
+     "(!mop_room3 U vacuum_room3) & F mop_room3 & F vacuum_room3"},
+    {"not-x-before", "vacuum and mop room 1, not the mopping before the vacuuming",
+     "(!mop_room1 U vacuum_room1) & F mop_room1 & F vacuum_room1"},
+    // A quantifier said of its places ("every room needs vacuuming"), its
+    // number again.
+    {"passive-quantifier", "every room except room 2 needs vacuuming",
+     "F vacuum_room1 & F vacuum_room3 & F vacuum_room4"},
+    {"passive-quantifier-verbs", "every room needs vacuuming and mopping",
+     "F vacuum_room1 & F vacuum_room2 & F vacuum_room3 & F vacuum_room4 & F "
+     "mop_room1 & "
+     "F mop_room2 & F mop_room3 & F mop_room4"},
+    {"quant-all-n", "vacuum every room, all four",
+     "F vacuum_room1 & F vacuum_room2 & F vacuum_room3 & F vacuum_room4"},
+    // A task verb alone: the verb at the place said last.
+    {"verb-bare", "vacuum and mop room 1, but don't mop before vacuuming",
+     "(!mop_room1 U vacuum_room1) & F mop_room1 & F vacuum_room1"},
+    // A task of a thing, said with a place.
+    {"verb-place-thing", "water the kitchen plants", "F water_plants"},
+    {"task-at-place", "water the plants in the hall", "F water_plants"},
+    {"passive-many", "rooms 1 and 2 need mopping", "F mop_room1 & F mop_room2"},
+    {"all-wanted",
+     "don't do the laundry until you have watered the plants, and yes, I need both done",
+     "(!laundry U water_plants) & F laundry & F water_plants"},
+    {"verb-place", "hoover the room 3", "F vacuum_room3"},
+    {"objects-comma", "take the book, the juice and the cup to desk a",
+     "F(book & F desk_a) & F(juice & F desk_a) & F(cup & F desk_a)"},
+    {"objects-comma-and", "take the book, the juice, and the cup to desk b",
+     "F(book & F desk_b) & F(juice & F desk_b) & F(cup & F desk_b)"},
+    {"only-once", "mop room 1 only once it is vacuumed",
+     "(!mop_room1 U vacuum_room1) & F mop_room1 & F vacuum_room1"},
+    {"only-once-both", "take out the trash only once both the dishes and the laundry are done",
+     "(!trash U dishes) & (!trash U laundry) & F trash & F dishes & F laundry"},
+    {"not-before-after", "mop room 2, not before vacuuming it",
+     "(!mop_room2 U vacuum_room2) & F mop_room2 & F vacuum_room2"},
+    {"only-once-all-done",
+     "vacuum room 1 and mop room 2, and then, only once both of those are done, do the dishes",
+     "(!dishes U vacuum_room1) & (!dishes U mop_room2) & F dishes & F vacuum_room1 & F mop_room2"},
+    {"then-once-all-done",
+     "vacuum room 1 and room 2, and then once all of those are done, take the rubbish out",
+     "F(vacuum_room1 & F trash) & F(vacuum_room2 & F trash)"},
     {"last-once-all-done",
      "mop room 1 and vacuum room 2, and do the dishes last, once all of those are finished",
      "F(mop_room1 & F dishes) & F(vacuum_room2 & F dishes)"},
@@ -343,6 +401,23 @@ TEST_CASE("Grammar: the household commands of issue 12", "[nl][grammar][househol
       {"Room 2 needs mopping and vacuuming; do not mop it until it is vacuumed. The same for "
        "room 4.",
        "F mop_room2 & (!mop_room2 U vacuum_room2) & F mop_room4 & (!mop_room4 U vacuum_room4)"},
+      // Household synonyms of the vocabulary's names, "its" for "it's", "b4".
+      {"bring the mug to desk b", "F(cup & F desk_b)"},
+      {"dont mop room 1 until its vacuumed", "!mop_room1 U vacuum_room1"},
+      {"vacuum room 1 b4 u mop it", "(!mop_room1 U vacuum_room1) & F mop_room1"},
+      // "That one" names a place: no count.
+      {"vacuum every room but room 1, leave that one out",
+       "F vacuum_room2 & F vacuum_room3 & F vacuum_room4"},
+      // "Both done" wants the tasks said before, not a reaction's nor a place kept out of.
+      {"if you go into the hall, water the plants afterwards; they are right there",
+       "G(hall -> F water_plants)"},
+      {"do the laundry, but do not go into the hall until the dishes are done, and those need "
+       "doing too",
+       "F laundry & (!hall U dishes) & F dishes"},
+      {"take out the trash and dont go in the kitchn till thats done",
+       "F trash & (!kitchen U trash)"},
+      // Short typos of common words ("teh").
+      {"take teh book to desk a", "F(book & F desk_a)"},
       // "If you could ..." is a request, not a condition.
       {"the book needs to end up at desk b, so if you could pick it up and take it there",
        "F(book & F desk_b)"},
@@ -381,9 +456,18 @@ TEST_CASE("Grammar: wrong answers of issue 12 are right or clear refusals",
   CHECK_THROWS_WITH(command("mop room 2 exactly 3 times"), Catch::Contains("\"exactly\""));
   CHECK_THROWS_WITH(command("vacuum room 1 0 times"), Catch::Contains("asks for nothing"));
   CHECK_THROWS_WITH(command("vacuum room 1 500 times"), Catch::Contains("too large"));
-  // "Only" before a word of order, and "not", are read or refused, never dropped.
-  CHECK_THROWS_WITH(command("take out the trash, but not before the dishes"),
-                    Catch::Contains("\"not\""));
+  // "Not" before an order is read ("but not before": not before), never dropped.
+  CHECK(same(command("take out the trash, but not before the dishes"),
+             f("(!trash U dishes) & F trash & F dishes")));
+  // A quantifier's number said again must agree.
+  CHECK_THROWS_WITH(command("vacuum every room, all three"), Catch::Contains("not 3"));
+  // A release said whole ends the keep-out; it is no visit.
+  const char* released =
+      "stay out of the kitchen until the dishes are done, "
+      "then you can go in there again";
+  CHECK(same(command(released), f("!kitchen U dishes")));
+  // "do the" before a word that names nothing: refused, not read as a visit.
+  CHECK_THROWS(command("mop room 4, then do the foo"));
   // A list continued by a word that names nothing: refused, not shortened.
   CHECK_THROWS_WITH(command("take the book and the post to desk a"), Catch::Contains("\"post\""));
 }

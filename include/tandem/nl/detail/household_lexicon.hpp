@@ -111,6 +111,20 @@ inline constexpr std::array<std::string_view, 21> number_words{
      "seven",    "eight",   "nine",    "ten",       "eleven",   "twelve",   "thirteen",
      "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen", "twenty"}};
 
+/// Other words people use for a place or an object the vocabulary names by one of them
+/// ("mug" for `cup`, "the lounge" for `living_room`): each group is one thing.
+inline constexpr std::array<std::string_view, 9> noun_synonyms{{
+    "cup|mug",
+    "mail|post|letters",
+    "living room|lounge|sitting room",
+    "hallway|corridor",
+    "coop|chicken coop|hen house",
+    "sofa|couch",
+    "nightstand|bedside table",
+    "desk|table",
+    "bins|bin area",
+}};
+
 /// A count said in one word ("vacuum room 3 twice"), and its number.
 struct CountWord {
   std::string_view word;

@@ -172,6 +172,22 @@ inline void resolve_mentions(Meaning& m, const Vocabulary& v) {
       g->noun = bound_marker;
       continue;
     }
+    if (g->kind == EntryKind::task && !g->verb.empty()) {
+      // A verb of one task alone in the vocabulary ("rake" of `rake_leaves`): that task, when
+      // no place said before has one of the verb.
+      bool at_last = false;
+      for (const auto& p : last_places) at_last = at_last || !tasks_of(v, g->verb, p).empty();
+      std::vector<std::string> only;
+      for (const auto& e : v.entries())
+        if (e.kind == EntryKind::task && e.verb == g->verb) only.push_back(e.name);
+      if (!at_last && only.size() == 1) {
+        Goal r = *g;
+        r.ref = Reference::name;
+        r.name = only.front();
+        resolved[g] = {r};
+        continue;
+      }
+    }
     if (last_places.empty())
       throw Refusal{"the pronoun names no place or task said before it", g->word};
     std::vector<Goal> out;
@@ -468,14 +484,16 @@ inline std::vector<std::string> set_aside_own_part(Meaning& m) {
   return own;
 }
 
-/// Pass 6 (see the file comment).
-inline void order_first(Meaning& m) {
+/// Pass 6 (see the file comment). A first task of a place goes before the clauses about that
+/// place ("vacuum room 3 and mop it, the vacuuming first; the same for room 4"), one without
+/// a place before every other clause.
+inline void order_first(Meaning& m, const Vocabulary& v) {
   Compound* c = m.compound();
   if (c == nullptr) return;
   if (c->shape == Shape::first) {
     Meaning inner = std::move(c->parts[0]);
     m = std::move(inner);
-    order_first(m);
+    order_first(m, v);
     return;
   }
   if (c->shape == Shape::all && c->parts.size() > 1) {
@@ -488,16 +506,24 @@ inline void order_first(Meaning& m) {
     if (firsts == 1) {
       Meaning a = std::move(c->parts[at].compound()->parts[0]);
       c->parts.erase(c->parts.begin() + static_cast<std::ptrdiff_t>(at));
-      Meaning rest = c->parts.size() == 1 ? std::move(c->parts.front()) : std::move(m);
-      order_first(a);
-      order_first(rest);
-      // Every goal of the rest after A; the rest keeps its own shape beside.
-      Meaning before(Shape::order, {a, rest});
-      m = Meaning(Shape::all, {std::move(before), std::move(rest)});
+      order_first(a, v);
+      for (auto& p : c->parts) order_first(p, v);
+      const std::string place = discourse_detail::clause_place(a, v);
+      std::vector<Meaning> later;
+      for (const auto& p : c->parts)
+        if (place.empty() || discourse_detail::clause_place(p, v) == place) later.push_back(p);
+      // Every goal of the later clauses after A; the clauses keep their own shape beside.
+      if (!later.empty()) {
+        Meaning after_a =
+            later.size() == 1 ? std::move(later.front()) : Meaning(Shape::all, std::move(later));
+        c->parts.emplace_back(Shape::order, std::vector<Meaning>{std::move(a), std::move(after_a)});
+      } else {
+        c->parts.push_back(std::move(a));
+      }
       return;
     }
   }
-  for (auto& p : c->parts) order_first(p);
+  for (auto& p : c->parts) order_first(p, v);
 }
 
 /// Every pass, in order; returns the goals of the person's own part (`set_aside_own_part`).
@@ -507,7 +533,7 @@ inline std::vector<std::string> resolve_discourse(Meaning& m, const Vocabulary& 
   repeat_likewise(m, v);
   std::vector<std::string> own = set_aside_own_part(m);
   order_last(m);
-  order_first(m);
+  order_first(m, v);
   return own;
 }
 

@@ -206,6 +206,10 @@ inline constexpr FunctionWord function_words[] = {
     {"finally", Term::then},
     {"thn", Term::then},
     {"once that is done", Term::then},
+    {"after that is done", Term::then},
+    {"after that has been done", Term::then},
+    {"after it is done", Term::then},
+    {"after it has been done", Term::then},
     {"once that has been done", Term::then},
     {"when that is done", Term::then},
     {"once done", Term::then},
@@ -243,6 +247,10 @@ inline constexpr FunctionWord function_words[] = {
     {"until it has been done", Term::until_done},
     {"until that is finished", Term::until_done},
     {"until done", Term::until_done},
+    {"till that is done", Term::until_done},
+    {"till that has been done", Term::until_done},
+    {"till it is done", Term::until_done},
+    {"till then", Term::until_done},
     {"before that is done", Term::until_done},
     {"before that has been done", Term::until_done},
     {"before that is finished", Term::until_done},
@@ -356,6 +364,7 @@ inline constexpr FunctionWord function_words[] = {
     {"prior to", Term::before},
     {"ahead of", Term::before},
     {"b4", Term::before},
+    {"b 4", Term::before},
     {"sooner than", Term::before},
     {"after", Term::after},
     {"after having", Term::after},
@@ -674,6 +683,10 @@ inline constexpr FunctionWord function_words[] = {
     {"i do not mind", Term::filler},
     {"i do not care", Term::filler},
     {"if that makes sense", Term::filler},
+    {"it does matter", Term::filler},
+    {"the order does matter", Term::filler},
+    {"the order matters", Term::filler},
+    {"order matters", Term::filler},
     {"would you", Term::filler},
     {"could you", Term::filler},
     {"will you", Term::filler},
@@ -745,6 +758,15 @@ inline constexpr std::string_view filler_words =
     "us|we|me|my|mine|yourself|yourselves|some|of|for|with|up|down|out|too|as|"
     "well|away|quickly|carefully|properly|teh|pls|plz|thx|u|ya|ur|sec|chance|good|quick|proper|"
     "thorough|nice|little";
+
+/// Short words commonly mistyped, too short for the one-edit corrector ("teh" for "the"), or
+/// one edit from two words it knows ("evry": "every" and "very").
+struct Typo {
+  std::string_view typo, word;
+};
+inline constexpr Typo typos[] = {{"teh", "the"},   {"hte", "the"},   {"evry", "every"},
+                                 {"adn", "and"},   {"nad", "and"},   {"taht", "that"},
+                                 {"wiht", "with"}, {"jsut", "just"}, {"fo", "of"}};
 
 /// The cost of skipping a word: filler, a known word the parse did not use, an unknown word.
 inline constexpr double skip_filler = 0.3;

@@ -197,6 +197,44 @@ inline VocabularyIndex build_vocabulary_index(const Vocabulary& vocabulary) {
       }
     }
   }
+  // The household synonyms of a place or an object ("the mug" for `cup`), when no entry of
+  // the vocabulary is named by them; and the things tasks are done to ("flowers" of
+  // `water_flowers`), for "water the balcony flowers".
+  for (const auto& e : vocabulary.entries()) {
+    if (e.kind == EntryKind::task) {
+      // The thing by its lemma and by the words of the name after the verb ("plants" and
+      // "flowers" of `water_flowers`); the edge names the task.
+      std::vector<std::string> things;
+      if (!e.thing.empty()) things.push_back(e.thing);
+      const auto w = detail::vocabulary::name_words(e.name);
+      if (w.size() >= 2 && w.front() == e.verb && e.place.empty()) {
+        std::string rest;
+        for (std::size_t k = 1; k < w.size(); ++k) rest += (rest.empty() ? "" : " ") + w[k];
+        things.push_back(rest);
+      }
+      for (const auto& t : things) {
+        vocab.add(t, Term::thing, e.name);
+        vocab.add("the " + t, Term::thing, e.name);
+      }
+      continue;
+    }
+    std::string said;
+    for (const auto& w : detail::vocabulary::name_words(e.name))
+      said += (said.empty() ? "" : " ") + w;
+    for (auto group : detail::household::noun_synonyms) {
+      const auto words = detail::vocabulary::alternatives(group);
+      if (std::find(words.begin(), words.end(), said) == words.end()) continue;
+      for (auto other : words) {
+        if (other == said) continue;
+        std::string name(other);
+        std::replace(name.begin(), name.end(), ' ', '_');
+        if (vocabulary.find(name) != nullptr) continue;
+        const Term t = e.kind == EntryKind::object ? Term::object : Term::place;
+        vocab.add(other, t, e.name);
+        vocab.add("the " + std::string(other), t, e.name);
+      }
+    }
+  }
   // Generic nouns of places for quantifiers ("all the rooms" of a flat with a bedroom).
   for (const char* g : {"room", "area", "place", "space", "spot"})
     if (nouns.insert(g).second) {
@@ -228,6 +266,22 @@ inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
   using reader_detail::PhraseIndex;
   Lexed lx;
   lx.words = detail::split_words(text);
+  for (auto& w : lx.words)
+    for (const auto& t : typos)
+      if (w.text == t.typo) w.text = std::string(t.word);
+  // "its", "thats" written for "it's", "that's" ("until its done").
+  {
+    std::vector<detail::Word> expanded;
+    for (auto& w : lx.words) {
+      if (w.text == "its" || w.text == "thats") {
+        expanded.push_back({w.text.substr(0, w.text.size() - 1), w.column});
+        expanded.push_back({"is", w.column});
+      } else {
+        expanded.push_back(std::move(w));
+      }
+    }
+    lx.words = std::move(expanded);
+  }
   const std::size_t n = lx.words.size();
   const reader_detail::VocabularyIndex& vx = reader_detail::vocabulary_index(vocabulary);
   const PhraseIndex& vocab = vx.phrases;
@@ -389,7 +443,7 @@ inline bool opens_slot(const Lexed& lx, std::size_t word) {
     const auto t = static_cast<Term>(lx.edges[e].term);
     if (t == Term::to || t == Term::go || t == Term::carry || t == Term::drop || t == Term::enter ||
         t == Term::avoid || t == Term::task_verb || t == Term::pick || t == Term::avoiding ||
-        t == Term::general_verb || t == Term::and_)
+        t == Term::general_verb || t == Term::and_ || t == Term::do_)
       return true;
   }
   return false;
@@ -433,8 +487,12 @@ inline std::optional<std::string> unread_marker(const Lexed& lx, std::size_t wor
     bool all_skipped = true;
     for (std::size_t k = x.from; k < x.to; ++k) all_skipped = all_skipped && skipped[k];
     switch (static_cast<Term>(x.term)) {
-      case Term::filler:
       case Term::fine:
+        // A release said whole and skipped drops nothing; one read in part ("you can go
+        // out there again" read as a visit) is no release.
+        if (all_skipped) return std::nullopt;
+        break;
+      case Term::filler:
       case Term::ever:  // emphasis of a prohibition: "not at any point", "at any time"
       case Term::but:   // a connective ("..., but on the way do not enter room 1")
         return std::nullopt;
@@ -473,6 +531,20 @@ inline std::optional<std::string> unread_marker(const Lexed& lx, std::size_t wor
     }
   }
   return marker;
+}
+
+/// Whether the number word `word` is in a longer phrase of a pronoun skipped whole ("that
+/// one": no count).
+inline bool in_skipped_phrase(const Lexed& lx, std::size_t word, const std::vector<bool>& skipped) {
+  for (const LexEdge& x : lx.edges) {
+    if (x.term != static_cast<int>(Term::pronoun) || x.to - x.from < 2 || x.from > word ||
+        word >= x.to)
+      continue;
+    bool all = true;
+    for (std::size_t k = x.from; k < x.to; ++k) all = all && skipped[k];
+    if (all) return true;
+  }
+  return false;
 }
 
 /// Whether `word` is in a phrase that carries nothing (`Term::filler`) skipped whole.
@@ -527,7 +599,8 @@ inline CommandReadings read_command(std::string_view text, const Vocabulary& voc
         if (in_skipped_filler(lx, s, is_skipped)) continue;
         for (std::size_t e = 0; e < lx.edges.size(); ++e) {
           const auto term = static_cast<Term>(lx.edges[e].term);
-          if (lx.edges[e].from == s && term == Term::number)
+          if (lx.edges[e].from == s && term == Term::number &&
+              !in_skipped_phrase(lx, s, is_skipped))
             throw Refusal{"the number is not read by any construction", s};
           // A task, place, object or task verb left unread: the reading would drop it.
           if (lx.edges[e].from <= s && s < lx.edges[e].to &&

@@ -504,10 +504,71 @@ inline Value passive_task(std::vector<Value>& k, const ActionContext& cx) {
   return v;
 }
 
+/// A task verb alone: a reference to the place said last ("mop before you vacuum").
+inline Value verb_bare(std::vector<Value>& k, const ActionContext&) {
+  Goal g;
+  g.ref = Reference::pronoun;
+  g.kind = EntryKind::task;
+  g.verb = k[0].text;
+  g.name = "it";
+  g.word = k[0].word;
+  return of(std::move(g), k[0].word);
+}
+
+/// verb + place + thing: the task of the thing (its edge names it), when the verb is its own.
+inline Value verb_thing(std::vector<Value>& k, const ActionContext& cx) {
+  const VocabularyEntry* e = cx.vocabulary.find(k[2].text);
+  if (e == nullptr || e->verb != k[0].text)
+    throw Refusal{"no task \"" + k[0].text + "\" of " + k[2].text + " in the vocabulary",
+                  k[2].word};
+  Goal g;
+  g.kind = EntryKind::task;
+  g.name = e->name;
+  g.word = k[0].word;
+  return of(std::move(g), k[0].word);
+}
+
+/// task + at + place: the task, when it is not one of another place.
+inline Value task_at_place(std::vector<Value>& k, const ActionContext& cx) {
+  const VocabularyEntry* e = cx.vocabulary.find(k[0].meaning.goal()->name);
+  const std::string& place = k[2].meaning.goal()->name;
+  if (e != nullptr && !e->place.empty() && e->place != place)
+    throw Refusal{e->name + " is not done at " + place, k[2].word};
+  return std::move(k[0]);
+}
+
+/// quantifier + "all" + number ("every room, all four"): the number of the quantifier.
+inline Value quantifier_count(std::vector<Value>& k, const ActionContext&) {
+  Value v = std::move(k[0]);
+  v.meaning.goal()->count = k[2].number;
+  return v;
+}
+
 /// carry + objects + a pronoun of a place ("take the ladder there as well").
 inline Value deliver_there(std::vector<Value>& k, const ActionContext& cx) {
   k.back().meaning.goal()->kind = EntryKind::place;
   return deliver(k, cx);
+}
+
+/// The clauses, and each task of theirs wanted as well (not the places kept out of, nor what
+/// a reaction does only when its trigger happens).
+inline Value all_wanted(std::vector<Value>& k, const ActionContext& cx) {
+  Value v = std::move(k.front());
+  std::vector<Meaning> wanted{v.meaning};
+  auto walk = [&](auto&& self, const Meaning& m) -> void {
+    if (const Goal* g = m.goal()) {
+      const VocabularyEntry* e = cx.vocabulary.find(g->name);
+      if ((e != nullptr && e->kind == EntryKind::task) || g->kind == EntryKind::task)
+        wanted.emplace_back(*g);
+      return;
+    }
+    const Compound& c = *m.compound();
+    if (c.shape == Shape::reaction || c.shape == Shape::condition) return;  // only if it happens
+    for (const auto& p : c.parts) self(self, p);
+  };
+  walk(walk, v.meaning);
+  v.meaning = Meaning(Shape::all, std::move(wanted));
+  return v;
 }
 
 /// The largest count a command reads ("vacuum room 3 at least 100 times").
@@ -574,6 +635,20 @@ inline const std::vector<Rule>& command_rules() {
        0,
        a::join<Shape::sequence>},
       // "and once they are all done, C": C after everything before.
+      // "..., and yes, I need both done": every task said before is wanted, also the ones
+      // said only as kept back ("don't do the dishes until the trash has gone out").
+      {"all-wanted", N::clauses, {N::clauses, T::set_ref, T::done}, 0.1, a::all_wanted},
+      // "..., and then, only once both of those are done, C": C not before any of them.
+      {"only-once-all-done",
+       N::clauses,
+       {N::clauses, T::then, T::only, T::once, T::set_ref, T::be, T::done, N::clause},
+       0,
+       a::wrap<Shape::order>},
+      {"then-once-all-done",
+       N::clauses,
+       {N::clauses, T::then, T::once, T::set_ref, T::be, T::done, N::clause},
+       0,
+       a::join<Shape::sequence>},
       {"once-all-done",
        N::clauses,
        {N::clauses, T::once, T::set_ref, T::done, N::clause},
@@ -590,6 +665,18 @@ inline const std::vector<Rule>& command_rules() {
        0,
        a::join<Shape::sequence>},
       // "..., and room 2 afterwards": the clause after the ones before.
+      // "A first, and then B afterwards": the same order said twice.
+      {"then-afterwards",
+       N::clauses,
+       {N::clauses, T::then, N::clause, T::afterwards},
+       0.1,
+       a::join<Shape::sequence>},
+      // "..., and B only after that": B not before the clauses said before it.
+      {"only-after-that",
+       N::clauses,
+       {N::clauses, T::and_, N::action, T::only, T::then},
+       0,
+       a::wrap<Shape::order>},
       {"and-afterwards",
        N::clauses,
        {N::clauses, T::and_, N::clause, T::afterwards},
@@ -665,11 +752,65 @@ inline const std::vector<Rule>& command_rules() {
        {N::action, T::only, T::after, N::action},
        0,
        a::join_reversed<Shape::order>},
+      // "wash the car, but only after you have swept the driveway", "iron the shirts, but not
+      // until you have fed the cat": the first not before the second.
+      {"only-once",
+       N::clause,
+       {N::action, T::only, T::once, N::action},
+       0,
+       a::join_reversed<Shape::order>},
+      {"only-once-both",
+       N::clause,
+       {N::action, T::only, T::once, T::quantifier, N::group},
+       0,
+       a::join_reversed<Shape::order>},
+      {"not-before-after",
+       N::clause,
+       {N::action, T::not_, T::before, N::action},
+       0.1,
+       a::join_reversed<Shape::order>},
+      {"but-only-after",
+       N::clause,
+       {N::action, T::but, T::only, T::after, N::action},
+       0,
+       a::join_reversed<Shape::order>},
+      {"but-not-until",
+       N::clause,
+       {N::action, T::but, T::not_, T::until, N::action},
+       0,
+       a::join_reversed<Shape::order>},
+      {"but-not-before",
+       N::clause,
+       {N::action, T::but, T::not_, T::before, N::action},
+       0,
+       a::join_reversed<Shape::order>},
+      {"not-until-after",
+       N::clause,
+       {N::action, T::not_, T::until, N::action},
+       0.1,
+       a::join_reversed<Shape::order>},
+      // "not the dusting before the vacuuming": the first kept until the second is done.
+      {"not-x-before",
+       N::clause,
+       {T::not_, N::action, T::before, N::action},
+       0,
+       a::wrap<Shape::avoid_until>},
       {"after-first", N::clause, {T::after, N::action, N::response}, 0.1, a::join<Shape::sequence>},
       {"once-first", N::clause, {T::once, N::action, N::response}, 0.1, a::join<Shape::sequence>},
       {"if", N::clause, {T::if_, N::action, N::response}, 0.1, a::wrap<Shape::reaction>},
       {"if-once", N::clause, {T::if_, N::action, N::response}, 0.4, a::wrap<Shape::condition>},
       {"whenever", N::clause, {T::whenever, N::action, N::response}, 0.1, a::wrap<Shape::reaction>},
+      // "if you go into the hall, then water the plants": the same reaction.
+      {"if-then",
+       N::clause,
+       {T::if_, N::action, T::then, N::response},
+       0.1,
+       a::wrap<Shape::reaction>},
+      {"whenever-then",
+       N::clause,
+       {T::whenever, N::action, T::then, N::response},
+       0.1,
+       a::wrap<Shape::reaction>},
       {"avoid", N::clause, {T::avoid, N::places}, 0, a::wrap<Shape::avoid>},
       {"never-enter", N::clause, {T::never, T::enter, N::places}, 0, a::wrap<Shape::avoid>},
       {"never-do", N::clause, {T::never, N::action}, 0.1, a::wrap<Shape::avoid>},
@@ -689,6 +830,8 @@ inline const std::vector<Rule>& command_rules() {
        0,
        a::wrap<Shape::avoid_until>},
       {"last", N::clause, {N::action, T::last}, 0.1, a::wrap<Shape::last>},
+      // "do the dishes last, after both of those": the same "last", said twice.
+      {"last-after", N::clause, {N::action, T::last, T::then}, 0.1, a::wrap<Shape::last>},
       // "do the dishes last, once all of those are finished": the same "last", said twice.
       {"last-once-all-done",
        N::clause,
@@ -739,12 +882,31 @@ inline const std::vector<Rule>& command_rules() {
       {"task", N::action, {T::task}, 0, a::pass},
       {"do-task", N::action, {T::do_, T::task}, 0, a::pass},
       {"verb-places", N::action, {T::task_verb, N::many}, 0.1, a::verb_places},
+      // verb + one place when the vocabulary's phrase is not said as it is ("hoover the
+      // lounge", a word between).
+      {"verb-place", N::action, {T::task_verb, T::place}, 0.5, a::verb_places},
       {"general-verb-place", N::action, {T::general_verb, T::place}, 0.1, a::verb_places},
       {"verb-pronoun", N::action, {T::task_verb, T::pronoun}, 0.1, a::verb_reference},
       {"verb-quantifier", N::action, {T::task_verb, N::quant}, 0.1, a::verb_reference},
       {"passive", N::action, {T::place, T::be, T::task_verb}, 0.1, a::passive},
       {"passive-pronoun", N::action, {T::pronoun, T::be, T::task_verb}, 0.2, a::passive_reference},
+      // "every room except room 2 needs vacuuming": the verb of each place of a quantifier.
+      {"passive-quantifier", N::action, {N::quant, T::be, T::task_verb}, 0.1, a::passive_reference},
+      {"passive-quantifier-verbs",
+       N::action,
+       {N::quant, T::be, N::verbs},
+       0.1,
+       a::passive_reference_verbs},
       {"passive-task", N::action, {T::task, T::be, T::task_verb}, 0.1, a::passive_task},
+      {"passive-many", N::action, {N::many, T::be, T::task_verb}, 0.1, a::passive},
+      // A task verb alone ("don't dust before vacuuming"): the verb at the place said last.
+      {"verb-bare", N::action, {T::task_verb}, 0.5, a::verb_bare},
+      // "water the balcony flowers": the verb's task of the thing (the place said with it);
+      // "water the flowers on the balcony": the task, at that place.
+      {"verb-place-thing", N::action, {T::task_verb, T::place, T::thing}, 0.2, a::verb_thing},
+      {"task-at-place", N::action, {T::task, T::to, T::place}, 0.3, a::task_at_place},
+      // "every room, all four": the number said again, checked.
+      {"quant-all-n", N::quant, {N::quant, T::quantifier, T::number}, 0.1, a::quantifier_count},
       {"participle-task", N::action, {T::task, T::task_verb}, 0.3, a::passive_task},
       {"participle", N::action, {T::place, T::task_verb}, 0.3, a::participle},
       // Task verbs said together, of one place, a quantifier or a reference.
@@ -811,6 +973,12 @@ inline const std::vector<Rule>& command_rules() {
       {"numbers-comma", N::numbers, {N::numbers, T::comma, T::number}, 0, a::numbers},
       {"object", N::objects, {T::object}, 0, a::pass},
       {"objects-and", N::objects, {N::objects, T::and_, T::object}, 0, a::join<Shape::all>},
+      {"objects-comma", N::objects, {N::objects, T::comma, T::object}, 0.1, a::join<Shape::all>},
+      {"objects-comma-and",
+       N::objects,
+       {N::objects, T::comma, T::and_, T::object},
+       0,
+       a::join<Shape::all>},
       {"every", N::quant, {T::quantifier, T::place_noun}, 0, a::quantify},
       {"all-n", N::quant, {T::quantifier, T::number, T::place_noun}, 0, a::quantify},
       {"except", N::quant, {N::quant, T::except, N::places}, 0, a::except},
