@@ -468,6 +468,9 @@ TEST_CASE("Grammar: wrong answers of issue 12 are right or clear refusals",
   CHECK(same(command(released), f("!kitchen U dishes")));
   // "do the" before a word that names nothing: refused, not read as a visit.
   CHECK_THROWS(command("mop room 4, then do the foo"));
+  // An emphasis read in part is refused: "after" of "before, during or after" orders nothing.
+  CHECK_THROWS(
+      command("Mop room 4, and don't go into room 3 at any time, before, during or after"));
   // A list continued by a word that names nothing: refused, not shortened.
   CHECK_THROWS_WITH(command("take the book and the post to desk a"), Catch::Contains("\"post\""));
 }

@@ -488,13 +488,14 @@ inline std::optional<std::string> unread_marker(const Lexed& lx, std::size_t wor
     for (std::size_t k = x.from; k < x.to; ++k) all_skipped = all_skipped && skipped[k];
     switch (static_cast<Term>(x.term)) {
       case Term::fine:
-        // A release said whole and skipped drops nothing; one read in part ("you can go
-        // out there again" read as a visit) is no release.
+      case Term::ever:  // emphasis of a prohibition: "not at any point", "at any time"
+        // A release or an emphasis said whole and skipped drops nothing; one read in part
+        // ("you can go out there again" read as a visit, "before, during or after" read as
+        // "afterwards") is neither.
         if (all_skipped) return std::nullopt;
         break;
       case Term::filler:
-      case Term::ever:  // emphasis of a prohibition: "not at any point", "at any time"
-      case Term::but:   // a connective ("..., but on the way do not enter room 1")
+      case Term::but:  // a connective ("..., but on the way do not enter room 1")
         return std::nullopt;
       case Term::on_the_way:
       case Term::until_done:
