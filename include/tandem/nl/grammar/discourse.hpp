@@ -15,6 +15,8 @@
 /// 4. `set_aside_own_part`: the person's own part ("I will clean them myself") leaves the
 ///    meaning, once its references are resolved; the reading lists its goals.
 /// 5. `order_last`: "do A last" puts A after every other goal of the command.
+/// 6. `order_first`: "do A first" said beside other clauses puts A before each of them (as
+///    "A before B": `!b U a`); in a sequence it is where it is said.
 ///
 /// Each pass throws `Refusal` (with the word it is about) when the text gives it nothing to
 /// resolve with.
@@ -169,6 +171,22 @@ inline void resolve_mentions(Meaning& m, const Vocabulary& v) {
     if (last_quantifier != nullptr) {
       g->noun = bound_marker;
       continue;
+    }
+    if (g->kind == EntryKind::task && !g->verb.empty()) {
+      // A verb of one task alone in the vocabulary ("rake" of `rake_leaves`): that task, when
+      // no place said before has one of the verb.
+      bool at_last = false;
+      for (const auto& p : last_places) at_last = at_last || !tasks_of(v, g->verb, p).empty();
+      std::vector<std::string> only;
+      for (const auto& e : v.entries())
+        if (e.kind == EntryKind::task && e.verb == g->verb) only.push_back(e.name);
+      if (!at_last && only.size() == 1) {
+        Goal r = *g;
+        r.ref = Reference::name;
+        r.name = only.front();
+        resolved[g] = {r};
+        continue;
+      }
     }
     if (last_places.empty())
       throw Refusal{"the pronoun names no place or task said before it", g->word};
@@ -353,9 +371,17 @@ inline void repeat_likewise(Meaning& m, const Vocabulary& v) {
     std::size_t word = 0;
     for_each_goal(part, [&word](const Goal& g) { word = g.word; });
     if (i == 0) throw Refusal{"\"the same\" repeats nothing said before it", word};
-    const Meaning& before = c->parts[i - 1];
-    const std::string from = clause_place(before, v);
+    const std::string from = clause_place(c->parts[i - 1], v);
     if (from.empty()) throw Refusal{"the clause before \"the same\" names no place", word};
+    // The clauses before it about the same place, all of them ("room 1 needs vacuuming and
+    // mopping; do not mop it until it has been vacuumed. Likewise for room 3").
+    std::size_t first = i - 1;
+    while (first > 0 && !c->parts[first - 1].is(Shape::likewise) &&
+           clause_place(c->parts[first - 1], v) == from)
+      --first;
+    std::vector<Meaning> run(c->parts.begin() + static_cast<std::ptrdiff_t>(first),
+                             c->parts.begin() + static_cast<std::ptrdiff_t>(i));
+    const Meaning before = run.size() == 1 ? run.front() : Meaning(Shape::all, std::move(run));
     std::vector<Meaning> copies;
     for_each_goal(part,
                   [&](const Goal& g) { copies.push_back(moved(before, from, g.name, v, g.word)); });
@@ -458,6 +484,48 @@ inline std::vector<std::string> set_aside_own_part(Meaning& m) {
   return own;
 }
 
+/// Pass 6 (see the file comment). A first task of a place goes before the clauses about that
+/// place ("vacuum room 3 and mop it, the vacuuming first; the same for room 4"), one without
+/// a place before every other clause.
+inline void order_first(Meaning& m, const Vocabulary& v) {
+  Compound* c = m.compound();
+  if (c == nullptr) return;
+  if (c->shape == Shape::first) {
+    Meaning inner = std::move(c->parts[0]);
+    m = std::move(inner);
+    order_first(m, v);
+    return;
+  }
+  if (c->shape == Shape::all && c->parts.size() > 1) {
+    std::size_t firsts = 0, at = 0;
+    for (std::size_t i = 0; i < c->parts.size(); ++i)
+      if (c->parts[i].is(Shape::first)) {
+        ++firsts;
+        at = i;
+      }
+    if (firsts == 1) {
+      Meaning a = std::move(c->parts[at].compound()->parts[0]);
+      c->parts.erase(c->parts.begin() + static_cast<std::ptrdiff_t>(at));
+      order_first(a, v);
+      for (auto& p : c->parts) order_first(p, v);
+      const std::string place = discourse_detail::clause_place(a, v);
+      std::vector<Meaning> later;
+      for (const auto& p : c->parts)
+        if (place.empty() || discourse_detail::clause_place(p, v) == place) later.push_back(p);
+      // Every goal of the later clauses after A; the clauses keep their own shape beside.
+      if (!later.empty()) {
+        Meaning after_a =
+            later.size() == 1 ? std::move(later.front()) : Meaning(Shape::all, std::move(later));
+        c->parts.emplace_back(Shape::order, std::vector<Meaning>{std::move(a), std::move(after_a)});
+      } else {
+        c->parts.push_back(std::move(a));
+      }
+      return;
+    }
+  }
+  for (auto& p : c->parts) order_first(p, v);
+}
+
 /// Every pass, in order; returns the goals of the person's own part (`set_aside_own_part`).
 inline std::vector<std::string> resolve_discourse(Meaning& m, const Vocabulary& v) {
   resolve_mentions(m, v);
@@ -465,6 +533,7 @@ inline std::vector<std::string> resolve_discourse(Meaning& m, const Vocabulary& 
   repeat_likewise(m, v);
   std::vector<std::string> own = set_aside_own_part(m);
   order_last(m);
+  order_first(m, v);
   return own;
 }
 

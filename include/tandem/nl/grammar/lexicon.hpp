@@ -78,6 +78,11 @@ enum class Term : std::uint8_t {
   general_verb,  ///< a verb naming other verbs' tasks: "clean" (household `general_verbs`)
   afterwards,    ///< afterwards, after that, later: "vacuum it afterwards" after a trigger
   may,           ///< a permission, not a task: "you can", "you may" (no rule reads it yet)
+  times,         ///< "times" after a number ("3 times")
+  count_word,    ///< a count in one word: "twice", "thrice" (household `count_words`)
+  at_least,      ///< at least, a minimum of, no fewer than (before a count); or more (after)
+  at_most,       ///< at most, exactly, no more than: a bound no rule reads (refused, not dropped)
+  repeat,        ///< repeatedly, again and again, over and over: `G F a`
   count_,        ///< number of terms
 };
 
@@ -127,6 +132,7 @@ inline constexpr FunctionWord function_words[] = {
     {"return", Term::carry, true},
     {"grab", Term::pick, true},
     {"pick up", Term::pick, true},
+    {"pick", Term::pick, true},  // "pick it up": the particle after the object
     {"fetch", Term::pick, true},
     {"get", Term::pick, true},
     {"collect", Term::pick, true},
@@ -200,6 +206,10 @@ inline constexpr FunctionWord function_words[] = {
     {"finally", Term::then},
     {"thn", Term::then},
     {"once that is done", Term::then},
+    {"after that is done", Term::then},
+    {"after that has been done", Term::then},
+    {"after it is done", Term::then},
+    {"after it has been done", Term::then},
     {"once that has been done", Term::then},
     {"when that is done", Term::then},
     {"once done", Term::then},
@@ -237,6 +247,10 @@ inline constexpr FunctionWord function_words[] = {
     {"until it has been done", Term::until_done},
     {"until that is finished", Term::until_done},
     {"until done", Term::until_done},
+    {"till that is done", Term::until_done},
+    {"till that has been done", Term::until_done},
+    {"till it is done", Term::until_done},
+    {"till then", Term::until_done},
     {"before that is done", Term::until_done},
     {"before that has been done", Term::until_done},
     {"before that is finished", Term::until_done},
@@ -350,6 +364,7 @@ inline constexpr FunctionWord function_words[] = {
     {"prior to", Term::before},
     {"ahead of", Term::before},
     {"b4", Term::before},
+    {"b 4", Term::before},
     {"sooner than", Term::before},
     {"after", Term::after},
     {"after having", Term::after},
@@ -449,6 +464,38 @@ inline constexpr FunctionWord function_words[] = {
     {"at no point", Term::ever},
     {"not before , not during , not after", Term::ever},
     {"not before , during or after", Term::ever},
+
+    // Counts ("vacuum room 3 twice", "at least 3 times") and repetition.
+    {"times", Term::times},
+    {"at least", Term::at_least},
+    {"a minimum of", Term::at_least},
+    {"no fewer than", Term::at_least},
+    {"no less than", Term::at_least},
+    {"not less than", Term::at_least},
+    {"at most", Term::at_most},
+    {"at the most", Term::at_most},
+    {"exactly", Term::at_most},
+    {"no more than", Term::at_most},
+    {"not more than", Term::at_most},
+    {"a maximum of", Term::at_most},
+    {"or more", Term::at_least},
+    {"or fewer", Term::at_most},
+    {"or less", Term::at_most},
+    {"repeatedly", Term::repeat},
+    {"again and again", Term::repeat},
+    {"over and over", Term::repeat},
+    {"over and over again", Term::repeat},
+    {"time and again", Term::repeat},
+    {"time after time", Term::repeat},
+    {"again and again , forever", Term::repeat},
+    {"again and again forever", Term::repeat},
+    {"continually", Term::repeat},
+    {"continuously", Term::repeat},
+    {"constantly", Term::repeat},
+    {"all the time", Term::ever},
+    {"at all times", Term::ever},
+    {"forever", Term::ever},
+    {"for ever", Term::ever},
 
     // References.
     {"it", Term::pronoun},
@@ -619,6 +666,13 @@ inline constexpr FunctionWord function_words[] = {
     {"when you get a moment", Term::filler},
     {"when you have a moment", Term::filler},
     {"when you can", Term::filler},
+    {"when you get the chance", Term::filler},
+    {"when you have the chance", Term::filler},
+    {"when you have a chance", Term::filler},
+    {"when you have time", Term::filler},
+    {"when you get time", Term::filler},
+    {"when you have a minute", Term::filler},
+    {"when you get a minute", Term::filler},
     {"if you can", Term::filler},
     {"if you could", Term::filler},
     {"if you do not mind", Term::filler},
@@ -629,6 +683,10 @@ inline constexpr FunctionWord function_words[] = {
     {"i do not mind", Term::filler},
     {"i do not care", Term::filler},
     {"if that makes sense", Term::filler},
+    {"it does matter", Term::filler},
+    {"the order does matter", Term::filler},
+    {"the order matters", Term::filler},
+    {"order matters", Term::filler},
     {"would you", Term::filler},
     {"could you", Term::filler},
     {"will you", Term::filler},
@@ -698,7 +756,17 @@ inline constexpr std::string_view filler_words =
     "sure|go|ahead|just|also|now|have|has|had|done|finished|so|that|this|"
     "these|those|should|must|and|ok|okay|hey|thanks|thank|by|way|be|been|being|is|are|let|"
     "us|we|me|my|mine|yourself|yourselves|some|of|for|with|up|down|out|too|as|"
-    "well|away|quickly|carefully|properly|teh|pls|plz|thx|u|ya|ur|sec|chance";
+    "well|away|quickly|carefully|properly|teh|pls|plz|thx|u|ya|ur|sec|chance|good|quick|proper|"
+    "thorough|nice|little";
+
+/// Short words commonly mistyped, too short for the one-edit corrector ("teh" for "the"), or
+/// one edit from two words it knows ("evry": "every" and "very").
+struct Typo {
+  std::string_view typo, word;
+};
+inline constexpr Typo typos[] = {{"teh", "the"},   {"hte", "the"},   {"evry", "every"},
+                                 {"adn", "and"},   {"nad", "and"},   {"taht", "that"},
+                                 {"wiht", "with"}, {"jsut", "just"}, {"fo", "of"}};
 
 /// The cost of skipping a word: filler, a known word the parse did not use, an unknown word.
 inline constexpr double skip_filler = 0.3;

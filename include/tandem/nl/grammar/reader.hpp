@@ -20,6 +20,7 @@
 #include <vector>
 
 #include <tandem/ltl/formula.hpp>
+#include <tandem/nl/detail/english_words.hpp>
 #include <tandem/nl/detail/household_lexicon.hpp>
 #include <tandem/nl/detail/inflect.hpp>
 #include <tandem/nl/detail/offline_text.hpp>
@@ -145,9 +146,13 @@ inline bool is_filler(const std::string& w) {
   return std::find(fillers.begin(), fillers.end(), w) != fillers.end();
 }
 
-/// A word of English the lexicons know (the older reader's lexicon, the household nouns and
-/// number words): never read as a misspelling of another.
+/// A word of English (WordNet's common words and their inflections, the older reader's
+/// lexicon, the household nouns, number and count words): never read as a misspelling of
+/// another ("bits" is not "bins", "putting" not "cutting").
 inline bool is_real_word(const std::string& w) {
+  if (detail::english::is_english(w)) return true;
+  for (const auto& c : detail::household::count_words)
+    if (c.word == w) return true;
   if (detail::command_lexicon().known_words.count(w) != 0 ||
       detail::preference_lexicon().known_words.count(w) != 0)
     return true;
@@ -192,6 +197,44 @@ inline VocabularyIndex build_vocabulary_index(const Vocabulary& vocabulary) {
       }
     }
   }
+  // The household synonyms of a place or an object ("the mug" for `cup`), when no entry of
+  // the vocabulary is named by them; and the things tasks are done to ("flowers" of
+  // `water_flowers`), for "water the balcony flowers".
+  for (const auto& e : vocabulary.entries()) {
+    if (e.kind == EntryKind::task) {
+      // The thing by its lemma and by the words of the name after the verb ("plants" and
+      // "flowers" of `water_flowers`); the edge names the task.
+      std::vector<std::string> things;
+      if (!e.thing.empty()) things.push_back(e.thing);
+      const auto w = detail::vocabulary::name_words(e.name);
+      if (w.size() >= 2 && w.front() == e.verb && e.place.empty()) {
+        std::string rest;
+        for (std::size_t k = 1; k < w.size(); ++k) rest += (rest.empty() ? "" : " ") + w[k];
+        things.push_back(rest);
+      }
+      for (const auto& t : things) {
+        vocab.add(t, Term::thing, e.name);
+        vocab.add("the " + t, Term::thing, e.name);
+      }
+      continue;
+    }
+    std::string said;
+    for (const auto& w : detail::vocabulary::name_words(e.name))
+      said += (said.empty() ? "" : " ") + w;
+    for (auto group : detail::household::noun_synonyms) {
+      const auto words = detail::vocabulary::alternatives(group);
+      if (std::find(words.begin(), words.end(), said) == words.end()) continue;
+      for (auto other : words) {
+        if (other == said) continue;
+        std::string name(other);
+        std::replace(name.begin(), name.end(), ' ', '_');
+        if (vocabulary.find(name) != nullptr) continue;
+        const Term t = e.kind == EntryKind::object ? Term::object : Term::place;
+        vocab.add(other, t, e.name);
+        vocab.add("the " + std::string(other), t, e.name);
+      }
+    }
+  }
   // Generic nouns of places for quantifiers ("all the rooms" of a flat with a bedroom).
   for (const char* g : {"room", "area", "place", "space", "spot"})
     if (nouns.insert(g).second) {
@@ -223,6 +266,22 @@ inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
   using reader_detail::PhraseIndex;
   Lexed lx;
   lx.words = detail::split_words(text);
+  for (auto& w : lx.words)
+    for (const auto& t : typos)
+      if (w.text == t.typo) w.text = std::string(t.word);
+  // "its", "thats" written for "it's", "that's" ("until its done").
+  {
+    std::vector<detail::Word> expanded;
+    for (auto& w : lx.words) {
+      if (w.text == "its" || w.text == "thats") {
+        expanded.push_back({w.text.substr(0, w.text.size() - 1), w.column});
+        expanded.push_back({"is", w.column});
+      } else {
+        expanded.push_back(std::move(w));
+      }
+    }
+    lx.words = std::move(expanded);
+  }
   const std::size_t n = lx.words.size();
   const reader_detail::VocabularyIndex& vx = reader_detail::vocabulary_index(vocabulary);
   const PhraseIndex& vocab = vx.phrases;
@@ -307,6 +366,13 @@ inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
       v.text = w;
       edge(i, i + 1, Term::number, std::move(v));
     }
+    for (const auto& c : detail::household::count_words)
+      if (w == c.word) {
+        Value v;
+        v.number = c.count;
+        v.text = w;
+        edge(i, i + 1, Term::count_word, std::move(v));
+      }
     if (reader_detail::is_filler(w)) {
       lx.skip[i] = skip_filler;
       lx.unknown[i] = false;
@@ -315,6 +381,23 @@ inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
                        ? 0.2
                        : skip_known;
     }
+  }
+  // "if" opening a phrase that carries nothing ("if you could pick it up") is no condition.
+  {
+    std::vector<bool> filler_at(n, false);
+    for (const auto& e : lx.edges)
+      if (e.term == static_cast<int>(Term::filler)) filler_at[e.from] = true;
+    std::size_t kept = 0;
+    for (std::size_t e = 0; e < lx.edges.size(); ++e) {
+      if (lx.edges[e].term == static_cast<int>(Term::if_) && filler_at[lx.edges[e].from]) continue;
+      if (kept != e) {
+        lx.edges[kept] = lx.edges[e];
+        lx.values[kept] = std::move(lx.values[e]);
+      }
+      ++kept;
+    }
+    lx.edges.resize(kept);
+    lx.values.resize(kept);
   }
   // The words of a phrase that carries nothing ("at some point", "for me") are filler.
   for (const auto& e : lx.edges)
@@ -360,7 +443,7 @@ inline bool opens_slot(const Lexed& lx, std::size_t word) {
     const auto t = static_cast<Term>(lx.edges[e].term);
     if (t == Term::to || t == Term::go || t == Term::carry || t == Term::drop || t == Term::enter ||
         t == Term::avoid || t == Term::task_verb || t == Term::pick || t == Term::avoiding ||
-        t == Term::general_verb)
+        t == Term::general_verb || t == Term::and_ || t == Term::do_)
       return true;
   }
   return false;
@@ -379,6 +462,18 @@ inline void check_own_part(const ParseTree& t) {
   for (const auto& k : t.kids) check_own_part(k);
 }
 
+/// Whether a word of order ("after", "then", "once", "when", "before", "if") starts at `word`.
+inline bool precedes_order(const Lexed& lx, std::size_t word) {
+  for (const LexEdge& x : lx.edges) {
+    if (x.from != word) continue;
+    const auto t = static_cast<Term>(x.term);
+    if (t == Term::after || t == Term::then || t == Term::once || t == Term::before ||
+        t == Term::if_ || t == Term::whenever)
+      return true;
+  }
+  return false;
+}
+
 /// A phrase that says how the tasks go together ("on the way", "until it is done", "before",
 /// "in that order") whose words a parse skipped, every one: the phrase, unless a word is
 /// also part of a phrase that carries nothing ("if you can"). A reading that drops such a
@@ -392,10 +487,15 @@ inline std::optional<std::string> unread_marker(const Lexed& lx, std::size_t wor
     bool all_skipped = true;
     for (std::size_t k = x.from; k < x.to; ++k) all_skipped = all_skipped && skipped[k];
     switch (static_cast<Term>(x.term)) {
-      case Term::filler:
       case Term::fine:
       case Term::ever:  // emphasis of a prohibition: "not at any point", "at any time"
-      case Term::but:   // a connective ("..., but on the way do not enter room 1")
+        // A release or an emphasis said whole and skipped drops nothing; one read in part
+        // ("you can go out there again" read as a visit, "before, during or after" read as
+        // "afterwards") is neither.
+        if (all_skipped) return std::nullopt;
+        break;
+      case Term::filler:
+      case Term::but:  // a connective ("..., but on the way do not enter room 1")
         return std::nullopt;
       case Term::on_the_way:
       case Term::until_done:
@@ -413,13 +513,50 @@ inline std::optional<std::string> unread_marker(const Lexed& lx, std::size_t wor
       case Term::in_order:
       case Term::then:
       case Term::may:
+      case Term::first:
+      case Term::once:
+      case Term::times:
+      case Term::count_word:
+      case Term::at_least:
+      case Term::at_most:
+      case Term::repeat:
         if (!marker && all_skipped) marker = span_words(lx.words, x.from, x.to);
+        break;
+      case Term::only:
+        // "only" matters before a word of order ("only after", "only then", "only once").
+        if (!marker && all_skipped && precedes_order(lx, x.to))
+          marker = span_words(lx.words, x.from, x.to);
         break;
       default:
         break;
     }
   }
   return marker;
+}
+
+/// Whether the number word `word` is in a longer phrase of a pronoun skipped whole ("that
+/// one": no count).
+inline bool in_skipped_phrase(const Lexed& lx, std::size_t word, const std::vector<bool>& skipped) {
+  for (const LexEdge& x : lx.edges) {
+    if (x.term != static_cast<int>(Term::pronoun) || x.to - x.from < 2 || x.from > word ||
+        word >= x.to)
+      continue;
+    bool all = true;
+    for (std::size_t k = x.from; k < x.to; ++k) all = all && skipped[k];
+    if (all) return true;
+  }
+  return false;
+}
+
+/// Whether `word` is in a phrase that carries nothing (`Term::filler`) skipped whole.
+inline bool in_skipped_filler(const Lexed& lx, std::size_t word, const std::vector<bool>& skipped) {
+  for (const LexEdge& x : lx.edges) {
+    if (x.term != static_cast<int>(Term::filler) || x.from > word || word >= x.to) continue;
+    bool all = true;
+    for (std::size_t k = x.from; k < x.to; ++k) all = all && skipped[k];
+    if (all) return true;
+  }
+  return false;
 }
 
 inline std::string where(const Lexed& lx, std::size_t word) {
@@ -458,9 +595,13 @@ inline CommandReadings read_command(std::string_view text, const Vocabulary& voc
           throw Refusal{"\"" + *marker + "\" is read by no construction here", s};
         if (lx.unknown[s] && opens_slot(lx, s))
           throw Refusal{"it is no place, task or object of the vocabulary", s};
+        // A word of a phrase that carries nothing, skipped whole ("make sure", "if that
+        // makes sense"), drops nothing.
+        if (in_skipped_filler(lx, s, is_skipped)) continue;
         for (std::size_t e = 0; e < lx.edges.size(); ++e) {
           const auto term = static_cast<Term>(lx.edges[e].term);
-          if (lx.edges[e].from == s && term == Term::number)
+          if (lx.edges[e].from == s && term == Term::number &&
+              !in_skipped_phrase(lx, s, is_skipped))
             throw Refusal{"the number is not read by any construction", s};
           // A task, place, object or task verb left unread: the reading would drop it.
           if (lx.edges[e].from <= s && s < lx.edges[e].to &&

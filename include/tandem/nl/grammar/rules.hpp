@@ -41,6 +41,8 @@ enum class Nt : int {
   quant,
   own,
   response,
+  count,
+  verbs,
 };
 
 /// A symbol of a rule: a terminal or a nonterminal.
@@ -67,6 +69,7 @@ struct Value {
   std::size_t word = 0;  ///< the first word
   bool has_meaning = false;
   std::vector<std::pair<int, std::size_t>> numbers;  ///< numbers and their words, in order
+  std::vector<std::string> verbs;  ///< task verbs said together ("dust and vacuum"), lemmas
 };
 
 /// What a rule's action may look at.
@@ -439,6 +442,169 @@ inline Value either(std::vector<Value>& k, const ActionContext& cx) {
   return listed(join<Shape::any>(k, cx));
 }
 
+/// Task verbs said together ("dust and vacuum", "sweep, mop and dust"): their lemmas.
+inline Value verb_list(std::vector<Value>& k, const ActionContext&) {
+  Value v;
+  v.word = k.front().word;
+  v.verbs = k.front().verbs.empty() ? std::vector<std::string>{k.front().text} : k.front().verbs;
+  v.verbs.push_back(k.back().text);
+  return v;
+}
+
+/// Each verb of a list done to what follows ("dust and vacuum the bedroom", "... all three
+/// rooms", "... it"): `single` reads one verb and its object.
+template <Value (*single)(std::vector<Value>&, const ActionContext&)>
+Value verbs_each(std::vector<Value>& k, const ActionContext& cx) {
+  std::vector<Meaning> parts;
+  for (const auto& verb : k[0].verbs) {
+    std::vector<Value> kids(2);
+    kids[0].text = verb;
+    kids[0].word = k[0].word;
+    kids[1] = k[1];
+    parts.push_back(single(kids, cx).meaning);
+  }
+  return of(Meaning(Shape::all, std::move(parts)), k[0].word);
+}
+
+/// place + verbs, said of the place ("room 1 needs vacuuming and mopping", "I would like
+/// room 4 vacuumed and mopped"): each verb's task there.
+inline Value passive_verbs(std::vector<Value>& k, const ActionContext& cx) {
+  std::vector<Value> kids{std::move(k.back()), std::move(k.front())};
+  return verbs_each<verb_places>(kids, cx);
+}
+
+/// pronoun + verbs ("it needs dusting and vacuuming").
+inline Value passive_reference_verbs(std::vector<Value>& k, const ActionContext& cx) {
+  std::vector<Value> kids{std::move(k.back()), std::move(k.front())};
+  return verbs_each<verb_reference>(kids, cx);
+}
+
+/// place + participle ("I would like room 4 mopped").
+inline Value participle(std::vector<Value>& k, const ActionContext& cx) {
+  std::vector<Value> kids{std::move(k.back()), std::move(k.front())};
+  return verb_places(kids, cx);
+}
+
+/// "give" + place or pronoun + verb as a noun ("give room 4 a hoover", "give it a hoover"):
+/// the verb done there (`single` reads the verb and the place or pronoun).
+template <Value (*single)(std::vector<Value>&, const ActionContext&)>
+Value given(std::vector<Value>& k, const ActionContext& cx) {
+  std::vector<Value> kids{std::move(k.back()), std::move(k[1])};
+  return single(kids, cx);
+}
+
+/// A task said of its thing, then done ("the car is washed", "the shirts get ironed"): the
+/// task, when the verb is its own (a task named by its thing alone takes any verb).
+inline Value passive_task(std::vector<Value>& k, const ActionContext& cx) {
+  Value v = std::move(k.front());
+  const std::string& verb = k.back().text;
+  const VocabularyEntry* e = cx.vocabulary.find(v.meaning.goal()->name);
+  if (e != nullptr && !e->verb.empty() && e->verb != verb)
+    throw Refusal{"\"" + verb + "\" is not how " + e->name + " is done", k.back().word};
+  return v;
+}
+
+/// A task verb alone: a reference to the place said last ("mop before you vacuum").
+inline Value verb_bare(std::vector<Value>& k, const ActionContext&) {
+  Goal g;
+  g.ref = Reference::pronoun;
+  g.kind = EntryKind::task;
+  g.verb = k[0].text;
+  g.name = "it";
+  g.word = k[0].word;
+  return of(std::move(g), k[0].word);
+}
+
+/// verb + place + thing: the task of the thing (its edge names it), when the verb is its own.
+inline Value verb_thing(std::vector<Value>& k, const ActionContext& cx) {
+  const VocabularyEntry* e = cx.vocabulary.find(k[2].text);
+  if (e == nullptr || e->verb != k[0].text)
+    throw Refusal{"no task \"" + k[0].text + "\" of " + k[2].text + " in the vocabulary",
+                  k[2].word};
+  Goal g;
+  g.kind = EntryKind::task;
+  g.name = e->name;
+  g.word = k[0].word;
+  return of(std::move(g), k[0].word);
+}
+
+/// task + at + place: the task, when it is not one of another place.
+inline Value task_at_place(std::vector<Value>& k, const ActionContext& cx) {
+  const VocabularyEntry* e = cx.vocabulary.find(k[0].meaning.goal()->name);
+  const std::string& place = k[2].meaning.goal()->name;
+  if (e != nullptr && !e->place.empty() && e->place != place)
+    throw Refusal{e->name + " is not done at " + place, k[2].word};
+  return std::move(k[0]);
+}
+
+/// quantifier + "all" + number ("every room, all four"): the number of the quantifier.
+inline Value quantifier_count(std::vector<Value>& k, const ActionContext&) {
+  Value v = std::move(k[0]);
+  v.meaning.goal()->count = k[2].number;
+  return v;
+}
+
+/// carry + objects + a pronoun of a place ("take the ladder there as well").
+inline Value deliver_there(std::vector<Value>& k, const ActionContext& cx) {
+  k.back().meaning.goal()->kind = EntryKind::place;
+  return deliver(k, cx);
+}
+
+/// The clauses, and each task of theirs wanted as well (not the places kept out of, nor what
+/// a reaction does only when its trigger happens).
+inline Value all_wanted(std::vector<Value>& k, const ActionContext& cx) {
+  Value v = std::move(k.front());
+  std::vector<Meaning> wanted{v.meaning};
+  auto walk = [&](auto&& self, const Meaning& m) -> void {
+    if (const Goal* g = m.goal()) {
+      const VocabularyEntry* e = cx.vocabulary.find(g->name);
+      if ((e != nullptr && e->kind == EntryKind::task) || g->kind == EntryKind::task)
+        wanted.emplace_back(*g);
+      return;
+    }
+    const Compound& c = *m.compound();
+    if (c.shape == Shape::reaction || c.shape == Shape::condition) return;  // only if it happens
+    for (const auto& p : c.parts) self(self, p);
+  };
+  walk(walk, v.meaning);
+  v.meaning = Meaning(Shape::all, std::move(wanted));
+  return v;
+}
+
+/// The largest count a command reads ("vacuum room 3 at least 100 times").
+inline constexpr int max_count = 100;
+
+/// A count: its number ("twice", "3 times", "at least 3 times"), checked.
+inline Value count_value(std::vector<Value>& k, const ActionContext&) {
+  Value v;
+  v.word = k.front().word;
+  for (const auto& x : k)
+    if (x.number >= 0) {
+      v.number = x.number;
+      v.word = x.word;
+    }
+  if (v.number < 1)
+    throw Refusal{"a count of " + std::to_string(v.number) + " times asks for nothing", v.word};
+  if (v.number > max_count)
+    throw Refusal{"the count " + std::to_string(v.number) + " is too large (at most " +
+                      std::to_string(max_count) + ")",
+                  v.word};
+  return v;
+}
+
+/// An action done a number of times: each of its goals at least that often. A count of a
+/// sequence or a condition ("vacuum room 1 then mop it twice") is refused, not guessed.
+inline Value count(std::vector<Value>& k, const ActionContext&) {
+  Meaning& m = k[0].meaning;
+  bool goals = m.goal() != nullptr || m.is(Shape::all);
+  if (const Compound* c = m.compound())
+    for (const auto& p : c->parts) goals = goals && p.goal() != nullptr;
+  if (!goals) throw Refusal{"a count of more than one task at a time is not read", k[1].word};
+  Meaning out(Shape::count, {std::move(m)});
+  out.compound()->count = k[1].number;
+  return of(std::move(out), k[0].word);
+}
+
 }  // namespace actions
 
 /// The rule table.
@@ -469,6 +635,20 @@ inline const std::vector<Rule>& command_rules() {
        0,
        a::join<Shape::sequence>},
       // "and once they are all done, C": C after everything before.
+      // "..., and yes, I need both done": every task said before is wanted, also the ones
+      // said only as kept back ("don't do the dishes until the trash has gone out").
+      {"all-wanted", N::clauses, {N::clauses, T::set_ref, T::done}, 0.1, a::all_wanted},
+      // "..., and then, only once both of those are done, C": C not before any of them.
+      {"only-once-all-done",
+       N::clauses,
+       {N::clauses, T::then, T::only, T::once, T::set_ref, T::be, T::done, N::clause},
+       0,
+       a::wrap<Shape::order>},
+      {"then-once-all-done",
+       N::clauses,
+       {N::clauses, T::then, T::once, T::set_ref, T::be, T::done, N::clause},
+       0,
+       a::join<Shape::sequence>},
       {"once-all-done",
        N::clauses,
        {N::clauses, T::once, T::set_ref, T::done, N::clause},
@@ -485,6 +665,18 @@ inline const std::vector<Rule>& command_rules() {
        0,
        a::join<Shape::sequence>},
       // "..., and room 2 afterwards": the clause after the ones before.
+      // "A first, and then B afterwards": the same order said twice.
+      {"then-afterwards",
+       N::clauses,
+       {N::clauses, T::then, N::clause, T::afterwards},
+       0.1,
+       a::join<Shape::sequence>},
+      // "..., and B only after that": B not before the clauses said before it.
+      {"only-after-that",
+       N::clauses,
+       {N::clauses, T::and_, N::action, T::only, T::then},
+       0,
+       a::wrap<Shape::order>},
       {"and-afterwards",
        N::clauses,
        {N::clauses, T::and_, N::clause, T::afterwards},
@@ -560,11 +752,65 @@ inline const std::vector<Rule>& command_rules() {
        {N::action, T::only, T::after, N::action},
        0,
        a::join_reversed<Shape::order>},
+      // "wash the car, but only after you have swept the driveway", "iron the shirts, but not
+      // until you have fed the cat": the first not before the second.
+      {"only-once",
+       N::clause,
+       {N::action, T::only, T::once, N::action},
+       0,
+       a::join_reversed<Shape::order>},
+      {"only-once-both",
+       N::clause,
+       {N::action, T::only, T::once, T::quantifier, N::group},
+       0,
+       a::join_reversed<Shape::order>},
+      {"not-before-after",
+       N::clause,
+       {N::action, T::not_, T::before, N::action},
+       0.1,
+       a::join_reversed<Shape::order>},
+      {"but-only-after",
+       N::clause,
+       {N::action, T::but, T::only, T::after, N::action},
+       0,
+       a::join_reversed<Shape::order>},
+      {"but-not-until",
+       N::clause,
+       {N::action, T::but, T::not_, T::until, N::action},
+       0,
+       a::join_reversed<Shape::order>},
+      {"but-not-before",
+       N::clause,
+       {N::action, T::but, T::not_, T::before, N::action},
+       0,
+       a::join_reversed<Shape::order>},
+      {"not-until-after",
+       N::clause,
+       {N::action, T::not_, T::until, N::action},
+       0.1,
+       a::join_reversed<Shape::order>},
+      // "not the dusting before the vacuuming": the first kept until the second is done.
+      {"not-x-before",
+       N::clause,
+       {T::not_, N::action, T::before, N::action},
+       0,
+       a::wrap<Shape::avoid_until>},
       {"after-first", N::clause, {T::after, N::action, N::response}, 0.1, a::join<Shape::sequence>},
       {"once-first", N::clause, {T::once, N::action, N::response}, 0.1, a::join<Shape::sequence>},
       {"if", N::clause, {T::if_, N::action, N::response}, 0.1, a::wrap<Shape::reaction>},
       {"if-once", N::clause, {T::if_, N::action, N::response}, 0.4, a::wrap<Shape::condition>},
       {"whenever", N::clause, {T::whenever, N::action, N::response}, 0.1, a::wrap<Shape::reaction>},
+      // "if you go into the hall, then water the plants": the same reaction.
+      {"if-then",
+       N::clause,
+       {T::if_, N::action, T::then, N::response},
+       0.1,
+       a::wrap<Shape::reaction>},
+      {"whenever-then",
+       N::clause,
+       {T::whenever, N::action, T::then, N::response},
+       0.1,
+       a::wrap<Shape::reaction>},
       {"avoid", N::clause, {T::avoid, N::places}, 0, a::wrap<Shape::avoid>},
       {"never-enter", N::clause, {T::never, T::enter, N::places}, 0, a::wrap<Shape::avoid>},
       {"never-do", N::clause, {T::never, N::action}, 0.1, a::wrap<Shape::avoid>},
@@ -584,14 +830,36 @@ inline const std::vector<Rule>& command_rules() {
        0,
        a::wrap<Shape::avoid_until>},
       {"last", N::clause, {N::action, T::last}, 0.1, a::wrap<Shape::last>},
+      // "do the dishes last, after both of those": the same "last", said twice.
+      {"last-after", N::clause, {N::action, T::last, T::then}, 0.1, a::wrap<Shape::last>},
+      // "do the dishes last, once all of those are finished": the same "last", said twice.
+      {"last-once-all-done",
+       N::clause,
+       {N::action, T::last, T::comma, T::once, T::set_ref, T::be, T::done},
+       0,
+       a::wrap<Shape::last>},
       {"likewise", N::clause, {T::same, N::places}, 0, a::wrap<Shape::likewise>},
-      {"first", N::clause, {T::first, N::action}, 0.1, a::pass},
-      {"first-after", N::clause, {N::action, T::first}, 0.1, a::pass},
+      {"first", N::clause, {T::first, N::action}, 0.1, a::wrap<Shape::first>},
+      {"first-comma", N::clause, {T::first, T::comma, N::action}, 0.1, a::wrap<Shape::first>},
+      {"first-after", N::clause, {N::action, T::first}, 0.1, a::wrap<Shape::first>},
+      // "A and only then B": B not before A, as "A before B".
+      {"only-then", N::clause, {N::action, T::only, T::then, N::action}, 0, a::wrap<Shape::order>},
+      {"and-only-then",
+       N::clause,
+       {N::action, T::and_, T::only, T::then, N::action},
+       0,
+       a::wrap<Shape::order>},
       {"not-before",
        N::clause,
        {T::never, N::action, T::before, N::action},
        0,
        a::wrap<Shape::avoid_until>},
+      {"count", N::clause, {N::action, N::count}, 0, a::count},
+      {"count-word", N::count, {T::count_word}, 0, a::count_value},
+      {"count-times", N::count, {T::number, T::times}, 0, a::count_value},
+      {"count-at-least", N::count, {T::at_least, N::count}, 0, a::count_value},
+      {"count-or-more", N::count, {T::number, T::at_least, T::times}, 0, a::count_value},
+      {"repeat", N::clause, {N::action, T::repeat}, 0, a::wrap<Shape::repeat>},
       {"not-until",
        N::clause,
        {T::never, N::action, T::until, N::action},
@@ -614,16 +882,76 @@ inline const std::vector<Rule>& command_rules() {
       {"task", N::action, {T::task}, 0, a::pass},
       {"do-task", N::action, {T::do_, T::task}, 0, a::pass},
       {"verb-places", N::action, {T::task_verb, N::many}, 0.1, a::verb_places},
+      // verb + one place when the vocabulary's phrase is not said as it is ("hoover the
+      // lounge", a word between).
+      {"verb-place", N::action, {T::task_verb, T::place}, 0.5, a::verb_places},
       {"general-verb-place", N::action, {T::general_verb, T::place}, 0.1, a::verb_places},
       {"verb-pronoun", N::action, {T::task_verb, T::pronoun}, 0.1, a::verb_reference},
       {"verb-quantifier", N::action, {T::task_verb, N::quant}, 0.1, a::verb_reference},
       {"passive", N::action, {T::place, T::be, T::task_verb}, 0.1, a::passive},
       {"passive-pronoun", N::action, {T::pronoun, T::be, T::task_verb}, 0.2, a::passive_reference},
+      // "every room except room 2 needs vacuuming": the verb of each place of a quantifier.
+      {"passive-quantifier", N::action, {N::quant, T::be, T::task_verb}, 0.1, a::passive_reference},
+      {"passive-quantifier-verbs",
+       N::action,
+       {N::quant, T::be, N::verbs},
+       0.1,
+       a::passive_reference_verbs},
+      {"passive-task", N::action, {T::task, T::be, T::task_verb}, 0.1, a::passive_task},
+      {"passive-many", N::action, {N::many, T::be, T::task_verb}, 0.1, a::passive},
+      // A task verb alone ("don't dust before vacuuming"): the verb at the place said last.
+      {"verb-bare", N::action, {T::task_verb}, 0.5, a::verb_bare},
+      // "water the balcony flowers": the verb's task of the thing (the place said with it);
+      // "water the flowers on the balcony": the task, at that place.
+      {"verb-place-thing", N::action, {T::task_verb, T::place, T::thing}, 0.2, a::verb_thing},
+      {"task-at-place", N::action, {T::task, T::to, T::place}, 0.3, a::task_at_place},
+      // "every room, all four": the number said again, checked.
+      {"quant-all-n", N::quant, {N::quant, T::quantifier, T::number}, 0.1, a::quantifier_count},
+      {"participle-task", N::action, {T::task, T::task_verb}, 0.3, a::passive_task},
+      {"participle", N::action, {T::place, T::task_verb}, 0.3, a::participle},
+      // Task verbs said together, of one place, a quantifier or a reference.
+      {"verbs-two", N::verbs, {T::task_verb, T::and_, T::task_verb}, 0, a::verb_list},
+      {"verbs-comma-two", N::verbs, {T::task_verb, T::comma, T::task_verb}, 0.1, a::verb_list},
+      {"verbs-comma", N::verbs, {N::verbs, T::comma, T::task_verb}, 0.1, a::verb_list},
+      {"verbs-and", N::verbs, {N::verbs, T::and_, T::task_verb}, 0, a::verb_list},
+      {"verbs-place", N::action, {N::verbs, N::places}, 0.1, a::verbs_each<a::verb_places>},
+      {"verbs-quantifier", N::action, {N::verbs, N::quant}, 0.1, a::verbs_each<a::verb_reference>},
+      {"verbs-pronoun", N::action, {N::verbs, T::pronoun}, 0.1, a::verbs_each<a::verb_reference>},
+      {"passive-verbs", N::action, {T::place, T::be, N::verbs}, 0.1, a::passive_verbs},
+      {"participle-verbs", N::action, {T::place, N::verbs}, 0.3, a::passive_verbs},
+      {"passive-pronoun-verbs",
+       N::action,
+       {T::pronoun, T::be, N::verbs},
+       0.2,
+       a::passive_reference_verbs},
       {"go", N::action, {T::go, N::places}, 0, a::pass},
       {"go-to", N::action, {T::go, T::to, N::places}, 0, a::pass},
       {"go-there", N::action, {T::go, T::pronoun}, 0.1, a::go_reference},
       {"enter", N::action, {T::enter, N::places}, 0.1, a::pass},
       {"deliver", N::action, {T::carry, N::objects, T::to, N::places}, 0, a::deliver},
+      // A delivery said without its verb, or of the objects ("book to desk a", "the cup
+      // brought to the kitchen", "the keys need to end up in the hall").
+      {"deliver-elided", N::action, {N::objects, T::to, N::places}, 0.3, a::deliver},
+      {"deliver-elided-there", N::action, {N::objects, T::to, T::pronoun}, 0.4, a::deliver_there},
+      {"delivered", N::action, {N::objects, T::carry, T::to, N::places}, 0.2, a::deliver},
+      {"be-delivered", N::action, {N::objects, T::be, T::carry, T::to, N::places}, 0.1, a::deliver},
+      {"end-up", N::action, {N::objects, T::end_up, T::to, N::places}, 0.1, a::deliver},
+      {"need-end-up",
+       N::action,
+       {N::objects, T::be, T::to, T::end_up, T::to, N::places},
+       0.1,
+       a::deliver},
+      {"deliver-there", N::action, {T::carry, N::objects, T::pronoun}, 0.1, a::deliver_there},
+      {"deliver-it-there", N::action, {T::carry, T::pronoun, T::pronoun}, 0.2, a::deliver_there},
+      // "give room 4 a hoover", "give the place a good hose down": the verb's task there.
+      {"give-place", N::action, {T::give, T::place, T::task_verb}, 0.1, a::given<a::verb_places>},
+      {"give-pronoun",
+       N::action,
+       {T::give, T::pronoun, T::task_verb},
+       0.2,
+       a::given<a::verb_reference>},
+      // An object said to be picked up (a trigger: "if the book gets picked up").
+      {"picked-up", N::action, {N::objects, T::be, T::pick}, 0.1, a::pass},
       {"deliver-it", N::action, {T::carry, T::pronoun, T::to, N::places}, 0.1, a::deliver},
       {"drop", N::action, {T::drop, N::objects, T::to, N::places}, 0, a::deliver},
       {"drop-it", N::action, {T::drop, T::pronoun, T::to, N::places}, 0.1, a::deliver},
@@ -645,6 +973,12 @@ inline const std::vector<Rule>& command_rules() {
       {"numbers-comma", N::numbers, {N::numbers, T::comma, T::number}, 0, a::numbers},
       {"object", N::objects, {T::object}, 0, a::pass},
       {"objects-and", N::objects, {N::objects, T::and_, T::object}, 0, a::join<Shape::all>},
+      {"objects-comma", N::objects, {N::objects, T::comma, T::object}, 0.1, a::join<Shape::all>},
+      {"objects-comma-and",
+       N::objects,
+       {N::objects, T::comma, T::and_, T::object},
+       0,
+       a::join<Shape::all>},
       {"every", N::quant, {T::quantifier, T::place_noun}, 0, a::quantify},
       {"all-n", N::quant, {T::quantifier, T::number, T::place_noun}, 0, a::quantify},
       {"except", N::quant, {N::quant, T::except, N::places}, 0, a::except},
