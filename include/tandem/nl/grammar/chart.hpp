@@ -67,8 +67,9 @@ struct ChartStats {
   std::size_t finalised = 0;    ///< derivations finalised (the rest were outpriced later)
 };
 
-/// The derivations a parse may keep unless its caller says otherwise.
-inline constexpr std::size_t default_chart_budget = 400000;
+/// The derivations a parse may keep unless its caller says otherwise: twice what the longest
+/// household development command needs (288,580 since the grammar's rules of 2026-12-24).
+inline constexpr std::size_t default_chart_budget = 600000;
 
 /// The cheapest parses of words [0, `words`) as `root`, at most `max_parses`, cheapest
 /// first. `skip_cost[i]` is the cost of skipping word i. Throws `ChartBudgetExceeded` when
