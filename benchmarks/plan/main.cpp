@@ -36,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include <tandem/automata/monitor.hpp>
 #include <tandem/automata/to_dfa.hpp>
 #include <tandem/ltl/parse.hpp>
 #include <tandem/ltl/print.hpp>
@@ -173,13 +174,11 @@ plan::Plan<Cell> plan_with(const plan::Planner<GridWorld>& planner, const From& 
   return {};
 }
 
-/// Did the trace's letters ever take the DFA into its rejecting sink?
+/// Did the trace's letters ever leave the task no way to be satisfied (automata::Monitor)?
 bool violates(const automata::Dfa& dfa, const SimulationResult& r) {
-  std::optional<automata::State> q = dfa.initial();
-  for (const auto& st : r.steps) {
-    q = dfa.successor(*q, dfa.letter(st.props));
-    if (!q) return true;
-  }
+  automata::Monitor m(dfa);
+  for (const auto& st : r.steps)
+    if (m.step(dfa.letter(st.props)) == automata::Verdict::violated) return true;
   return false;
 }
 

@@ -15,6 +15,7 @@
 #include <boost/json.hpp>
 #include <catch2/catch.hpp>
 
+#include <tandem/automata/monitor.hpp>
 #include <tandem/automata/to_dfa.hpp>
 #include <tandem/ltl/print.hpp>
 #include <tandem/plan.hpp>
@@ -113,13 +114,11 @@ plan::Plan<Cell> plan_with(const plan::Planner<GridWorld>& planner, const automa
   return {};
 }
 
-/// Did the trace's letters ever take the DFA into its rejecting sink?
+/// Did the trace's letters ever leave the task no way to be satisfied (automata::Monitor)?
 bool violates(const automata::Dfa& dfa, const SimulationResult& r) {
-  std::optional<automata::State> q = dfa.initial();
-  for (const auto& st : r.steps) {
-    q = dfa.successor(*q, dfa.letter(st.props));
-    if (!q) return true;
-  }
+  automata::Monitor m(dfa);
+  for (const auto& st : r.steps)
+    if (m.step(dfa.letter(st.props)) == automata::Verdict::violated) return true;
   return false;
 }
 
