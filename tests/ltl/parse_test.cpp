@@ -409,6 +409,11 @@ TEST_CASE("Parse: deep nesting gives an error or a result, never a stack overflo
     CHECK(error_of("X F G !a", shallow).column() == 1);
     CHECK(parse("((((a))))", shallow) == a);
     CHECK(error_of("(((((a)))))", shallow).column() == 5);
+    // n-ary folds count too: & and | alternating through three parentheses build depth 5
+    // (the depth check once looked at the moved-from result and let this through).
+    CHECK(parse("a & (b | (c & d))", shallow).depth() == 4);
+    CHECK(error_of("a & (b | (c & (d | e)))", shallow).message().find("nested too deeply") !=
+          std::string::npos);
   }
   {
     std::string s;

@@ -335,8 +335,8 @@ class ParseState {
     Formula r = Formula::multop(op, std::span<const Formula>(operands_.data() + mark, n));
     ops_.resize(ops_.size() - (n - 1));
     operands_.resize(mark);
+    check_depth(r, at);  // before the move: a moved-from Formula is `true`, depth 1
     operands_.push_back(std::move(r));
-    check_depth(r, at);
   }
 
   /// Applies the prefix operators above `mark` to the last operand, innermost first.
