@@ -75,6 +75,29 @@ struct SymbolicTransitions {
     while (nodes[n].var != leaf_var) n = l.test(nodes[n].var) ? nodes[n].hi : nodes[n].lo;
     return nodes[n].lo;
   }
+
+  /// Appends the diagram below `root` of `bdd` (children before parents, so a copy is never
+  /// deeper than the original), each leaf's value mapped by `target_of`; `copied` (one slot per
+  /// node of `bdd`, initially `no_state`) shares the copies between calls. Returns the root.
+  template <class Diagram, class TargetOf>
+  std::uint32_t append(const Diagram& bdd, std::uint32_t root, std::vector<std::uint32_t>& copied,
+                       const TargetOf& target_of) {
+    auto copy = [&](auto&& self, std::uint32_t x) -> std::uint32_t {
+      if (copied[x] != no_state) return copied[x];
+      Node node{};
+      if (bdd.is_leaf(x)) {
+        node = {leaf_var, target_of(bdd.value(x)), 0};
+      } else {
+        const std::uint32_t lo = self(self, bdd.lo(x));
+        const std::uint32_t hi = self(self, bdd.hi(x));
+        node = {bdd.var(x), lo, hi};
+      }
+      copied[x] = static_cast<std::uint32_t>(nodes.size());
+      nodes.push_back(node);
+      return copied[x];
+    };
+    return copy(copy, root);
+  }
 };
 
 /// The obligations of states as a small BDD over formula atoms (variable i: atoms[i]),
@@ -175,6 +198,10 @@ class Dfa {
   }
 
  private:
+  // successor() for a narrow or a wide letter: the decision diagram when kept, else the edges.
+  template <class AnyLetter>
+  std::optional<State> successor_on(State s, const AnyLetter& l) const;
+
   struct Data {
     std::vector<std::string> aps;
     std::vector<DfaState> states;
@@ -366,19 +393,14 @@ inline std::size_t Dfa::num_edges() const {
   return edges;
 }
 
-inline std::optional<State> Dfa::successor(State s, Letter l) const {
-  if (data_->symbolic) {
-    const std::uint32_t t = data_->symbolic->target(static_cast<std::uint32_t>(s), l);
-    if (t == detail::SymbolicTransitions::no_state) return std::nullopt;
-    return State{t};
-  }
-  const DfaGraph& g = data_->graph;
-  for (auto e : boost::make_iterator_range(boost::out_edges(s, g)))
-    if (g[e].guard(l)) return boost::target(e, g);
-  return std::nullopt;
-}
+inline std::optional<State> Dfa::successor(State s, Letter l) const { return successor_on(s, l); }
 
 inline std::optional<State> Dfa::successor(State s, const WideLetter& l) const {
+  return successor_on(s, l);
+}
+
+template <class AnyLetter>
+std::optional<State> Dfa::successor_on(State s, const AnyLetter& l) const {
   if (data_->symbolic) {
     const std::uint32_t t = data_->symbolic->target(static_cast<std::uint32_t>(s), l);
     if (t == detail::SymbolicTransitions::no_state) return std::nullopt;

@@ -19,6 +19,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -506,27 +507,32 @@ inline std::string to_string(const WideCube& c, std::span<const std::string> nam
   return detail::cube_text(c, names);
 }
 
-inline std::string to_string(const Guard& g, std::span<const std::string> names) {
-  if (g.is_false()) return "false";
+namespace detail {
+/// A guard as a disjunction of its cubes, `cube_text` writing each: `false_text` for no cube,
+/// `true_text` as soon as a cube constrains nothing.
+template <class CubeText>
+std::string disjunction_text(const Guard& g, std::string_view false_text,
+                             std::string_view true_text, const CubeText& cube_text) {
+  if (g.is_false()) return std::string(false_text);
   std::string s;
   bool top = false;
   g.for_each_cube([&](const auto& c) {
-    if (detail::bits_none(c.care)) top = true;
+    if (bits_none(c.care)) top = true;
     if (top) return;
     if (!s.empty()) s += " | ";
-    s += detail::cube_text(c, names);
+    cube_text(c, s);
   });
-  return top ? "true" : s;
+  return top ? std::string(true_text) : s;
+}
+}  // namespace detail
+
+inline std::string to_string(const Guard& g, std::span<const std::string> names) {
+  return detail::disjunction_text(
+      g, "false", "true", [&](const auto& c, std::string& s) { s += detail::cube_text(c, names); });
 }
 
 inline std::string to_hoa_label(const Guard& g) {
-  if (g.is_false()) return "f";
-  std::string s;
-  bool top = false;
-  g.for_each_cube([&](const auto& c) {
-    if (detail::bits_none(c.care)) top = true;
-    if (top) return;
-    if (!s.empty()) s += " | ";
+  return detail::disjunction_text(g, "f", "t", [](const auto& c, std::string& s) {
     bool first = true;
     for_each_literal(c, [&](std::size_t i, bool positive) {
       if (!first) s += '&';
@@ -535,7 +541,6 @@ inline std::string to_hoa_label(const Guard& g) {
       s += std::to_string(i);
     });
   });
-  return top ? "t" : s;
 }
 
 }  // namespace tandem::automata

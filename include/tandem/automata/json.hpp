@@ -3,7 +3,9 @@
 /// \file JSON output of a DFA: propositions, states (acceptance, formula), the initial
 /// state, the accepting states, and edges with their guards as text and as cubes.
 
+#include <cstddef>
 #include <cstdio>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -73,6 +75,19 @@ inline void write_json_cubes(std::ostream& out, const Guard& guard,
   });
 }
 
+/// One edge as `{"source": .., "target": .., ["accepting": ..,] "guard": .., "cubes": [..]}`,
+/// after a separator unless `first` (which it clears).
+inline void write_json_edge(std::ostream& out, bool& first, std::size_t source, std::size_t target,
+                            std::optional<bool> accepting, const Guard& guard,
+                            const std::vector<std::string>& aps) {
+  out << (first ? "\n   " : ",\n   ") << "{\"source\": " << source << ", \"target\": " << target;
+  if (accepting) out << ", \"accepting\": " << (*accepting ? "true" : "false");
+  out << ", \"guard\": " << json_string(to_string(guard, aps)) << ", \"cubes\": [";
+  first = false;
+  write_json_cubes(out, guard, aps);
+  out << "]}";
+}
+
 }  // namespace detail
 
 // Implementation
@@ -101,15 +116,8 @@ inline void write_json(std::ostream& out, const Dfa& dfa) {
   out << "],\n \"edges\": [";
   first = true;
   for (State s = 0; s < dfa.num_states(); ++s) {
-    for (auto e : boost::make_iterator_range(boost::out_edges(s, g))) {
-      const Guard& guard = g[e].guard;
-      out << (first ? "\n   " : ",\n   ") << "{\"source\": " << s
-          << ", \"target\": " << boost::target(e, g)
-          << ", \"guard\": " << detail::json_string(to_string(guard, aps)) << ", \"cubes\": [";
-      first = false;
-      detail::write_json_cubes(out, guard, aps);
-      out << "]}";
-    }
+    for (auto e : boost::make_iterator_range(boost::out_edges(s, g)))
+      detail::write_json_edge(out, first, s, boost::target(e, g), std::nullopt, g[e].guard, aps);
   }
   out << "]}\n";
 }

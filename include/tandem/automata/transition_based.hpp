@@ -192,29 +192,17 @@ inline TransitionBasedDfa minimal_transition_based(const Dfa& dfa) {
   }
   // The edges: the signatures with leaves renumbered to (state * 2 + mark), grouped by leaf.
   detail::SymbolicTransitions t;
-  std::vector<std::uint32_t> copied(sig.size(), none);
-  auto copy = [&](auto&& self, detail::NodeId x) -> std::uint32_t {
-    if (copied[x] != none) return copied[x];
-    detail::SymbolicTransitions::Node node{};
-    if (sig.is_leaf(x)) {
-      const std::uint32_t c = sig.value(x) / 2U;
-      const bool marked = sig.value(x) % 2U != 0;
-      node = {detail::SymbolicTransitions::leaf_var,
-              c == sink_class && !marked ? detail::SymbolicTransitions::no_state
-                                         : number[c] * 2U + (marked ? 1U : 0U),
-              0};
-    } else {
-      const std::uint32_t lo = self(self, sig.lo(x));
-      const std::uint32_t hi = self(self, sig.hi(x));
-      node = {sig.var(x), lo, hi};
-    }
-    copied[x] = static_cast<std::uint32_t>(t.nodes.size());
-    t.nodes.push_back(node);
-    return copied[x];
+  std::vector<std::uint32_t> copied(sig.size(), detail::SymbolicTransitions::no_state);
+  auto target_of = [&](std::uint32_t value) {
+    const std::uint32_t c = value / 2U;
+    const bool marked = value % 2U != 0;
+    return c == sink_class && !marked ? detail::SymbolicTransitions::no_state
+                                      : number[c] * 2U + (marked ? 1U : 0U);
   };
   for (const std::uint32_t c : order) {
     // The sink's class, kept for a marked edge into it, has no edges of its own.
-    t.roots.push_back(copy(copy, c == sink_class ? sig_root[op.sink] : sig_root[rep[c]]));
+    t.roots.push_back(
+        t.append(sig, c == sink_class ? sig_root[op.sink] : sig_root[rep[c]], copied, target_of));
   }
   TransitionGraph g(order.size());
   std::vector<std::uint32_t> slot(order.size() * 2, detail::SymbolicTransitions::no_state);
@@ -314,16 +302,8 @@ inline void write_json(std::ostream& out, const TransitionBasedDfa& t) {
       << ",\n \"edges\": [";
   bool first = true;
   for (State s = 0; s < t.num_states(); ++s) {
-    for (auto e : boost::make_iterator_range(boost::out_edges(s, g))) {
-      const Guard& guard = g[e].guard;
-      out << (first ? "\n   " : ",\n   ") << "{\"source\": " << s
-          << ", \"target\": " << boost::target(e, g)
-          << ", \"accepting\": " << (g[e].accepting ? "true" : "false")
-          << ", \"guard\": " << detail::json_string(to_string(guard, aps)) << ", \"cubes\": [";
-      first = false;
-      detail::write_json_cubes(out, guard, aps);
-      out << "]}";
-    }
+    for (auto e : boost::make_iterator_range(boost::out_edges(s, g)))
+      detail::write_json_edge(out, first, s, boost::target(e, g), g[e].accepting, g[e].guard, aps);
   }
   out << "]}\n";
 }

@@ -112,20 +112,6 @@ class Compositional {
     return names;
   }
 
-  static bool is_boolean_op(Op op) {
-    switch (op) {
-      case Op::negation:
-      case Op::conjunction:
-      case Op::disjunction:
-      case Op::exclusive_or:
-      case Op::implication:
-      case Op::equivalence:
-        return true;
-      default:
-        return false;
-    }
-  }
-
   // The distinct temporal subformulas of f (memoised): the atoms its obligations range over.
   std::size_t temporal_count(Formula f) {
     if (auto it = temporal_memo_.find(f.id()); it != temporal_memo_.end()) return it->second;
@@ -134,7 +120,7 @@ class Compositional {
     f.traverse([&](Formula g) {
       if (seen.find(g.id()) != U32Map::none) return true;
       seen.insert(g.id(), 0);
-      if (!g.is_boolean() && !is_boolean_op(g.op())) ++n;
+      if (!g.is_boolean() && !ltl::is_boolean_connective(g.op())) ++n;
       return false;
     });
     temporal_memo_.emplace(f.id(), n);
@@ -219,7 +205,7 @@ class Compositional {
   // Split f at its boolean top? When at least two of its parts look far ahead and the
   // formula is large enough for their obligations to multiply.
   bool split(Formula f) {
-    if (!is_boolean_op(f.op())) return false;
+    if (!ltl::is_boolean_connective(f.op())) return false;
     if (f.op() == Op::negation) return split(f[0]);
     if (!split_all_ && temporal_count(f) < split_threshold) return false;
     if (f.op() == Op::conjunction || f.op() == Op::disjunction) {

@@ -175,21 +175,9 @@ class DfaBuilder {
 
   // The boolean structure of f over its temporal atoms.
   NodeId encode(Formula f) {
-    switch (f.op()) {
-      case Op::tt:
-        return bdd_true;
-      case Op::ff:
-        return bdd_false;
-      case Op::negation:
-      case Op::conjunction:
-      case Op::disjunction:
-      case Op::exclusive_or:
-      case Op::implication:
-      case Op::equivalence:
-        break;
-      default:
-        return atom(f);
-    }
+    if (f.op() == Op::tt) return bdd_true;
+    if (f.op() == Op::ff) return bdd_false;
+    if (!ltl::is_boolean_connective(f.op())) return atom(f);
     if (NodeId m = encode_memo_.find(f.id()); m != U32Map::none) return m;
     NodeId r = bdd_false;
     switch (f.op()) {

@@ -145,22 +145,9 @@ Dfa minimize_system(std::vector<std::string> aps, TransitionSystem& ts, FormulaO
   }
   // Copy the signatures with renumbered leaves (children before parents).
   SymbolicTransitions t;
-  std::vector<std::uint32_t> copied(sig.size(), none);
-  auto copy = [&](auto&& self, NodeId x) -> std::uint32_t {
-    if (copied[x] != none) return copied[x];
-    SymbolicTransitions::Node node{};
-    if (sig.is_leaf(x)) {
-      const std::uint32_t c = sig.value(x);
-      node = {SymbolicTransitions::leaf_var,
-              c == dead_class ? SymbolicTransitions::no_state : number[c], 0};
-    } else {
-      const std::uint32_t lo = self(self, sig.lo(x));
-      const std::uint32_t hi = self(self, sig.hi(x));
-      node = {sig.var(x), lo, hi};
-    }
-    copied[x] = static_cast<std::uint32_t>(t.nodes.size());
-    t.nodes.push_back(node);
-    return copied[x];
+  std::vector<std::uint32_t> copied(sig.size(), SymbolicTransitions::no_state);
+  auto target_of = [&](std::uint32_t c) {
+    return c == dead_class ? SymbolicTransitions::no_state : number[c];
   };
   std::vector<DfaState> states(order.size());
   std::vector<std::uint32_t> reps(order.size());
@@ -168,7 +155,7 @@ Dfa minimize_system(std::vector<std::string> aps, TransitionSystem& ts, FormulaO
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::uint32_t r = rep[order[k]];
     reps[k] = r;
-    t.roots[k] = copy(copy, sig_root[r]);
+    t.roots[k] = t.append(sig, sig_root[r], copied, target_of);
     states[k].accepting = ts.accepting[r] != 0;
     if (!ts.recipe) states[k].formula = formula_of(r == copy_of_initial ? original_initial : r);
   }

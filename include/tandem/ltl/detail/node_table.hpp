@@ -65,6 +65,10 @@ constexpr bool is_binary(Op op) noexcept {
 }
 /// True for the n-ary operators (& and |).
 constexpr bool is_nary(Op op) noexcept { return op == Op::conjunction || op == Op::disjunction; }
+/// True for the Boolean connectives (!, &, |, xor, ->, <->).
+constexpr bool is_boolean_connective(Op op) noexcept {
+  return op == Op::negation || is_nary(op) || (op >= Op::exclusive_or && op <= Op::equivalence);
+}
 /// True for the temporal operators (X, X[!], F, G, U, R, W, M).
 constexpr bool is_temporal(Op op) noexcept {
   return (op >= Op::next && op <= Op::globally) || (op >= Op::until && op <= Op::strong_release);
