@@ -30,12 +30,6 @@ using tandem::ltl::Formula;
 
 Formula ap(const char* name) { return Formula::ap(name); }
 
-std::vector<std::string> pnames(unsigned n) {
-  std::vector<std::string> v;
-  for (unsigned i = 0; i < n; ++i) v.push_back("p" + std::to_string(i));
-  return v;
-}
-
 /// Every word up to `max_len` over the propositions of `aps`, as letters of `dfa`.
 template <class Fn>
 void for_each_word(const Dfa& dfa, std::size_t max_len, Fn&& fn) {
@@ -85,7 +79,7 @@ TEST_CASE("Operations: product, union, complement match the formulas' automata",
     CHECK(tandem::automata::equivalent(tandem::automata::minimize(df), df));
     CHECK(tandem::automata::minimize(df).num_states() == df.num_states());
     // Words over the merged propositions.
-    tandem::testing::LtlfEvaluator eval(pnames(3));
+    tandem::testing::LtlfEvaluator eval(tandem::testing::numbered_names("p", 3));
     for_each_word(both, 3, [&](const std::vector<Letter>& w) {
       std::vector<Letter> t;
       for (Letter l : w) {
@@ -135,7 +129,7 @@ TEST_CASE("Equivalence: a shortest distinguishing word", "[automata][equivalence
     const auto d = tandem::automata::distinguishing_word(df, dg);
     if (!d) {
       CHECK(tandem::automata::is_empty(tandem::automata::symmetric_difference(df, dg)));
-      tandem::testing::LtlfEvaluator eval(pnames(2));
+      tandem::testing::LtlfEvaluator eval(tandem::testing::numbered_names("p", 2));
       tandem::testing::for_each_trace(2, 4, [&](const tandem::testing::Trace& t) {
         REQUIRE(eval.holds(f, t) == eval.holds(g, t));
       });

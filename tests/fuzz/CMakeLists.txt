@@ -26,6 +26,7 @@ endif()
 # Run: mkdir -p work && build/bin/translate_fuzzer -max_len=2048 work tests/fuzz/translate_corpus
 add_executable(translate_fuzzer translate_fuzzer.cpp)
 target_link_libraries(translate_fuzzer PRIVATE tandem::tandem tandem_warnings)
+target_include_directories(translate_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_options(translate_fuzzer PRIVATE -g -O1 -fno-omit-frame-pointer
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 target_link_options(translate_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)

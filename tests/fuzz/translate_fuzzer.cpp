@@ -18,6 +18,8 @@
 #include <tandem/ltl/aps.hpp>
 #include <tandem/nl/offline_translator.hpp>
 
+#include "support/household_world.hpp"
+
 namespace {
 
 [[noreturn]] void fail(const char* what, std::string_view input) {
@@ -27,11 +29,7 @@ namespace {
 }
 
 const tandem::nl::Vocabulary& vocabulary(unsigned which) {
-  static const tandem::nl::Vocabulary household = std::vector<std::string>{
-      "room1",        "room2",     "room3",        "room4",        "kitchen",      "hall",
-      "bins",         "desk_a",    "desk_b",       "vacuum_room1", "vacuum_room2", "vacuum_room3",
-      "vacuum_room4", "mop_room1", "mop_room2",    "mop_room3",    "mop_room4",    "dishes",
-      "laundry",      "trash",     "water_plants", "book",         "juice",        "cup"};
+  static const tandem::nl::Vocabulary& household = tandem::testing::household_vocabulary();
   static const tandem::nl::Vocabulary letters = std::vector<std::string>{"a", "b", "c", "d", "h"};
   static const tandem::nl::Vocabulary none;
   return which == 0 ? household : which == 1 ? letters : none;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// \file `nl::explain`: what it says for each construction, and the round trip on every
 /// formula of the development sets: explain, translate back with the offline translator,
-/// the same DFA (`automata::equivalent`).
+/// the same language (`tandem::testing::same_language`).
 
 #include <fstream>
 #include <map>
@@ -14,8 +14,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <tandem/automata/equivalence.hpp>
-#include <tandem/automata/to_dfa.hpp>
 #include <tandem/ltl/aps.hpp>
 #include <tandem/ltl/parse.hpp>
 #include <tandem/ltl/print.hpp>
@@ -23,7 +21,9 @@
 #include <tandem/nl/offline_translator.hpp>
 
 #include "support/household_set.hpp"
+#include "support/household_world.hpp"
 #include "support/paraphrase_set.hpp"
+#include "support/same_language.hpp"
 
 using namespace tandem::nl;
 using Catch::Matchers::Contains;
@@ -32,15 +32,7 @@ using tandem::ltl::parse;
 
 namespace {
 
-/// The household world: rooms, kitchen, hall, bins, desks; tasks; objects.
-const Vocabulary& household() {
-  static const Vocabulary v = Vocabulary::from_names(
-      {"room1",        "room2",     "room3",        "room4",        "kitchen",      "hall",
-       "bins",         "desk_a",    "desk_b",       "vacuum_room1", "vacuum_room2", "vacuum_room3",
-       "vacuum_room4", "mop_room1", "mop_room2",    "mop_room3",    "mop_room4",    "dishes",
-       "laundry",      "trash",     "water_plants", "book",         "juice",        "cup"});
-  return v;
-}
+const Vocabulary& household() { return tandem::testing::household_vocabulary(); }
 
 std::string said(const std::string& formula, const Vocabulary& v = household(),
                  TextKind kind = TextKind::command) {
@@ -61,7 +53,7 @@ RoundTrip round_trip(Formula f, const Vocabulary& v, TextKind kind = TextKind::c
   try {
     const Formula g = OfflineTranslator{}.translate({r.text, kind, v});
     r.back = tandem::ltl::to_string(g);
-    r.same = tandem::automata::equivalent(tandem::automata::to_dfa(f), tandem::automata::to_dfa(g));
+    r.same = tandem::testing::same_language(f, g);
   } catch (const TranslationError& e) {
     r.back = std::string("refused: ") + e.what();
   }

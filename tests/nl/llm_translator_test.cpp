@@ -12,6 +12,8 @@
 #include <tandem/ltl/print.hpp>
 #include <tandem/nl/llm_translator.hpp>
 
+#include "support/household_world.hpp"
+
 using namespace tandem::nl;
 using Catch::Matchers::Contains;
 using tandem::ltl::Formula;
@@ -174,15 +176,7 @@ TEST_CASE("read_answer: says why an answer is refused", "[nl][llm]") {
 
 namespace {
 
-/// The household world.
-const Vocabulary& household() {
-  static const Vocabulary v = Vocabulary::from_names(
-      {"room1",        "room2",     "room3",        "room4",        "kitchen",      "hall",
-       "bins",         "desk_a",    "desk_b",       "vacuum_room1", "vacuum_room2", "vacuum_room3",
-       "vacuum_room4", "mop_room1", "mop_room2",    "mop_room3",    "mop_room4",    "dishes",
-       "laundry",      "trash",     "water_plants", "book",         "juice",        "cup"});
-  return v;
-}
+const Vocabulary& household() { return tandem::testing::household_vocabulary(); }
 
 }  // namespace
 

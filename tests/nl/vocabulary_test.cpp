@@ -17,6 +17,7 @@
 #include <tandem/nl/translator.hpp>
 #include <tandem/nl/vocabulary.hpp>
 
+#include "support/household_world.hpp"
 #include "support/skip.hpp"
 
 namespace {
@@ -27,11 +28,7 @@ using tandem::nl::VocabularyEntry;
 using tandem::nl::VocabularyError;
 
 /// The demo's world (issue 12).
-const std::vector<std::string> demo_names = {
-    "room1",        "room2",     "room3",        "room4",        "kitchen",      "hall",
-    "bins",         "desk_a",    "desk_b",       "vacuum_room1", "vacuum_room2", "vacuum_room3",
-    "vacuum_room4", "mop_room1", "mop_room2",    "mop_room3",    "mop_room4",    "dishes",
-    "laundry",      "trash",     "water_plants", "book",         "juice",        "cup"};
+const std::vector<std::string>& demo_names = tandem::testing::household_names();
 
 bool has_phrase(const Vocabulary& v, const std::string& name, const std::string& phrase) {
   const VocabularyEntry* e = v.find(name);

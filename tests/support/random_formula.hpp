@@ -2,23 +2,30 @@
 #pragma once
 /// \file Seeded random formulas for property tests and benchmarks.
 
+#include <cstddef>
 #include <cstdint>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <tandem/ltl/formula.hpp>
 
 namespace tandem::testing {
 
+/// The names `prefix`0 .. `prefix`(n-1): "p0", "p1", ... for the evaluators and generators.
+inline std::vector<std::string> numbered_names(std::string_view prefix, std::size_t n) {
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < n; ++i) v.push_back(std::string(prefix).append(std::to_string(i)));
+  return v;
+}
+
 /// Random formulas of a given tree size over propositions p0, p1, ... (or given names),
 /// drawing every operator. The same seed gives the same formulas in every run.
 class RandomFormulas {
  public:
-  RandomFormulas(std::uint64_t seed, unsigned num_aps) : rng_(seed) {
-    for (unsigned i = 0; i < num_aps; ++i)
-      aps_.push_back(ltl::Formula::ap(std::string("p").append(std::to_string(i))));
-  }
+  RandomFormulas(std::uint64_t seed, unsigned num_aps)
+      : RandomFormulas(seed, numbered_names("p", num_aps)) {}
   RandomFormulas(std::uint64_t seed, const std::vector<std::string>& names) : rng_(seed) {
     for (const auto& n : names) aps_.push_back(ltl::Formula::ap(n));
   }
