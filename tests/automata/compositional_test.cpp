@@ -18,6 +18,7 @@
 #include "support/ltlf_eval.hpp"
 #include "support/mona.hpp"
 #include "support/random_formula.hpp"
+#include "support/sanitizer.hpp"
 #include "support/skip.hpp"
 
 namespace {
@@ -166,9 +167,12 @@ TEST_CASE("Compositional: seeded conjunctions of patterns agree with MONA on bot
   std::vector<Dfa> direct;
   std::vector<Dfa> split;
   std::vector<std::vector<std::string>> aps;
+  // Under the sanitizers, every 8th of the 60 (the generator still draws all of them, so
+  // the ones checked are the same formulas as in the Release run).
   for (int i = 0; i < 60; ++i) {
     const unsigned props = 4 + static_cast<unsigned>(i % 5);
     const Formula f = pattern_conjunction(rng, props, 2 + static_cast<unsigned>(i % 3));
+    if (static_cast<std::size_t>(i) % tandem::testing::sample_stride != 0) continue;
     INFO("formula: " << tandem::ltl::to_string(f));
     direct.push_back(build(f, Construction::direct));
     split.push_back(build(f, Construction::compositional));

@@ -18,6 +18,7 @@
 #include "automata/explicit_minimal.hpp"
 #include "support/ltlf_eval.hpp"
 #include "support/random_formula.hpp"
+#include "support/sanitizer.hpp"
 
 namespace {
 
@@ -28,12 +29,6 @@ using tandem::automata::State;
 using tandem::ltl::Formula;
 
 Formula ap(const char* name) { return Formula::ap(name); }
-
-std::vector<std::string> names(unsigned n) {
-  std::vector<std::string> v;
-  for (unsigned i = 0; i < n; ++i) v.push_back("p" + std::to_string(i));
-  return v;
-}
 
 /// Letter over the evaluator's p0..pn-1 to a letter over the Dfa's own proposition list.
 struct LetterMap {
@@ -55,7 +50,7 @@ struct LetterMap {
 void check_against_evaluator(Formula f, unsigned num_aps, std::size_t max_len,
                              std::mt19937_64& rng) {
   const Dfa dfa = tandem::automata::to_dfa(f);
-  tandem::testing::LtlfEvaluator eval(names(num_aps));
+  tandem::testing::LtlfEvaluator eval(tandem::testing::numbered_names("p", num_aps));
   const LetterMap map(dfa, num_aps);
   std::size_t mismatches = 0;
   tandem::testing::for_each_trace(num_aps, max_len, [&](const tandem::testing::Trace& t) {
@@ -165,8 +160,8 @@ TEST_CASE("to_dfa: random formulas agree with the brute-force evaluator and are 
     unsigned formulas;
     std::size_t max_len;
   };
-  // Sized for a sanitizer build: 2,490 formulas, every trace up to length 5 for 150 of
-  // them. TANDEM_AUTOMATA_LONG=1 runs 4,300 formulas on longer traces (every trace up to
+  // 2,490 formulas, every trace up to length 5 for 150 of them (1 in 8 of them under the
+  // sanitizers). TANDEM_AUTOMATA_LONG=1 runs 4,300 formulas on longer traces (every trace up to
   // length 5 over 2 and 3 propositions, 4 over 3, 3 over 4 and 5).
   std::vector<Run> runs{Run{2, 2000, 3}, Run{2, 150, 5}, Run{3, 300, 3}, Run{4, 30, 2},
                         Run{5, 10, 2}};
@@ -176,6 +171,7 @@ TEST_CASE("to_dfa: random formulas agree with the brute-force evaluator and are 
     tandem::testing::RandomFormulas gen(1000U + run.aps, run.aps);
     for (unsigned i = 0; i < run.formulas; ++i) {
       const Formula f = gen(1 + static_cast<unsigned>(i % 10));
+      if (i % tandem::testing::sample_stride != 0) continue;  // under the sanitizers: 1 in 8
       check_against_evaluator(f, run.aps, run.max_len, rng);
     }
   }

@@ -16,6 +16,7 @@
 #include "automata/hoa_reader.hpp"
 #include "support/ltlf_eval.hpp"
 #include "support/random_formula.hpp"
+#include "support/sanitizer.hpp"
 
 namespace {
 
@@ -66,6 +67,7 @@ TEST_CASE("Transition-based: random formulas, counts of an independent minimizer
     tandem::testing::RandomFormulas gen(555U + props, props);
     for (int i = 0; i < (props == 4 ? 120 : 400); ++i) {
       const Formula f = gen(1 + static_cast<unsigned>(i % 12));
+      if (static_cast<std::size_t>(i) % tandem::testing::sample_stride != 0) continue;
       INFO("formula: " << tandem::ltl::to_string(f));
       const Dfa d = tandem::automata::to_dfa(f);
       const TransitionBasedDfa t = tandem::automata::minimal_transition_based(d);

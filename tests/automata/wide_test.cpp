@@ -14,6 +14,8 @@
 
 #include "support/ltlf_eval.hpp"
 #include "support/mona.hpp"
+#include "support/random_formula.hpp"
+#include "support/sanitizer.hpp"
 #include "support/skip.hpp"
 
 namespace {
@@ -26,12 +28,6 @@ using tandem::automata::WideLetter;
 using tandem::ltl::Formula;
 
 Formula q(std::size_t i) { return Formula::ap("q" + std::to_string(i)); }
-
-std::vector<std::string> qnames(std::size_t n) {
-  std::vector<std::string> v;
-  for (std::size_t i = 0; i < n; ++i) v.push_back("q" + std::to_string(i));
-  return v;
-}
 
 /// A random letter over n propositions, each true with probability `p`.
 WideLetter random_letter(std::size_t n, double p, std::mt19937_64& rng) {
@@ -164,8 +160,14 @@ TEST_CASE("Wide: 65 to 200 propositions agree with the brute-force evaluator and
   std::vector<Formula> fs;
   std::vector<Dfa> ours;
   std::vector<std::vector<std::string>> aps;
-  for (const std::size_t n : {65U, 80U, 130U, 200U}) {
-    for (int i = 0; i < 6; ++i) {
+  // Under the sanitizers (-O0, 100x slower here): the narrowest and the widest, one formula
+  // of each shape.
+  const std::vector<std::size_t> widths = tandem::testing::sanitized
+                                              ? std::vector<std::size_t>{65, 200}
+                                              : std::vector<std::size_t>{65, 80, 130, 200};
+  const int per_width = tandem::testing::sanitized ? 3 : 6;
+  for (const std::size_t n : widths) {
+    for (int i = 0; i < per_width; ++i) {
       const Formula f = patterns(n, 2 + static_cast<unsigned>(i % 3), rng);
       INFO("formula: " << tandem::ltl::to_string(f));
       const Dfa d = tandem::automata::to_dfa(f);
@@ -186,8 +188,8 @@ TEST_CASE("Wide: 65 to 200 propositions agree with the brute-force evaluator and
       tandem::automata::write_hoa(hc, dc);
       REQUIRE(hd.str() == hc.str());
       // Random traces, with few and with many propositions true.
-      tandem::testing::LtlfEvaluator eval(qnames(n));
-      for (int k = 0; k < 300; ++k) {
+      tandem::testing::LtlfEvaluator eval(tandem::testing::numbered_names("q", n));
+      for (int k = 0; k < 300; k += static_cast<int>(tandem::testing::sample_stride)) {
         std::vector<WideLetter> t(1 + static_cast<std::size_t>(k % 7));
         for (auto& l : t) l = random_letter(n, k % 3 == 0 ? 0.5 : 0.02, rng);
         std::vector<WideLetter> w;

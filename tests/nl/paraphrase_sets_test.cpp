@@ -15,6 +15,7 @@
 
 #include "support/paraphrase_set.hpp"
 #include "support/same_language.hpp"
+#include "support/sanitizer.hpp"
 
 namespace {
 
@@ -32,7 +33,8 @@ std::map<std::string, Score> score(const std::string& name) {
   REQUIRE(rows);
   const std::vector<std::string> vocab = {"a", "b", "c", "d", "h"};
   std::map<std::string, Score> out;
-  for (const auto& [pattern, text, expected] : *rows) {
+  for (std::size_t i = 0; i < rows->size(); i += tandem::testing::sample_stride) {
+    const auto& [pattern, text, expected] = (*rows)[i];
     const auto want = tandem::ltl::try_parse(expected);
     INFO(name << ": " << expected);
     REQUIRE(want);
@@ -58,9 +60,13 @@ TEST_CASE("Offline: the writers' paraphrase sets stay above their marks",
   // 81.1 % at the end of the session that wrote it; the marks leave room for trade-offs between patterns.
   const auto dev = score("paraphrases_dev.tsv");
   const auto held = score("paraphrases_heldout.tsv");
+  INFO("development " << dev.at("").rate() << ", held out " << held.at("").rate());
+  if (tandem::testing::sanitized) {  // a sample: memory and UB checks; the marks need all rows
+    CHECK(dev.at("").total > 900 / tandem::testing::sample_stride);
+    return;
+  }
   REQUIRE(dev.at("").total > 900);
   REQUIRE(held.at("").total > 450);
-  INFO("development " << dev.at("").rate() << ", held out " << held.at("").rate());
   CHECK(dev.at("").rate() >= 0.78);
   CHECK(held.at("").rate() >= 0.75);
   // The simplest patterns stay nearly perfect.
