@@ -60,13 +60,12 @@ namespace demo_detail {
 using TranslateFn =
     std::function<ltl::Formula(const std::string&, nl::TextKind, const std::vector<std::string>&)>;
 
-/// Draws `dot_file` as SVG with Graphviz (no shell; a temporary file renamed once whole by
-/// the folder); the SVG text, or empty when Graphviz is absent or fails.
-inline std::string draw_with_graphviz(const std::filesystem::path& dot_file,
+/// Draws `dot_file` as SVG with Graphviz's `dot` at `dot` (no shell; a temporary file
+/// renamed once whole by the folder); the SVG text, or empty when Graphviz fails.
+inline std::string draw_with_graphviz(const std::filesystem::path& dot,
+                                      const std::filesystem::path& dot_file,
                                       const std::filesystem::path& tmp) {
-  const auto dot = find_program("dot");
-  if (!dot) return "";
-  const auto status = run_program(*dot, {"-Tsvg", dot_file.string(), "-o", tmp.string()});
+  const auto status = run_program(dot, {"-Tsvg", dot_file.string(), "-o", tmp.string()});
   std::string svg;
   if (status && *status == 0) {
     std::ifstream f(tmp, std::ios::binary);
@@ -224,9 +223,9 @@ inline int run_demo_command(const std::vector<std::string>& argv, std::istream&,
     folder.write("task.hoa", hoa.str());
   }
   report.events_dot = dd::event_dot(dfa, task_text);
-  if (find_program("dot")) {
+  if (const auto dot = find_program("dot")) {
     folder.write("task-events.dot", report.events_dot);
-    report.dfa_svg = dd::draw_with_graphviz(dir / "task-events.dot", dir / ".task.svg.tmp");
+    report.dfa_svg = dd::draw_with_graphviz(*dot, dir / "task-events.dot", dir / ".task.svg.tmp");
     if (!report.dfa_svg.empty()) {
       folder.write("task.svg", report.dfa_svg);
       if (auto p = report.dfa_svg.find("<svg"); p != std::string::npos)

@@ -22,6 +22,7 @@
 #include "demo_run.hpp"
 #include "grid_world/tandem_grid/render.hpp"
 #include "grid_world/tandem_grid/world.hpp"
+#include "grid_world/tandem_grid/xml_text.hpp"
 #include "html_template.hpp"
 
 namespace tandem::cli::demo_detail {
@@ -107,7 +108,7 @@ inline std::string plan_table_html(const plan::Plan<grid::Cell>& p, const grid::
 /// (labelled by it), no self-loops; accepting states doubled. The full DFA is in task.dot.
 inline std::string event_dot(const automata::Dfa& dfa, const std::string& title) {
   std::ostringstream s;
-  s << "digraph \"events\" {\n  rankdir=LR;\n  label=\"" << grid::detail::xml_escape(title)
+  s << "digraph \"events\" {\n  rankdir=LR;\n  label=\"" << grid::xml_escape(title)
     << "\\n(edges where one proposition becomes true; the full DFA is in task.dot)\";\n"
     << "  labelloc=\"t\";\n  node [shape=circle, fontsize=10];\n  edge [fontsize=8];\n"
     << "  start [shape=point, label=\"\", width=0.1];\n  start -> " << dfa.initial() << ";\n";

@@ -14,7 +14,7 @@
 #include <string_view>
 #include <utility>
 
-#include "grid_world/tandem_grid/render.hpp"
+#include "grid_world/tandem_grid/xml_text.hpp"
 
 namespace tandem::cli {
 
@@ -58,7 +58,7 @@ class HtmlTemplate {
       if (it->second.markup != raw)
         throw std::logic_error("html template: {{" + name + "}} is " +
                                (raw ? "a markup slot given text" : "a text slot given markup"));
-      out += raw ? it->second.value : grid::detail::xml_escape(it->second.value);
+      out += raw ? it->second.value : grid::xml_escape(it->second.value);
       used.insert(name);
       i = close + close_mark.size();
     }

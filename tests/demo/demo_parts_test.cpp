@@ -23,6 +23,8 @@ TEST_CASE("html template: text slots are escaped, markup slots are not") {
   CHECK(page ==
         "<p title=\"&lt;script&gt;alert(&quot;x&quot;)&lt;/script&gt; &amp; co\">"
         "&lt;script&gt;alert(&quot;x&quot;)&lt;/script&gt; &amp; co</p><b>bold</b>");
+  // A single quote too, so that a text slot may stand in a single-quoted attribute.
+  CHECK(HtmlTemplate("<a title='{{t}}'>").text("t", "it's").render() == "<a title='it&#39;s'>");
   // A value that looks like a slot is text, not a slot.
   CHECK(HtmlTemplate("{{a}}").text("a", "{{b}}").render() == "{{b}}");
 }

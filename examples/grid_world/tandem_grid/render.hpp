@@ -21,6 +21,7 @@
 #include "grid.hpp"
 #include "scenario.hpp"
 #include "simulate.hpp"
+#include "xml_text.hpp"
 
 namespace tandem::grid {
 
@@ -52,29 +53,6 @@ inline const char* region_colour(std::size_t i) {
   static const char* const colours[] = {"#fdd49e", "#c6dbef", "#c7e9c0", "#dadaeb",
                                         "#fcbba1", "#d9f0a3", "#fee391", "#e7e1ef"};
   return colours[i % 8];
-}
-
-inline std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 }  // namespace detail
@@ -163,7 +141,7 @@ inline std::string render_svg(const Scenario& sc, const SimulationResult& run) {
       s += "<rect x=\"" + std::to_string(q.x0 * cs) + "\" y=\"" + std::to_string(q.y0 * cs) +
            "\" width=\"" + std::to_string((q.x1 - q.x0 + 1) * cs) + "\" height=\"" +
            std::to_string((q.y1 - q.y0 + 1) * cs) + "\" fill=\"" + detail::region_colour(k) +
-           "\" stroke=\"#888\" stroke-width=\"0.5\"><title>" + detail::xml_escape(r.name) +
+           "\" stroke=\"#888\" stroke-width=\"0.5\"><title>" + xml_escape(r.name) +
            "</title></rect>\n";
   }
   // Obstacles, one rectangle per horizontal run.
@@ -187,7 +165,7 @@ inline std::string render_svg(const Scenario& sc, const SimulationResult& run) {
     s += "<text x=\"" + std::to_string(q.x0 * cs + 2) + "\" y=\"" +
          std::to_string(q.y0 * cs + std::max(8, cs)) +
          "\" font-family=\"sans-serif\" font-size=\"" + std::to_string(std::max(8, cs)) +
-         "\" fill=\"#333\">" + detail::xml_escape(r.name) + "</text>\n";
+         "\" fill=\"#333\">" + xml_escape(r.name) + "</text>\n";
   }
   // Paths and places.
   const double half = cs / 2.0;
@@ -206,11 +184,10 @@ inline std::string render_svg(const Scenario& sc, const SimulationResult& run) {
          "\" stroke-width=\"1.5\"/>\n";
     s += "<circle cx=\"" + num(b.x * cs + half) + "\" cy=\"" + num(b.y * cs + half) + "\" r=\"" +
          num(half) + "\" fill=\"" + detail::agent_colour(i) + "\"><title>" +
-         detail::xml_escape(run.agents[i]) + "</title></circle>\n";
+         xml_escape(run.agents[i]) + "</title></circle>\n";
     s += "<text x=\"" + num(b.x * cs + cs + 1) + "\" y=\"" + num(b.y * cs + half + 4) +
          "\" font-family=\"sans-serif\" font-size=\"" + std::to_string(std::max(9, cs)) +
-         "\" fill=\"" + detail::agent_colour(i) + "\">" + detail::xml_escape(run.agents[i]) +
-         "</text>\n";
+         "\" fill=\"" + detail::agent_colour(i) + "\">" + xml_escape(run.agents[i]) + "</text>\n";
   }
   s += "</svg>\n";
   return s;
