@@ -24,6 +24,7 @@
 #include "support/household_world.hpp"
 #include "support/paraphrase_set.hpp"
 #include "support/same_language.hpp"
+#include "support/sanitizer.hpp"
 
 using namespace tandem::nl;
 using Catch::Matchers::Contains;
@@ -159,14 +160,17 @@ TEST_CASE("Explain: the round trip on the navigation development sets", "[nl][ex
   for (const auto& f : formulas_of(TANDEM_TEST_DATA "/commands_dev.tsv", 1)) formulas.push_back(f);
   REQUIRE(formulas.size() > 100);
   std::size_t same = 0;
-  for (const std::string& text : formulas) {
-    const Formula f = parse(text);
+  std::size_t tried = 0;
+  // Under the sanitizers every 8th formula (252 s for all of them there).
+  for (std::size_t i = 0; i < formulas.size(); i += tandem::testing::sample_stride) {
+    const Formula f = parse(formulas[i]);
     const RoundTrip r = round_trip(f, places_of(f));
-    INFO(text << "\n  said: " << r.text << "\n  read: " << r.back);
+    INFO(formulas[i] << "\n  said: " << r.text << "\n  read: " << r.back);
     CHECK(r.same);
     same += r.same ? 1 : 0;
+    ++tried;
   }
-  WARN("navigation round trip: " << same << " of " << formulas.size());
+  WARN("navigation round trip: " << same << " of " << tried);
 }
 
 TEST_CASE("Explain: the round trip on household formulas", "[nl][explain][round]") {
