@@ -25,9 +25,7 @@
 #include <tandem/automata/options.hpp>
 #include <tandem/config.hpp>
 
-namespace tandem::automata {
-
-namespace detail {
+namespace tandem::automata::detail {
 
 /// Thrown by the tracker when the work of one derivative passes its soft limit (the
 /// construction then switches to a slower way that counts states as it finds them).
@@ -132,6 +130,4 @@ auto with_memory_guard(const BudgetTracker& t, Fn&& fn) -> decltype(fn()) {
   }
 }
 
-}  // namespace detail
-
-}  // namespace tandem::automata
+}  // namespace tandem::automata::detail

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include <tandem/config.hpp>
 #include <tandem/ltl/formula.hpp>
@@ -115,8 +116,8 @@ class LetterWidthError : public Error {
 /// A formula given with Semantics::cosafe is not syntactically co-safe.
 class NotCosafeError : public Error {
  public:
-  NotCosafeError(const std::string& op, ltl::Formula where, const std::string& message)
-      : Error(message), op_(op), where_(where) {}
+  NotCosafeError(std::string op, ltl::Formula where, const std::string& message)
+      : Error(message), op_(std::move(op)), where_(std::move(where)) {}
   /// The operator that takes the formula out of the class, and the subformula it heads.
   const std::string& op() const { return op_; }
   ltl::Formula where() const { return where_; }
@@ -217,10 +218,12 @@ inline LetterWidthError letter_width(std::string_view name, std::size_t index, s
 }
 /// Guard::cubes(), example() or support() of a guard past the 64th proposition.
 inline LetterWidthError guard_width(std::string_view what, std::size_t index) {
+  const std::string_view read_with =
+      "wide_cubes(), wide_example() or wide_support()";  // the calls that read past 64
   return LetterWidthError(
-      index, cat({"Guard::", what, ": the guard mentions proposition ", std::to_string(index + 1),
-                  ", past the 64th, which a Cube or a Letter cannot hold; read it with "
-                  "wide_cubes(), wide_example() or wide_support()"}));
+      index,
+      cat({"Guard::", what, ": the guard mentions proposition ", std::to_string(index + 1),
+           ", past the 64th, which a Cube or a Letter cannot hold; read it with ", read_with}));
 }
 
 // Malformed automata and formulas.
@@ -235,12 +238,12 @@ inline AutomatonError edges_overlap(std::string_view kind, std::size_t state) {
                              " overlap (the automaton would not be deterministic)"}));
 }
 inline NotCosafeError not_cosafe(const std::string& op, ltl::Formula where) {
-  return NotCosafeError(
-      op, where,
-      cat({"the formula is not syntactically co-safe: the operator ", op, " in '",
-           ltl::to_string(where),
-           "' is outside the class (co-safe formulas use F, U, M, X and boolean operators, with "
-           "G, R, W only under an odd number of negations)"}));
+  const std::string_view the_class =
+      "co-safe formulas use F, U, M, X and boolean operators, with G, R, W only under an odd "
+      "number of negations";
+  return NotCosafeError(op, where,
+                        cat({"the formula is not syntactically co-safe: the operator ", op, " in '",
+                             ltl::to_string(where), "' is outside the class (", the_class, ")"}));
 }
 
 }  // namespace detail::automata_errors

@@ -239,7 +239,7 @@ inline Dfa complement_of(const Dfa& a, BudgetTracker* tracker, bool formulas) {
       [&](std::uint32_t s) -> std::optional<ltl::Formula> {
         if (!formulas || s > op.sink) return std::nullopt;
         if (s == op.sink) return ltl::Formula::tt();
-        const auto f = a.formula(s);
+        const auto& f = a.formula(s);
         if (!f) return std::nullopt;
         return !*f;
       },

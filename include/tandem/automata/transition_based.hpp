@@ -51,7 +51,7 @@ class TransitionBasedDfa {
  public:
   /// From a graph over any number of propositions. Throws AutomatonError if `initial` is
   /// not a state or two edges leaving a state overlap.
-  TransitionBasedDfa(std::vector<std::string> aps, TransitionGraph graph, State initial);
+  TransitionBasedDfa(std::vector<std::string> aps, const TransitionGraph& graph, State initial);
 
   const std::vector<std::string>& aps() const { return aps_; }
   State initial() const { return initial_; }
@@ -107,9 +107,9 @@ void write_json(std::ostream& out, const TransitionBasedDfa& t);
 
 // Implementation
 
-inline TransitionBasedDfa::TransitionBasedDfa(std::vector<std::string> aps, TransitionGraph graph,
-                                              State initial)
-    : aps_(std::move(aps)), graph_(std::move(graph)), initial_(initial) {
+inline TransitionBasedDfa::TransitionBasedDfa(std::vector<std::string> aps,
+                                              const TransitionGraph& graph, State initial)
+    : aps_(std::move(aps)), graph_(graph), initial_(initial) {
   const std::size_t n = boost::num_vertices(graph_);
   if (initial >= n)
     throw detail::automata_errors::initial_not_a_state("TransitionBasedDfa", initial, n);

@@ -52,6 +52,7 @@ class Formula {
   Formula(const Formula& other) noexcept : node_(other.node_) { detail::retain(node_); }
   /// Leaves `other` as `true`.
   Formula(Formula&& other) noexcept : node_(other.node_) { other.node_ = detail::tt_node(); }
+  // NOLINTNEXTLINE(bugprone-unhandled-self-assignment): retaining first makes `f = f` safe
   Formula& operator=(const Formula& other) noexcept {
     detail::retain(other.node_);  // first: `f = f` must not free the node
     detail::release(node_);
@@ -78,7 +79,7 @@ class Formula {
   static Formula unop(Op op, const Formula& f);
   /// A binary node: `op` is exclusive_or, implication, equivalence, until, release,
   /// weak_until or strong_release.
-  static Formula binop(Op op, Formula left, Formula right);
+  static Formula binop(Op op, Formula a, Formula b);
   /// An n-ary node: `op` is conjunction or disjunction.
   static Formula multop(Op op, std::span<const Formula> operands);
   static Formula multop(Op op, std::initializer_list<Formula> operands) {

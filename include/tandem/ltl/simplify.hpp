@@ -207,8 +207,7 @@ inline bool implies(Formula f, Formula g, int& budget) {
     default:
       break;
   }
-  if (f.op() == Op::globally && implies(f[0], g, budget)) return true;
-  return false;
+  return f.op() == Op::globally && implies(f[0], g, budget);
 }
 
 /// In an n-ary node, merges the operands whose operator is `op1` or `op2` into one unary

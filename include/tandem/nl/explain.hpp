@@ -264,7 +264,7 @@ inline std::optional<std::vector<std::string>> sequence(Formula f) {
     }
     auto step = split_conjunction(x, [](Formula k) { return k.is_ap(); });
     if (!step || step->second.op() != Op::finally) return std::nullopt;
-    out.push_back(std::string(step->first.ap_name()));
+    out.emplace_back(step->first.ap_name());
     x = step->second[0];
   }
   if (out.size() < 2) return std::nullopt;

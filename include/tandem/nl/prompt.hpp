@@ -72,7 +72,7 @@ std::vector<ChatMessage> command_prompt(std::string_view text, const Vocabulary&
 /// examples' task letters are replaced by the world's task names when `tasks` is not
 /// empty, and the tasks are listed with their words. Only the vocabulary's tasks are
 /// listed when it has any; else every name is taken for a task.
-std::vector<ChatMessage> preference_prompt(std::string_view text, const Vocabulary& tasks);
+std::vector<ChatMessage> preference_prompt(std::string_view text, const Vocabulary& vocabulary);
 
 /// The prompt for `kind`.
 std::vector<ChatMessage> build_prompt(TextKind kind, std::string_view text,

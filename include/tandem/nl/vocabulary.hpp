@@ -99,7 +99,7 @@ class Vocabulary {
   void add(VocabularyEntry entry);
   /// Adds a user's own phrases for the entry `name` (they win over derived ones); throws
   /// `VocabularyError` for an unknown name or an empty phrase.
-  void add_phrases(std::string_view name, std::vector<std::string> phrases);
+  void add_phrases(std::string_view name, const std::vector<std::string>& phrases);
   /// Sets the user's description of `name`; throws `VocabularyError` for an unknown name.
   void describe(std::string_view name, std::string description);
 
@@ -501,7 +501,8 @@ inline void Vocabulary::add(VocabularyEntry entry) {
   rebuild();
 }
 
-inline void Vocabulary::add_phrases(std::string_view name, std::vector<std::string> phrases) {
+inline void Vocabulary::add_phrases(std::string_view name,
+                                    const std::vector<std::string>& phrases) {
   auto it = index_.find(name);
   if (it == index_.end())
     throw VocabularyError("unknown vocabulary name \"" + std::string(name) + "\"");

@@ -56,7 +56,7 @@ class GraphWorld {
   /// `proposition` can be made true at `place` by `duration` of work (0: a visit).
   void add_target(std::string proposition, Place place, double duration = 0.0);
   /// `proposition` is true while an agent stands at any of `places`.
-  void add_region(std::string proposition, const std::vector<Place>& places);
+  void add_region(const std::string& proposition, const std::vector<Place>& places);
 
   // The World concept.
   std::size_t agent_count() const { return agents_.size(); }
@@ -174,7 +174,8 @@ inline void GraphWorld::add_target(std::string proposition, Place place, double 
   targets_[std::move(proposition)].push_back({place, duration});
 }
 
-inline void GraphWorld::add_region(std::string proposition, const std::vector<Place>& places) {
+inline void GraphWorld::add_region(const std::string& proposition,
+                                   const std::vector<Place>& places) {
   if (proposition.empty()) throw PlanError("GraphWorld: add_region: empty proposition name");
   for (Place p : places) check_place(p, "add_region");
   auto& set = regions_[proposition];

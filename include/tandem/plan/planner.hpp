@@ -61,7 +61,7 @@ class Planner {
   const C& cost() const { return cost_; }
 
   /// The situation before anything happened: every agent at its start, free at time 0.
-  Situation<Place> start(const automata::Dfa& task, Preferences preferences = {}) const {
+  Situation<Place> start(const automata::Dfa& task, const Preferences& preferences = {}) const {
     Situation<Place> s;
     s.mission = Mission(task);
     s.preferences = std::move(preferences);

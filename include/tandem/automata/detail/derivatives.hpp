@@ -78,7 +78,7 @@ class DfaBuilder {
   /// result's aps() take (by default: their first appearance in f).
   DfaBuilder(ltl::Formula f, bool finite, bool state_formulas, BudgetTracker& tracker,
              const std::vector<std::string>* order = nullptr)
-      : root_(f),
+      : root_(std::move(f)),
         finite_(finite),
         state_formulas_(state_formulas),
         tracker_(tracker),

@@ -112,6 +112,10 @@ struct alignas(64) Node {
 };
 static_assert(sizeof(Node) == 64, "a formula node is one cache line");
 
+/// The bytes of one child pointer in a node's out-of-line child array.
+inline constexpr std::size_t child_pointer_bytes =
+    sizeof(const Node*);  // NOLINT(bugprone-sizeof-expression): a pointer's size, on purpose
+
 inline constexpr std::uint64_t mix64(std::uint64_t x) noexcept {
   x ^= x >> 30U;
   x *= 0xbf58476d1ce4e5b9ULL;
@@ -167,9 +171,10 @@ inline void* allocate_pages(std::size_t bytes) {
   const std::uintptr_t aligned = (start + huge - 1) & ~(std::uintptr_t{huge} - 1);
   if (aligned != start) ::munmap(raw, aligned - start);
   const std::size_t tail = (start + length) - (aligned + bytes);
+  // NOLINTNEXTLINE(performance-no-int-to-ptr): aligning an mmap'd range is arithmetic
   if (tail != 0) ::munmap(reinterpret_cast<void*>(aligned + bytes), tail);
-  void* p = reinterpret_cast<void*>(aligned);
-  ::madvise(p, bytes, MADV_HUGEPAGE);  // a hint: without it, ordinary pages
+  void* p = reinterpret_cast<void*>(aligned);  // NOLINT(performance-no-int-to-ptr): as above
+  ::madvise(p, bytes, MADV_HUGEPAGE);          // a hint: without it, ordinary pages
   return p;
 #else
   void* p = ::operator new (bytes, std::align_val_t{4096});
@@ -354,7 +359,7 @@ class NodeTable {
     // What can fail (memory) comes first, before anything is taken or counted.
     void* extra = nullptr;
     if (arity > 2) {
-      extra = ::operator new(sizeof(const Node*) * arity);
+      extra = ::operator new(child_pointer_bytes* arity);
     } else if (op == Op::ap) {
       extra = ::operator new(name.size());
     }
@@ -377,7 +382,7 @@ class NodeTable {
       free_head_ = node_at(id)->hash;
     }
     ++live_;
-    if (extra != nullptr) heap_bytes_ += arity > 2 ? sizeof(const Node*) * arity : name.size();
+    if (extra != nullptr) heap_bytes_ += arity > 2 ? child_pointer_bytes * arity : name.size();
     Node* n = new (node_at(id))
         Node{op, props, arity, static_cast<std::uint32_t>(id), {1}, 1, 1, h, nullptr, {}};
     if (arity != 0) {
@@ -412,7 +417,7 @@ class NodeTable {
   void free_storage(Node* n) noexcept {
     if (n->arity > 2) {
       ::operator delete(const_cast<const Node**>(n->kids));
-      heap_bytes_ -= sizeof(const Node*) * n->arity;
+      heap_bytes_ -= child_pointer_bytes * n->arity;
     } else if (n->op == Op::ap) {
       ::operator delete(const_cast<char*>(n->name.data()));
       heap_bytes_ -= n->name.size();

@@ -297,7 +297,7 @@ inline std::vector<Item> lex_text(std::string_view text, const std::vector<std::
   std::vector<std::string> last_place;
   auto place_part = [&names](const Name& n) {
     if (n.words.size() < 2) return n.words;
-    const std::vector<std::string> rest(n.words.begin() + 1, n.words.end());
+    std::vector<std::string> rest(n.words.begin() + 1, n.words.end());
     for (const auto& other : names)
       if (other.words.size() == n.words.size() && other.words[0] != n.words[0] &&
           std::equal(rest.begin(), rest.end(), other.words.begin() + 1))
