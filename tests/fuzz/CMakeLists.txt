@@ -4,12 +4,17 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "TANDEM_BUILD_FUZZERS needs clang++ (libFuzzer); this is ${CMAKE_CXX_COMPILER_ID}")
 endif()
-add_executable(parse_fuzzer parse_fuzzer.cpp)
-target_link_libraries(parse_fuzzer PRIVATE tandem::tandem tandem_warnings)
-target_include_directories(parse_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_options(parse_fuzzer PRIVATE -g -O1 -fno-omit-frame-pointer
-  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
-target_link_options(parse_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+# tandem_add_fuzzer(name): name.cpp as a libFuzzer program under ASan and UBSan.
+function(tandem_add_fuzzer name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE tandem::tandem tandem_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_options(${name} PRIVATE -g -O1 -fno-omit-frame-pointer
+    -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+endfunction()
+
+tandem_add_fuzzer(parse_fuzzer)
 
 # A short seeded run as a CTest test (for CI): fixed seed, bounded runs, the seed corpus.
 if(TANDEM_BUILD_TESTS)
@@ -24,9 +29,4 @@ endif()
 
 # The offline translator's fuzzer (commands and preferences over three vocabularies).
 # Run: mkdir -p work && build/bin/translate_fuzzer -max_len=2048 work tests/fuzz/translate_corpus
-add_executable(translate_fuzzer translate_fuzzer.cpp)
-target_link_libraries(translate_fuzzer PRIVATE tandem::tandem tandem_warnings)
-target_include_directories(translate_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_options(translate_fuzzer PRIVATE -g -O1 -fno-omit-frame-pointer
-  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
-target_link_options(translate_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+tandem_add_fuzzer(translate_fuzzer)

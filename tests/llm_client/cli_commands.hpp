@@ -21,4 +21,16 @@ int translate_command(const std::vector<std::string>& argv, std::istream& in, st
 int explain_command(const std::vector<std::string>& argv, std::istream& in, std::ostream& out,
                     std::ostream& err);
 
+/// What a command returned and printed.
+struct CommandRun {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+/// `tandem translate ARGS...` with `input` as its standard input.
+CommandRun run_translate(const std::vector<std::string>& argv, const std::string& input = "");
+/// `tandem explain ARGS...` with `input` as its standard input.
+CommandRun run_explain(const std::vector<std::string>& argv, const std::string& input = "");
+
 }  // namespace tandem::testing

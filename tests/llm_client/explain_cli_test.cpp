@@ -18,27 +18,14 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-struct Run {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-template <class Command>
-Run run(Command command, const std::vector<std::string>& args, const std::string& input = "") {
-  std::istringstream in(input);
-  std::ostringstream out;
-  std::ostringstream err;
-  const int status = command(args, in, out, err);
-  return {status, out.str(), err.str()};
-}
+using Run = tandem::testing::CommandRun;
 
 Run explain(const std::vector<std::string>& args, const std::string& input = "") {
-  return run(tandem::testing::explain_command, args, input);
+  return tandem::testing::run_explain(args, input);
 }
 
 Run translate(const std::vector<std::string>& args, const std::string& input = "") {
-  return run(tandem::testing::translate_command, args, input);
+  return tandem::testing::run_translate(args, input);
 }
 
 const char* const house = R"({

@@ -15,18 +15,10 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-struct Run {
-  int status;
-  std::string out;
-  std::string err;
-};
+using Run = tandem::testing::CommandRun;
 
 Run translate(const std::vector<std::string>& args, const std::string& input = "") {
-  std::istringstream in(input);
-  std::ostringstream out;
-  std::ostringstream err;
-  const int status = tandem::testing::translate_command(args, in, out, err);
-  return {status, out.str(), err.str()};
+  return tandem::testing::run_translate(args, input);
 }
 
 std::size_t lines(const std::string& s) {

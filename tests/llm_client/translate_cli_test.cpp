@@ -33,18 +33,10 @@ TestServer::Handler says(const std::string& content) {
   return [content](Connection& c) { c.write(http_response(200, "OK", chat_answer(content))); };
 }
 
-struct Run {
-  int status;
-  std::string out;
-  std::string err;
-};
+using Run = tandem::testing::CommandRun;
 
 Run run(const std::vector<std::string>& args, const std::string& input = "") {
-  std::istringstream in(input);
-  std::ostringstream out;
-  std::ostringstream err;
-  const int status = tandem::testing::translate_command(args, in, out, err);
-  return {status, out.str(), err.str()};
+  return tandem::testing::run_translate(args, input);
 }
 
 /// The last user message of a recorded request.
