@@ -21,6 +21,12 @@ function(tandem_add_test_suite name)
   if(TANDEM_TESTS_OPTIMIZE)
     target_compile_options(${name} PRIVATE
       $<$<CONFIG:Release,RelWithDebInfo>:${TANDEM_TESTS_OPTIMIZE}>)
+    # GCC 12's -Wmaybe-uninitialized misreports std::optional members at -O1 (offline_command.hpp:
+    # `next`, `trig`); the tool and the examples, built at -O3, keep the warning on the same code.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${name} PRIVATE
+        $<$<CONFIG:Release,RelWithDebInfo>:-Wno-maybe-uninitialized>)
+    endif()
   endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
