@@ -123,6 +123,26 @@ TEST_CASE("Offline: a pronoun after a task's verb names the task of the last pla
   CHECK_THROWS_AS(command("mop it", tasks), TranslationError);
 }
 
+TEST_CASE("Offline: in a household, places read while words were skipped are not guessed",
+          "[nl][offline][household]") {
+  // The grammar reads "go to the kitchen" and skips the second sentence; the older reader
+  // read "nothing ... there" as never entering the kitchen (G !kitchen), the opposite. The
+  // answer is the meaning or a refusal, never the opposite.
+  const std::vector<std::string> house = {"kitchen", "hall", "room1", "dishes", "vacuum_room1"};
+  const std::string text =
+      "Would one of you go to the kitchen, please? There is nothing you need to do there.";
+  bool refused = false;
+  try {
+    CHECK(same_language(command(text, house), f("F kitchen")));
+  } catch (const TranslationError& e) {
+    refused = true;
+    CHECK_THAT(std::string(e.what()), Catch::Contains("say it in other words"));
+  }
+  INFO("refused: " << refused);
+  // A plain visit is still read.
+  CHECK(same_language(command("go to the kitchen, please", house), f("F kitchen")));
+}
+
 TEST_CASE("Offline: the person's own part in a command is set aside, the rest kept",
           "[nl][offline][own]") {
   // The demo's world and its command (examples/cli/demo_command.hpp).

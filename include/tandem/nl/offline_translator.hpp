@@ -27,6 +27,7 @@
 #include <vector>
 
 #include <tandem/ltl/formula.hpp>
+#include <tandem/ltl/print.hpp>
 #include <tandem/nl/detail/offline_command.hpp>
 #include <tandem/nl/detail/offline_preference.hpp>
 #include <tandem/nl/detail/offline_text.hpp>
@@ -317,14 +318,35 @@ inline OfflineReading OfflineTranslator::read(std::string_view text, TextKind ki
         throw *refusal;
     }
   }
+  ltl::Formula older;
   try {
-    out.formula = detail::translate_command(text, names);
-    out.reader = "constructions";
-    return out;
+    older = detail::translate_command(text, names);
   } catch (const TranslationError&) {
     if (readings && filler_only(readings->best)) return from_grammar(std::move(*readings));
     throw;
   }
+  // A household vocabulary (tasks or objects) where the grammar read places only and skipped
+  // words that are not filler: the older reader's guess is taken only where it reads the
+  // same formula. "Would one of you go to the kitchen, please? There is nothing you need to
+  // do there." is F kitchen to the grammar and G !kitchen to the older reader: refused, not
+  // guessed.
+  const bool household =
+      !vocabulary.names(EntryKind::task).empty() || !vocabulary.names(EntryKind::object).empty();
+  if (household && readings && older != readings->best.formula) {
+    std::string skipped;
+    for (const auto& w : readings->best.skipped)
+      if (!grammar::reader_detail::is_filler(w) && std::any_of(w.begin(), w.end(), [](char c) {
+            return std::isalnum(static_cast<unsigned char>(c)) != 0;
+          }))
+        skipped += (skipped.empty() ? "\"" : " ") + w;
+    throw TranslationError(std::string(text),
+                           "read two ways (" + ltl::to_string(readings->best.formula) + " or " +
+                               ltl::to_string(older) + "): the words " + skipped +
+                               "\" are not understood; say it in other words");
+  }
+  out.formula = older;
+  out.reader = "constructions";
+  return out;
 }
 
 }  // namespace tandem::nl
