@@ -34,7 +34,8 @@ MapfResult solve_prioritized(const Grid& grid, const MapfProblem& problem,
 namespace detail {
 
 /// One run of prioritized planning in `order` on a prepared instance: the paths, or the
-/// agent that found none (and whether the deadline ended its search).
+/// agent that found none (and whether a budget, the deadline or the expansions, ended its
+/// search rather than the search space).
 struct PpAttempt {
   std::optional<std::size_t> failed;
   bool out_of_time = false;
@@ -43,7 +44,8 @@ struct PpAttempt {
 inline PpAttempt plan_in_order(const Instance& inst, const std::vector<std::size_t>& order,
                                ReservationTable& table,
                                std::vector<std::vector<std::uint32_t>>& paths,
-                               std::size_t max_expansions, Clock::time_point deadline) {
+                               std::size_t max_expansions, Clock::time_point deadline,
+                               std::size_t* budget = nullptr) {
   const Grid& grid = inst.grid();
   const auto span = static_cast<std::uint32_t>(grid.width() + grid.height());
   std::vector<std::uint32_t> found;
@@ -57,22 +59,30 @@ inline PpAttempt plan_in_order(const Instance& inst, const std::vector<std::size
     };
     const auto dist = static_cast<std::uint32_t>(inst.dist(a, inst.start(a)));
     const std::uint32_t max_t = std::max(rest_from, table.horizon()) + dist + span + 64;
+    // `budget`: what is left of the expansions of every search of this call.
+    const std::size_t cap = budget == nullptr ? max_expansions : std::min(max_expansions, *budget);
+    std::size_t used = 0;
     const auto end =
         space_time_astar(grid, inst.start(a), inst.goal(a), inst.field(a), inst.forbidden_mask(a),
-                         blocked, rest_from, max_t, max_expansions, deadline, found);
-    if (end != SearchEnd::found) return {a, end == SearchEnd::out_of_time};
+                         blocked, rest_from, max_t, cap, deadline, found, &used);
+    if (budget != nullptr) *budget -= std::min(*budget, used);
+    const bool spent = budget != nullptr && cap < max_expansions && used > cap;
+    if (end != SearchEnd::found) return {a, end == SearchEnd::out_of_time || spent};
     paths[a] = found;
     table.reserve(static_cast<std::uint32_t>(a), paths[a]);
   }
   return {};
 }
 
-/// Prioritized planning with restarts on a prepared instance, until `deadline` or
-/// `max_restarts` orders (0: no limit); the agents that found no path go to `failed`.
+/// Prioritized planning with restarts on a prepared instance, until `deadline`,
+/// `max_restarts` orders (0: no limit) or `max_total_expansions` states expanded over all
+/// its searches (0: no limit; the same input then gives the same answer on any machine
+/// unless the deadline comes first); the agents that found no path go to `failed`.
 inline MapfResult prioritized(const Instance& inst, const MapfOptions& options,
                               Clock::time_point began, Clock::time_point deadline,
                               std::size_t max_restarts = 0,
-                              std::vector<std::size_t>* failed = nullptr) {
+                              std::vector<std::size_t>* failed = nullptr,
+                              std::size_t max_total_expansions = 0) {
   MapfResult result;
   result.solver = "pp";
   result.lower_bound = inst.lower_bound();
@@ -87,10 +97,12 @@ inline MapfResult prioritized(const Instance& inst, const MapfOptions& options,
   std::mt19937_64 rng(options.seed);
   ReservationTable table(inst.grid().size());
   std::vector<std::vector<std::uint32_t>> paths(n);
+  std::size_t left = max_total_expansions;
+  std::size_t* budget = max_total_expansions == 0 ? nullptr : &left;
   for (result.iterations = 1;; ++result.iterations) {
     table.clear();
     const PpAttempt attempt =
-        plan_in_order(inst, order, table, paths, options.max_expansions, deadline);
+        plan_in_order(inst, order, table, paths, options.max_expansions, deadline, budget);
     if (attempt.failed && !attempt.out_of_time && failed != nullptr &&
         std::find(failed->begin(), failed->end(), *attempt.failed) == failed->end())
       failed->push_back(*attempt.failed);
@@ -100,7 +112,7 @@ inline MapfResult prioritized(const Instance& inst, const MapfOptions& options,
       result.first_sum_of_costs = result.sum_of_costs;
       break;
     }
-    if (attempt.out_of_time || Clock::now() > deadline ||
+    if (attempt.out_of_time || Clock::now() > deadline || (budget != nullptr && left == 0) ||
         (max_restarts != 0 && result.iterations >= max_restarts)) {
       result.status = MapfStatus::budget_exhausted;
       result.message = "no solution found within the time budget of " +

@@ -50,6 +50,19 @@ std::optional<MapfSolver> find_solver(std::string_view name);
 /// The names `find_solver` knows, default first.
 std::vector<std::string_view> solver_names();
 
+namespace detail {
+
+/// The states PP's first try may expand in all: eight per unit of the lower bound and a
+/// hundred per agent, within [50 k, 200 k]. Where PP succeeds it needs 3-5 per unit
+/// (bench_mapf: random-32-32-10 k=150 11 k, warehouse k=100 37 k, den312d k=100 21 k);
+/// 200 k is 0.2-0.5 s of searching on this machine, a cap on what a failing first try costs.
+inline std::size_t pp_leash(const Instance& inst) {
+  const std::size_t want = 8 * inst.lower_bound() + 100 * inst.agents();
+  return std::clamp<std::size_t>(want, 50'000, 200'000);
+}
+
+}  // namespace detail
+
 // Implementation
 
 inline MapfResult solve_mapf(const Grid& grid, const MapfProblem& problem,
@@ -59,11 +72,14 @@ inline MapfResult solve_mapf(const Grid& grid, const MapfProblem& problem,
   const auto deadline = began + options.time_budget;
   const detail::Instance inst(grid, problem);
   if (!inst.ok()) return detail::early_result(inst, began);
-  // PP's leash: a tenth of the budget, at most 100 ms, and three priority orders.
+  // PP's leash: three priority orders and a number of expanded states (the same input
+  // gives the same first try on a loaded machine as on an idle one); the wall clock, a
+  // quarter of the budget and at most 500 ms, is only the outer bound.
   const auto leash =
-      std::min<Clock::duration>(options.time_budget / 10, std::chrono::milliseconds(100));
+      std::min<Clock::duration>(options.time_budget / 4, std::chrono::milliseconds(500));
   std::vector<std::size_t> failed;
-  MapfResult r = detail::prioritized(inst, options, began, began + leash, 3, &failed);
+  MapfResult r =
+      detail::prioritized(inst, options, began, began + leash, 3, &failed, detail::pp_leash(inst));
   if (!r) {
     const std::size_t tried = r.iterations;
     // The agents PP could not route: does one of them and an agent in its way have no

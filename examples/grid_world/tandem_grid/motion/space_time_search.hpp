@@ -8,7 +8,9 @@
 /// u at step t to v at step t + 1 (u == v: wait) — a reservation table for prioritized
 /// planning and LNS, a constraint set for CBS. The agent may stop at its goal only from
 /// `rest_from` on (the caller's guarantee that nobody passes through the goal later).
-/// Budgets (expanded states, a deadline, a step horizon) end the search with a reason.
+/// Budgets (expanded states, a deadline, a step horizon) end the search with a reason; the
+/// states it expanded are added to `*expanded` when given (a caller's budget over many
+/// searches, independent of the machine's speed).
 
 #include <algorithm>
 #include <array>
@@ -97,8 +99,16 @@ SearchEnd space_time_astar(const Grid& grid, std::uint32_t start, std::uint32_t 
                            const DistanceField& h, const std::vector<std::uint8_t>& forbidden,
                            Blocked&& blocked, std::uint32_t rest_from, std::uint32_t max_t,
                            std::size_t max_expansions, Clock::time_point deadline,
-                           std::vector<std::uint32_t>& out) {
+                           std::vector<std::uint32_t>& out, std::size_t* expanded = nullptr) {
   out.clear();
+  std::size_t expansions = 0;
+  struct Count {
+    std::size_t& n;
+    std::size_t* to;
+    ~Count() {
+      if (to != nullptr) *to += n;
+    }
+  } count{expansions, expanded};
   std::array<std::size_t, 4> nb{};
   // A start on a forbidden cell has no BFS value: one more than its best neighbour.
   std::int32_t h0 = h.at(start);
@@ -121,7 +131,6 @@ SearchEnd space_time_astar(const Grid& grid, std::uint32_t start, std::uint32_t 
   KeySet closed(4096);
   nodes.push_back({start, 0, static_cast<std::uint32_t>(h0), none});
   open.push(0);
-  std::size_t expansions = 0;
   while (!open.empty()) {
     const std::uint32_t id = open.top();
     open.pop();
