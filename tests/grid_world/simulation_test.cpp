@@ -665,3 +665,25 @@ TEST_CASE("Simulation: an idle robot waits outside the task's regions and holds 
     CHECK(c.makespan <= c.planned_makespan + 4);
   }
 }
+
+TEST_CASE("Simulation: a robot leaving b for a under G(a -> !b) goes on to a, not back into b",
+          "[grid_world][simulate][execution]") {
+  // Standing in b, the robot saw a closed (entering a now would make a and b true together)
+  // and turned to a staging cell beside b; there a was open again, and its shortest way to a
+  // ran back through b: it went round in circles until max_ticks. A region closed only by
+  // the robot's own stay in another one is open to it.
+  const Grid g = grid_from_rows({"....@@@@....", "............", "....@@@@....", "....@@@@....",
+                                 "....@@@@....", "....@@@@....", "....@@@@...."});
+  const std::string text =
+      scenario_text(g, {{"a", Rect{2, 1, 2, 1}}, {"b", Rect{2, 3, 2, 3}}, {"c", Rect{8, 5, 8, 5}}},
+                    {}, {Cell{1, 4}}, Cell{4, 1}, "F a & F b & G(a -> !b)");
+  for (Strategy s : {Strategy::greedy, Strategy::anytime, Strategy::optimal, Strategy::random}) {
+    const Checked c = run_checked(text, s, 3);
+    INFO("strategy " << static_cast<int>(s) << ": " << c.failure);
+    REQUIRE(c.planned);
+    CHECK(c.satisfied);
+    CHECK_FALSE(c.violated);
+    CHECK(c.check == "");
+    CHECK(c.makespan <= c.planned_makespan + 4);
+  }
+}

@@ -411,6 +411,14 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
   std::uint64_t seed = options.seed;
   std::size_t failed_motion = 0, quiet_ticks = 0, last_replan = 0;
   std::vector<std::size_t> blocked(n, 0);
+  // Whom each agent waited for at its last blocked move (the dependency or the cell's
+  // holder), and whether the shield held it back.
+  std::vector<std::optional<std::size_t>> blocker(n);
+  std::vector<char> shielded(n, 0);
+  // Configurations (positions, DFA states) seen since the last progress: one seen again
+  // and again while nothing is done, nobody works and no delay holds anyone is a run
+  // going round in circles.
+  std::unordered_map<std::uint64_t, std::size_t> seen_since_progress;
   double lateness = 0.0;
   auto last_progress = began;
   bool replan_now = false;
@@ -438,6 +446,10 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
               (list.empty() ? "" : " (steps before it not done: " + list + ")");
       } else if (blocked[i] > 0) {
         why = world.agent_name(i) + " is blocked on its way to " + j.prop;
+        if (shielded[i] != 0)
+          why += " (held back: moving now would take the task off the plan)";
+        else if (blocker[i])
+          why += " by " + world.agent_name(*blocker[i]) + " at " + to_string(pos[*blocker[i]]);
       } else {
         why = world.agent_name(i) + " cannot reach " + j.prop;
       }
@@ -480,6 +492,7 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
   };
 
   for (std::size_t t = 0;; ++t) {
+    const std::size_t plans_before = res.plans.size();
     SimStep step;
     step.positions = pos;
     // 1. Work, then completions.
@@ -661,14 +674,33 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
     // 3. Targets and closed regions (from the DFA state now).
     Letter all_regions = 0;
     for (Letter b : region_bit) all_regions |= b;
-    const Letter closed = ex->closed(regions_now, all_regions);
+    const Letter closed_now = ex->closed(regions_now, all_regions);
     std::vector<Cell> goal(n);
     std::vector<std::vector<std::uint8_t>> mask(n);
     std::vector<int> rank(n, 2);  // goal conflicts: open work first, then waiting, then idle
     std::vector<std::int32_t> area(n, -1);
-    const std::vector<std::int32_t>& lab = areas(closed);
+    // Per robot: the regions closed to it. A region closed only because this robot stands
+    // in another one (under G(a -> !b), a robot in b sees a closed) opens as it leaves, so
+    // it is closed to the others, not to this robot: otherwise the robot would turn back at
+    // the door of b for ever, re-entering b by the shortest way round.
+    std::vector<Letter> closed_to(n, closed_now);
+    std::vector<const std::vector<std::int32_t>*> lab_of(n, &areas(closed_now));
+    for (std::size_t i = 0; i < robots; ++i) {
+      Letter others = 0;
+      for (std::size_t r = 0; r < sc.regions.size(); ++r)
+        for (std::size_t k = 0; k < robots; ++k)
+          if (k != i && sc.regions[r].contains(pos[k])) {
+            others |= region_bit[r];
+            break;
+          }
+      if (others == regions_now) continue;
+      closed_to[i] = ex->closed(others, all_regions);
+      lab_of[i] = &areas(closed_to[i]);
+    }
     for (std::size_t i = 0; i < n; ++i) {
       const bool robot = !world.is_human(i);
+      const Letter closed = closed_to[i];
+      const std::vector<std::int32_t>& lab = *lab_of[i];
       Letter own_open = 0;
       goal[i] = pos[i];
       if (robot) area[i] = area_of(lab, pos[i]);
@@ -737,6 +769,7 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
                        [&](std::size_t a, std::size_t b) { return rank[a] < rank[b]; });
       std::vector<std::uint8_t> taken(g.size(), 0);
       for (std::size_t i : order) {
+        const std::vector<std::int32_t>& lab = *lab_of[i];
         const std::size_t gi = g.index(goal[i]);
         if (taken[gi] == 0) {
           taken[gi] = 1;
@@ -758,7 +791,8 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
     }
 
     // 4. Motion: a new plan when goals or constraints change, or someone is stuck behind.
-    bool stale = motion.empty() || goal != planned_goals || mask != planned_masks;
+    const bool new_goals = motion.empty() || goal != planned_goals || mask != planned_masks;
+    bool stale = new_goals;
     for (std::size_t i = 0; i < n && !stale; ++i) stale = blocked[i] >= 4;
     if (!stale) {
       bool arrived = true;
@@ -933,6 +967,8 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
         blocked[i] = 0;
       } else if (wants[i] != 0) {
         ++blocked[i];
+        blocker[i] = waiting_for[i];
+        shielded[i] = hold[i];
       }
     }
     // A delay that makes the plan late: is another plan sooner now?
@@ -958,11 +994,29 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
       const auto idle = ex->preview(occupied_letter(pos));
       return !idle.violation && idle.states != ex->mission().states();
     }();
-    if (moved || progressed || working || any_held || state_moves || stale)
+    // A new motion plan for new goals or constraints counts as a change; one made only
+    // because someone was blocked does not (it would reset the count every four ticks).
+    if (moved || progressed || working || any_held || state_moves || new_goals)
       quiet_ticks = 0;
     else if (++quiet_ticks > 8) {
       res.failure = "the run cannot go on (step " + std::to_string(t) + "): " + describe_waits();
       break;
+    }
+    if (progressed || working || any_held || res.plans.size() != plans_before) {
+      seen_since_progress.clear();
+    } else {
+      std::uint64_t key = 0xcbf29ce484222325ULL;
+      auto mix = [&key](std::uint64_t v) {
+        key ^= v + 0x9e3779b97f4a7c15ULL + (key << 6) + (key >> 2);
+      };
+      for (const Cell& c : pos) mix(g.index(c));
+      for (const std::size_t st : ex->mission().states()) mix(st);
+      if (++seen_since_progress[key] > 4) {
+        res.failure =
+            "the run goes round in circles (step " + std::to_string(t) +
+            ": the agents stood so five times since anything was done): " + describe_waits();
+        break;
+      }
     }
   }
   res.makespan = res.steps.empty() ? 0 : res.steps.size() - 1;
