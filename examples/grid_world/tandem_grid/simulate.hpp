@@ -66,68 +66,11 @@
 #include "distance.hpp"
 #include "grid.hpp"
 #include "mapf.hpp"
+#include "motion_schedule.hpp"
+#include "simulation_options.hpp"
 #include "world.hpp"
 
 namespace tandem::grid {
-
-struct SimStep {
-  std::vector<Cell> positions;     ///< per agent: robots, then the human
-  std::vector<std::string> props;  ///< true at this step (vocabulary order)
-  std::vector<std::string> events;
-  /// The first mission component's state after this letter (nullopt: the sink).
-  std::optional<automata::State> state;
-};
-
-struct SimulationResult {
-  bool satisfied = false;
-  std::string failure;  ///< why not (empty when satisfied)
-  std::vector<std::string> agents;
-  std::vector<SimStep> steps;
-  std::size_t makespan = 0;  ///< the last step's index
-  std::size_t distance = 0;  ///< cells moved by all robots
-  /// The plan's makespan: of the plan the run started with, and of the last plan it
-  /// followed (after replanning; the same when it never replanned), in ticks from 0.
-  double planned_makespan = 0.0;
-  double final_planned_makespan = 0.0;
-  /// The plans the run followed, with the tick each was adopted at (the first at 0).
-  std::vector<std::pair<std::size_t, plan::Plan<Cell>>> plans;
-  std::size_t replans = 0;        ///< plans adopted after the first
-  std::size_t motion_plans = 0;   ///< motion plans computed
-  std::size_t delays = 0;         ///< random stops drawn
-  std::size_t held_by_order = 0;  ///< agent-ticks spent waiting for the task's order
-  double milliseconds = 0;
-};
-
-/// Plans from the middle of a run: the mission in its current states, the team where it
-/// stands (all free now), the preferences still to fulfil. An empty plan (with a reason)
-/// when there is none.
-using Replanner = std::function<plan::Plan<Cell>(const plan::Situation<Cell>&)>;
-
-/// A new command during the run: given the tick and the run so far, a DFA to conjoin from
-/// the next letter on, or nothing.
-using CommandSource =
-    std::function<std::optional<automata::Dfa>(std::size_t tick, const SimulationResult&)>;
-
-struct SimulationOptions {
-  /// 0: (3 x the plan's makespan + 4 (width + height) + 200), more under disturbances.
-  std::size_t max_ticks = 0;
-  std::chrono::milliseconds motion_budget{1000};
-  std::uint64_t seed = 1;
-  /// Progress lines (once a second after the first second of wall time), when set.
-  std::ostream* progress = nullptr;
-  /// Disturbances (seeded by their own seed).
-  plan::Disturbances disturbances{};
-  /// Replans when the run leaves the plan, when a command arrives, or when a delay makes
-  /// the plan late; without it a run that leaves the plan stops and says so.
-  Replanner replan{};
-  /// The preferences the plan was made under (given to the replanner, with those the run
-  /// fulfilled masked).
-  plan::Preferences preferences{};
-  /// New commands during the run.
-  CommandSource command{};
-  /// Replan when a random stop of at least this many ticks makes the plan late (0: never).
-  std::size_t replan_after_delay = 3;
-};
 
 /// Runs `plan` (made for `dfa` from time 0) in `world`.
 SimulationResult simulate(const GridWorld& world, const automata::Dfa& dfa,
@@ -187,67 +130,6 @@ struct Job {
   const Region* region = nullptr;
   std::uint64_t region_bit = 0;  ///< the region's bit in the execution's letters (0: none)
   std::uint64_t prop_bit = 0;
-};
-
-/// The motion plan in force, executed by its dependencies.
-class MotionSchedule {
- public:
-  void reset(std::vector<Path> paths, const Grid& g) {
-    paths_ = std::move(paths);
-    index_.assign(paths_.size(), 0);
-    visits_.clear();
-    for (std::size_t i = 0; i < paths_.size(); ++i) {
-      const Path& p = paths_[i];
-      for (std::size_t k = 0; k < p.size();) {
-        std::size_t e = k;
-        while (e + 1 < p.size() && p[e + 1] == p[k]) ++e;
-        visits_[g.index(p[k])].push_back({i, k, e});
-        k = e + 1;
-      }
-    }
-  }
-  bool empty() const { return paths_.empty(); }
-  void clear() { paths_.clear(); }
-  /// Has agent i a further planned step (a move or a planned wait)?
-  bool more(std::size_t i) const { return index_[i] + 1 < paths_[i].size(); }
-  Cell next(std::size_t i) const {
-    return paths_[i][std::min(index_[i] + 1, paths_[i].size() - 1)];
-  }
-  /// The agents that must leave cell `c` (by the plan) before agent i may enter it at its
-  /// next step: nullopt when it may, given who leaves this tick (`leaving[j]`: j's move out
-  /// of its cell happens this tick).
-  std::optional<std::size_t> waits_for(std::size_t i, const Grid& g,
-                                       const std::vector<char>& leaving) const {
-    const Cell c = next(i);
-    auto it = visits_.find(g.index(c));
-    if (it == visits_.end()) return std::nullopt;
-    const std::size_t when = index_[i] + 1;
-    for (const Visit& v : it->second) {
-      if (v.agent == i || v.first >= when) continue;  // later visits wait for i
-      const std::size_t at = index_[v.agent];
-      if (at > v.last) continue;                            // gone
-      if (at == v.last && leaving[v.agent] != 0) continue;  // leaving now
-      return v.agent;
-    }
-    return std::nullopt;
-  }
-  void advance(std::size_t i) {
-    if (more(i)) ++index_[i];
-  }
-  /// Did every agent reach the end of its path?
-  bool finished() const {
-    for (std::size_t i = 0; i < paths_.size(); ++i)
-      if (more(i)) return false;
-    return true;
-  }
-
- private:
-  struct Visit {
-    std::size_t agent, first, last;  // path indices of one stay in the cell
-  };
-  std::vector<Path> paths_;
-  std::vector<std::size_t> index_;
-  std::unordered_map<std::size_t, std::vector<Visit>> visits_;
 };
 
 }  // namespace detail
