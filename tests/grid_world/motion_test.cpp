@@ -507,3 +507,45 @@ TEST_CASE("Scen: the shared scenario files read, and their pairs lie on their ma
     CHECK_FALSE(check_problem(m, all).has_value());
   }
 }
+
+TEST_CASE("Motion: PP's first try is bounded by expanded states, not by the clock",
+          "[grid_world][mapf]") {
+  // A far deadline: the budget of states alone ends the try, the same way every time.
+  const Grid g = grid_from_rows({"..........", "..........", "..........", "..........",
+                                 "..........", "..........", "..........", ".........."});
+  const MapfProblem p = problem({Cell{0, 0}, Cell{9, 0}, Cell{0, 7}, Cell{9, 7}},
+                                {Cell{9, 7}, Cell{0, 7}, Cell{9, 0}, Cell{0, 0}});
+  const detail::Instance inst(g, p);
+  REQUIRE(inst.ok());
+  const MapfOptions o = budget(60000);
+  const auto began = detail::Clock::now();
+  const auto far = began + std::chrono::seconds(60);
+  // 10 states cannot route an agent 16 moves from its goal: the try ends by the budget.
+  const MapfResult cut = detail::prioritized(inst, o, began, far, 3, nullptr, 10);
+  CHECK(cut.status == MapfStatus::budget_exhausted);
+  CHECK(cut.iterations == 1);
+  CHECK(detail::elapsed_ms(began) < 30000.0);
+  const MapfResult a = detail::prioritized(inst, o, began, far, 3, nullptr, detail::pp_leash(inst));
+  const MapfResult b = detail::prioritized(inst, o, began, far, 3, nullptr, detail::pp_leash(inst));
+  REQUIRE(a);
+  CHECK(independent_check(g, p, a) == "");
+  CHECK(a.paths == b.paths);
+  CHECK(a.iterations == b.iterations);
+  CHECK(detail::pp_leash(inst) >= 50'000);
+  CHECK(detail::pp_leash(inst) <= 200'000);
+}
+
+TEST_CASE("Motion: PIBT's cell owners, as a table and as a hash over the touched cells",
+          "[grid_world][mapf]") {
+  for (std::size_t limit : {std::size_t{1000}, std::size_t{0}}) {
+    detail::CellOwners owners(1000, 2, limit);
+    CHECK(owners.dense() == (limit != 0));
+    for (std::uint32_t c = 0; c < 300; ++c) CHECK(owners[c * 3] == detail::none);
+    for (std::uint32_t c = 0; c < 300; ++c) owners[c * 3] = c;  // grows past 16 per agent
+    for (std::uint32_t c = 0; c < 300; ++c) CHECK(owners[c * 3] == c);
+    CHECK(owners[1] == detail::none);
+    for (std::uint32_t c = 0; c < 300; ++c) owners[c * 3] = detail::none;
+    owners.clear_sparse();
+    for (std::uint32_t c = 0; c < 300; ++c) CHECK(owners[c * 3] == detail::none);
+  }
+}

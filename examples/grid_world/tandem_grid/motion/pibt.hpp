@@ -29,12 +29,73 @@
 
 namespace tandem::grid::detail {
 
+/// Which agent holds each cell during one step (`none`: nobody). On maps up to 2^22 cells a
+/// table by cell; above, a hash table over the cells the step touches, O(agents) memory, so
+/// that a 10,000 x 10,000 map does not cost two 400 MB tables per search (issue 14).
+class CellOwners {
+ public:
+  /// `dense_limit`: the most cells the table form is used for.
+  CellOwners(std::size_t cells, std::size_t agents, std::size_t dense_limit = std::size_t{1} << 22)
+      : dense_(cells <= dense_limit) {
+    if (dense_) {
+      table_.assign(cells, none);
+    } else {
+      std::size_t cap = 64;
+      while (cap < 16 * agents) cap *= 2;
+      keys_.assign(cap, none);
+      table_.assign(cap, none);
+    }
+  }
+  /// The holder of `cell` (a slot the caller may set).
+  std::uint32_t& operator[](std::uint32_t cell) {
+    if (dense_) return table_[cell];
+    if (2 * (used_ + 1) > keys_.size()) grow();
+    return table_[slot(cell)];
+  }
+  /// Everyone leaves: after a step (the caller clears the cells it set in the table form).
+  void clear_sparse() {
+    if (dense_ || used_ == 0) return;
+    std::fill(keys_.begin(), keys_.end(), none);
+    std::fill(table_.begin(), table_.end(), none);
+    used_ = 0;
+  }
+  bool dense() const noexcept { return dense_; }
+
+ private:
+  std::size_t slot(std::uint32_t cell) {
+    const std::size_t mask = keys_.size() - 1;
+    std::size_t i = (static_cast<std::size_t>(cell) * 0x9e3779b97f4a7c15ULL >> 20) & mask;
+    while (keys_[i] != cell) {
+      if (keys_[i] == none) {
+        keys_[i] = cell;
+        ++used_;
+        return i;
+      }
+      i = (i + 1) & mask;
+    }
+    return i;
+  }
+  void grow() {
+    std::vector<std::uint32_t> keys(keys_.size() * 2, none);
+    std::vector<std::uint32_t> values(keys_.size() * 2, none);
+    keys.swap(keys_);
+    values.swap(table_);
+    used_ = 0;
+    for (std::size_t k = 0; k < keys.size(); ++k)
+      if (keys[k] != none) table_[slot(keys[k])] = values[k];
+  }
+  bool dense_;
+  std::vector<std::uint32_t> keys_;
+  std::vector<std::uint32_t> table_;  // by cell (dense) or by slot
+  std::size_t used_ = 0;
+};
+
 class Pibt {
  public:
   Pibt(const Instance& inst, std::uint64_t seed, bool swap_rule = true)
       : inst_(inst),
-        occupied_now_(inst.grid().size(), none),
-        occupied_next_(inst.grid().size(), none),
+        occupied_now_(inst.grid().size(), inst.agents()),
+        occupied_next_(inst.grid().size(), inst.agents()),
         rng_(seed),
         swap_rule_(swap_rule) {}
 
@@ -58,8 +119,8 @@ class Pibt {
   std::size_t room(std::uint32_t cell) const;
 
   const Instance& inst_;
-  std::vector<std::uint32_t> occupied_now_;
-  std::vector<std::uint32_t> occupied_next_;
+  CellOwners occupied_now_;
+  CellOwners occupied_next_;
   const std::vector<std::uint32_t>* from_ = nullptr;
   std::vector<std::uint32_t>* to_ = nullptr;
   std::size_t t_ = 0;
@@ -127,6 +188,8 @@ inline bool Pibt::next(const std::vector<std::uint32_t>& from, std::size_t t,
     occupied_now_[from[i]] = none;
     if (to[i] != none) occupied_next_[to[i]] = none;
   }
+  occupied_now_.clear_sparse();
+  occupied_next_.clear_sparse();
   return ok;
 }
 
