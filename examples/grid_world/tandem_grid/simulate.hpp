@@ -297,10 +297,6 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
   // holder), and whether the shield held it back.
   std::vector<std::optional<std::size_t>> blocker(n);
   std::vector<char> shielded(n, 0);
-  // Configurations (positions, DFA states) seen since the last progress: one seen again
-  // and again while nothing is done, nobody works and no delay holds anyone is a run
-  // going round in circles.
-  std::unordered_map<std::uint64_t, std::size_t> seen_since_progress;
   double lateness = 0.0;
   auto last_progress = began;
   bool replan_now = false;
@@ -374,7 +370,6 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
   };
 
   for (std::size_t t = 0;; ++t) {
-    const std::size_t plans_before = res.plans.size();
     SimStep step;
     step.positions = pos;
     // 1. Work, then completions.
@@ -883,22 +878,6 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
     else if (++quiet_ticks > 8) {
       res.failure = "the run cannot go on (step " + std::to_string(t) + "): " + describe_waits();
       break;
-    }
-    if (progressed || working || any_held || res.plans.size() != plans_before) {
-      seen_since_progress.clear();
-    } else {
-      std::uint64_t key = 0xcbf29ce484222325ULL;
-      auto mix = [&key](std::uint64_t v) {
-        key ^= v + 0x9e3779b97f4a7c15ULL + (key << 6) + (key >> 2);
-      };
-      for (const Cell& c : pos) mix(g.index(c));
-      for (const std::size_t st : ex->mission().states()) mix(st);
-      if (++seen_since_progress[key] > 4) {
-        res.failure =
-            "the run goes round in circles (step " + std::to_string(t) +
-            ": the agents stood so five times since anything was done): " + describe_waits();
-        break;
-      }
     }
   }
   res.makespan = res.steps.empty() ? 0 : res.steps.size() - 1;
