@@ -66,68 +66,11 @@
 #include "distance.hpp"
 #include "grid.hpp"
 #include "mapf.hpp"
+#include "motion_schedule.hpp"
+#include "simulation_options.hpp"
 #include "world.hpp"
 
 namespace tandem::grid {
-
-struct SimStep {
-  std::vector<Cell> positions;     ///< per agent: robots, then the human
-  std::vector<std::string> props;  ///< true at this step (vocabulary order)
-  std::vector<std::string> events;
-  /// The first mission component's state after this letter (nullopt: the sink).
-  std::optional<automata::State> state;
-};
-
-struct SimulationResult {
-  bool satisfied = false;
-  std::string failure;  ///< why not (empty when satisfied)
-  std::vector<std::string> agents;
-  std::vector<SimStep> steps;
-  std::size_t makespan = 0;  ///< the last step's index
-  std::size_t distance = 0;  ///< cells moved by all robots
-  /// The plan's makespan: of the plan the run started with, and of the last plan it
-  /// followed (after replanning; the same when it never replanned), in ticks from 0.
-  double planned_makespan = 0.0;
-  double final_planned_makespan = 0.0;
-  /// The plans the run followed, with the tick each was adopted at (the first at 0).
-  std::vector<std::pair<std::size_t, plan::Plan<Cell>>> plans;
-  std::size_t replans = 0;        ///< plans adopted after the first
-  std::size_t motion_plans = 0;   ///< motion plans computed
-  std::size_t delays = 0;         ///< random stops drawn
-  std::size_t held_by_order = 0;  ///< agent-ticks spent waiting for the task's order
-  double milliseconds = 0;
-};
-
-/// Plans from the middle of a run: the mission in its current states, the team where it
-/// stands (all free now), the preferences still to fulfil. An empty plan (with a reason)
-/// when there is none.
-using Replanner = std::function<plan::Plan<Cell>(const plan::Situation<Cell>&)>;
-
-/// A new command during the run: given the tick and the run so far, a DFA to conjoin from
-/// the next letter on, or nothing.
-using CommandSource =
-    std::function<std::optional<automata::Dfa>(std::size_t tick, const SimulationResult&)>;
-
-struct SimulationOptions {
-  /// 0: (3 x the plan's makespan + 4 (width + height) + 200), more under disturbances.
-  std::size_t max_ticks = 0;
-  std::chrono::milliseconds motion_budget{1000};
-  std::uint64_t seed = 1;
-  /// Progress lines (once a second after the first second of wall time), when set.
-  std::ostream* progress = nullptr;
-  /// Disturbances (seeded by their own seed).
-  plan::Disturbances disturbances{};
-  /// Replans when the run leaves the plan, when a command arrives, or when a delay makes
-  /// the plan late; without it a run that leaves the plan stops and says so.
-  Replanner replan{};
-  /// The preferences the plan was made under (given to the replanner, with those the run
-  /// fulfilled masked).
-  plan::Preferences preferences{};
-  /// New commands during the run.
-  CommandSource command{};
-  /// Replan when a random stop of at least this many ticks makes the plan late (0: never).
-  std::size_t replan_after_delay = 3;
-};
 
 /// Runs `plan` (made for `dfa` from time 0) in `world`.
 SimulationResult simulate(const GridWorld& world, const automata::Dfa& dfa,
@@ -187,67 +130,6 @@ struct Job {
   const Region* region = nullptr;
   std::uint64_t region_bit = 0;  ///< the region's bit in the execution's letters (0: none)
   std::uint64_t prop_bit = 0;
-};
-
-/// The motion plan in force, executed by its dependencies.
-class MotionSchedule {
- public:
-  void reset(std::vector<Path> paths, const Grid& g) {
-    paths_ = std::move(paths);
-    index_.assign(paths_.size(), 0);
-    visits_.clear();
-    for (std::size_t i = 0; i < paths_.size(); ++i) {
-      const Path& p = paths_[i];
-      for (std::size_t k = 0; k < p.size();) {
-        std::size_t e = k;
-        while (e + 1 < p.size() && p[e + 1] == p[k]) ++e;
-        visits_[g.index(p[k])].push_back({i, k, e});
-        k = e + 1;
-      }
-    }
-  }
-  bool empty() const { return paths_.empty(); }
-  void clear() { paths_.clear(); }
-  /// Has agent i a further planned step (a move or a planned wait)?
-  bool more(std::size_t i) const { return index_[i] + 1 < paths_[i].size(); }
-  Cell next(std::size_t i) const {
-    return paths_[i][std::min(index_[i] + 1, paths_[i].size() - 1)];
-  }
-  /// The agents that must leave cell `c` (by the plan) before agent i may enter it at its
-  /// next step: nullopt when it may, given who leaves this tick (`leaving[j]`: j's move out
-  /// of its cell happens this tick).
-  std::optional<std::size_t> waits_for(std::size_t i, const Grid& g,
-                                       const std::vector<char>& leaving) const {
-    const Cell c = next(i);
-    auto it = visits_.find(g.index(c));
-    if (it == visits_.end()) return std::nullopt;
-    const std::size_t when = index_[i] + 1;
-    for (const Visit& v : it->second) {
-      if (v.agent == i || v.first >= when) continue;  // later visits wait for i
-      const std::size_t at = index_[v.agent];
-      if (at > v.last) continue;                            // gone
-      if (at == v.last && leaving[v.agent] != 0) continue;  // leaving now
-      return v.agent;
-    }
-    return std::nullopt;
-  }
-  void advance(std::size_t i) {
-    if (more(i)) ++index_[i];
-  }
-  /// Did every agent reach the end of its path?
-  bool finished() const {
-    for (std::size_t i = 0; i < paths_.size(); ++i)
-      if (more(i)) return false;
-    return true;
-  }
-
- private:
-  struct Visit {
-    std::size_t agent, first, last;  // path indices of one stay in the cell
-  };
-  std::vector<Path> paths_;
-  std::vector<std::size_t> index_;
-  std::unordered_map<std::size_t, std::vector<Visit>> visits_;
 };
 
 }  // namespace detail
@@ -411,6 +293,10 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
   std::uint64_t seed = options.seed;
   std::size_t failed_motion = 0, quiet_ticks = 0, last_replan = 0;
   std::vector<std::size_t> blocked(n, 0);
+  // Whom each agent waited for at its last blocked move (the dependency or the cell's
+  // holder), and whether the shield held it back.
+  std::vector<std::optional<std::size_t>> blocker(n);
+  std::vector<char> shielded(n, 0);
   double lateness = 0.0;
   auto last_progress = began;
   bool replan_now = false;
@@ -438,6 +324,10 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
               (list.empty() ? "" : " (steps before it not done: " + list + ")");
       } else if (blocked[i] > 0) {
         why = world.agent_name(i) + " is blocked on its way to " + j.prop;
+        if (shielded[i] != 0)
+          why += " (held back: moving now would take the task off the plan)";
+        else if (blocker[i])
+          why += " by " + world.agent_name(*blocker[i]) + " at " + to_string(pos[*blocker[i]]);
       } else {
         why = world.agent_name(i) + " cannot reach " + j.prop;
       }
@@ -661,14 +551,33 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
     // 3. Targets and closed regions (from the DFA state now).
     Letter all_regions = 0;
     for (Letter b : region_bit) all_regions |= b;
-    const Letter closed = ex->closed(regions_now, all_regions);
+    const Letter closed_now = ex->closed(regions_now, all_regions);
     std::vector<Cell> goal(n);
     std::vector<std::vector<std::uint8_t>> mask(n);
     std::vector<int> rank(n, 2);  // goal conflicts: open work first, then waiting, then idle
     std::vector<std::int32_t> area(n, -1);
-    const std::vector<std::int32_t>& lab = areas(closed);
+    // Per robot: the regions closed to it. A region closed only because this robot stands
+    // in another one (under G(a -> !b), a robot in b sees a closed) opens as it leaves, so
+    // it is closed to the others, not to this robot: otherwise the robot would turn back at
+    // the door of b for ever, re-entering b by the shortest way round.
+    std::vector<Letter> closed_to(n, closed_now);
+    std::vector<const std::vector<std::int32_t>*> lab_of(n, &areas(closed_now));
+    for (std::size_t i = 0; i < robots; ++i) {
+      Letter others = 0;
+      for (std::size_t r = 0; r < sc.regions.size(); ++r)
+        for (std::size_t k = 0; k < robots; ++k)
+          if (k != i && sc.regions[r].contains(pos[k])) {
+            others |= region_bit[r];
+            break;
+          }
+      if (others == regions_now) continue;
+      closed_to[i] = ex->closed(others, all_regions);
+      lab_of[i] = &areas(closed_to[i]);
+    }
     for (std::size_t i = 0; i < n; ++i) {
       const bool robot = !world.is_human(i);
+      const Letter closed = closed_to[i];
+      const std::vector<std::int32_t>& lab = *lab_of[i];
       Letter own_open = 0;
       goal[i] = pos[i];
       if (robot) area[i] = area_of(lab, pos[i]);
@@ -737,6 +646,7 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
                        [&](std::size_t a, std::size_t b) { return rank[a] < rank[b]; });
       std::vector<std::uint8_t> taken(g.size(), 0);
       for (std::size_t i : order) {
+        const std::vector<std::int32_t>& lab = *lab_of[i];
         const std::size_t gi = g.index(goal[i]);
         if (taken[gi] == 0) {
           taken[gi] = 1;
@@ -758,7 +668,8 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
     }
 
     // 4. Motion: a new plan when goals or constraints change, or someone is stuck behind.
-    bool stale = motion.empty() || goal != planned_goals || mask != planned_masks;
+    const bool new_goals = motion.empty() || goal != planned_goals || mask != planned_masks;
+    bool stale = new_goals;
     for (std::size_t i = 0; i < n && !stale; ++i) stale = blocked[i] >= 4;
     if (!stale) {
       bool arrived = true;
@@ -933,6 +844,8 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
         blocked[i] = 0;
       } else if (wants[i] != 0) {
         ++blocked[i];
+        blocker[i] = waiting_for[i];
+        shielded[i] = hold[i];
       }
     }
     // A delay that makes the plan late: is another plan sooner now?
@@ -958,7 +871,9 @@ inline SimulationResult simulate(const GridWorld& world, const plan::Mission& st
       const auto idle = ex->preview(occupied_letter(pos));
       return !idle.violation && idle.states != ex->mission().states();
     }();
-    if (moved || progressed || working || any_held || state_moves || stale)
+    // A new motion plan for new goals or constraints counts as a change; one made only
+    // because someone was blocked does not (it would reset the count every four ticks).
+    if (moved || progressed || working || any_held || state_moves || new_goals)
       quiet_ticks = 0;
     else if (++quiet_ticks > 8) {
       res.failure = "the run cannot go on (step " + std::to_string(t) + "): " + describe_waits();
