@@ -13,6 +13,7 @@
 /// - motion/pibt.hpp: PIBT, one step of every agent (LaCAM's configuration generator).
 /// - motion/lacam.hpp: `solve_lacam` (LaCAM*, complete and anytime).
 /// - motion/eecbs.hpp: `solve_eecbs` (bounded-suboptimal), `solve_cbs` (optimal).
+/// - motion/focal_search.hpp: their low level (constraints, conflict counts, focal A*).
 /// - motion/lns.hpp: large-neighbourhood search (anytime improvement of a solution).
 /// - motion/sipp.hpp: safe-interval path planning against a reservation table.
 /// - motion/blocking.hpp: who blocks whom (pairs with no joint solution).
