@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
 /// \file The chart parser against a reference: the plain weighted Earley chart it replaced
 /// (every edge at a position tried for each item waiting for a terminal, every derivation
-/// kept until it is finalised) gives the same parses, tree for tree and cost for cost, on
-/// random grammars with many ties and on every development sentence of the command and
-/// preference grammars; and the budgets the readers give the chart cover those sentences.
+/// kept until it is finalised, no limit on the cost of a parse) gives the same parses, tree
+/// for tree and cost for cost, on random grammars with many ties and on every development
+/// sentence of the command and preference grammars (every 8th of them under the
+/// sanitizers, `testing::sample_stride`); and the budgets the readers give the chart cover
+/// those sentences. Both predict statically (grammar/chart.hpp): the reference by its own
+/// plain reading of which rules may be waited for and can begin at a position.
 
 #include <algorithm>
 #include <cstddef>
@@ -30,6 +33,7 @@
 #include <tandem/nl/vocabulary.hpp>
 
 #include "support/household_set.hpp"
+#include "support/sanitizer.hpp"
 
 namespace {
 
@@ -37,7 +41,8 @@ using tandem::nl::grammar::ChartRule;
 using tandem::nl::grammar::LexEdge;
 using tandem::nl::grammar::ParseTree;
 
-// The reference: the chart before edges were indexed and hopeless derivations dropped.
+// The reference: the chart before edges were indexed, hopeless derivations dropped and
+// parses limited in cost.
 namespace reference {
 
 struct Deriv {
@@ -89,12 +94,6 @@ std::vector<ParseTree> parse(const std::vector<ChartRule>& rules, int terminals,
                              std::size_t budget) {
   const std::size_t n = skip_cost.size();
   std::vector<Deriv> ds;
-  std::vector<std::vector<int>> rules_of;
-  for (std::size_t r = 0; r < rules.size(); ++r) {
-    const auto lhs = static_cast<std::size_t>(rules[r].lhs - terminals);
-    if (rules_of.size() <= lhs) rules_of.resize(lhs + 1);
-    rules_of[lhs].push_back(static_cast<int>(r));
-  }
   std::vector<std::vector<std::size_t>> edges_at(n + 1);
   for (std::size_t e = 0; e < edges.size(); ++e) edges_at[edges[e].from].push_back(e);
   using Entry = std::pair<double, int>;
@@ -102,21 +101,70 @@ std::vector<ParseTree> parse(const std::vector<ChartRule>& rules, int terminals,
   std::vector<std::unordered_map<std::uint64_t, std::size_t>> done(n + 1);
   std::vector<std::unordered_map<int, std::vector<int>>> waiting(n + 1);
   std::vector<std::vector<int>> scanning(n + 1);
-  std::vector<std::vector<bool>> predicted(n + 1, std::vector<bool>(rules_of.size(), false));
   auto push = [&](Deriv d) {
     if (ds.size() >= budget) throw TooBig{};
     ds.push_back(d);
     agenda[d.pos].emplace(d.cost, static_cast<int>(ds.size() - 1));
   };
-  auto predict = [&](int sym, std::size_t k) {
-    const auto nt = static_cast<std::size_t>(sym - terminals);
-    if (nt >= rules_of.size() || predicted[k][nt]) return;
-    predicted[k][nt] = true;
-    for (int r : rules_of[nt]) push({rules[static_cast<std::size_t>(r)].weight, r, 0, k, k});
+  // What may be waited for (after 0, at 0), what can begin with skipped words, and which
+  // terminals can begin each nonterminal, by plain fixed points.
+  int symbols = root + 1;
+  for (const auto& r : rules) {
+    symbols = std::max(symbols, r.lhs + 1);
+    for (int x : r.rhs) symbols = std::max(symbols, x + 1);
+  }
+  const auto size = static_cast<std::size_t>(symbols);
+  std::vector<bool> later(size, false), anywhere(size, false);
+  std::vector<std::vector<bool>> first(size,
+                                       std::vector<bool>(static_cast<std::size_t>(terminals)));
+  auto at = [](const auto& v, int x) -> decltype(auto) { return v[static_cast<std::size_t>(x)]; };
+  auto set = [](auto& v, int x, bool& changed) {
+    if (!v[static_cast<std::size_t>(x)]) changed = true;
+    v[static_cast<std::size_t>(x)] = true;
   };
-  predict(root, 0);
+  bool unused = false;
+  for (const auto& r : rules) {
+    for (std::size_t i = 1; i < r.rhs.size(); ++i) set(later, r.rhs[i], unused);
+    if (r.lhs == root) set(later, r.rhs[0], unused);
+  }
+  set(anywhere, root, unused);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& r : rules) {
+      auto& to = first[static_cast<std::size_t>(r.lhs)];
+      const int x = r.rhs[0];
+      if (x < terminals) {
+        set(to, x, changed);
+        continue;
+      }
+      if (at(later, r.lhs)) set(later, x, changed);
+      if (at(anywhere, x)) set(anywhere, r.lhs, changed);
+      for (int t = 0; t < terminals; ++t)
+        if (at(at(first, x), t)) set(to, t, changed);
+    }
+  }
+  std::vector<bool> at_start = later;
+  set(at_start, root, unused);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& r : rules)
+      if (at(at_start, r.lhs) && r.rhs[0] >= terminals) set(at_start, r.rhs[0], changed);
+  }
+  auto predict = [&](std::size_t k) {
+    for (std::size_t r = 0; r < rules.size(); ++r) {
+      const ChartRule& rule = rules[r];
+      const int x = rule.rhs[0];
+      if (!(k == 0 ? at(at_start, rule.lhs) : at(later, rule.lhs))) continue;
+      bool begins = rule.lhs == root || (x >= terminals && at(anywhere, x));
+      for (std::size_t e : edges_at[k])
+        begins =
+            begins || edges[e].term == x || (x >= terminals && at(at(first, x), edges[e].term));
+      if (begins) push({rule.weight, static_cast<int>(r), 0, k, k});
+    }
+  };
   std::vector<int> roots;
   for (std::size_t k = 0; k <= n; ++k) {
+    predict(k);
     while (!agenda[k].empty()) {
       const int id = agenda[k].top().second;
       agenda[k].pop();
@@ -143,12 +191,10 @@ std::vector<ParseTree> parse(const std::vector<ChartRule>& rules, int terminals,
           }
       } else {
         const int sym = rule.rhs[static_cast<std::size_t>(d.dot)];
-        if (sym >= terminals) {
+        if (sym >= terminals)
           waiting[k][sym].push_back(id);
-          predict(sym, k);
-        } else {
+        else
           scanning[k].push_back(id);
-        }
       }
       if (k < n && ((d.dot > 0 && !complete) || is_root)) {
         Deriv next = d;
@@ -218,6 +264,9 @@ struct Input {
   std::vector<double> skip;
 };
 
+// Under the sanitizers the reference is slow: every 8th development sentence is compared
+// there (`testing::sample_stride`), every one in the other builds.
+
 // The readers' calls: the command grammar keeps 6 parses (reader.hpp) in the default budget,
 // the preference grammar `preference_parses` in `preference_chart_budget`.
 constexpr std::size_t command_parses = 6;
@@ -273,7 +322,7 @@ const DevSentences& dev_sentences() {
 
 /// What one set of sentences cost the chart.
 struct Tally {
-  std::size_t sentences = 0, compared = 0, over_budget = 0, most = 0, total = 0;
+  std::size_t sentences = 0, compared = 0, over_budget = 0, most = 0, total = 0, rounds = 0;
 };
 
 /// Parses `inputs` with the chart in `budget` and, where the reference finishes within
@@ -283,7 +332,9 @@ struct Tally {
 Tally compare(const std::vector<Input>& inputs, const std::vector<ChartRule>& rules, int terminals,
               int root, std::size_t parses, std::size_t budget, std::size_t reference_budget) {
   Tally tally;
+  std::size_t index = 0;
   for (const auto& in : inputs) {
+    if (index++ % tandem::testing::sample_stride != 0) continue;
     INFO(in.sentence);
     ++tally.sentences;
     tandem::nl::grammar::ChartStats stats;
@@ -300,6 +351,7 @@ Tally compare(const std::vector<Input>& inputs, const std::vector<ChartRule>& ru
     CHECK(stats.finalised <= stats.derivations);
     tally.most = std::max(tally.most, stats.derivations);
     tally.total += stats.derivations;
+    tally.rounds += stats.rounds;
     try {
       const auto want =
           reference::parse(rules, terminals, root, in.edges, in.skip, parses, reference_budget);
@@ -315,7 +367,10 @@ std::string report(const char* what, const Tally& t) {
   return std::string(what) + ": " + std::to_string(t.sentences) + " sentences, " +
          std::to_string(t.compared) + " compared, " + std::to_string(t.over_budget) +
          " over budget, derivations kept at most " + std::to_string(t.most) + ", mean " +
-         std::to_string(t.total / std::max<std::size_t>(1, t.sentences - t.over_budget));
+         std::to_string(t.total / std::max<std::size_t>(1, t.sentences - t.over_budget)) +
+         ", charts per sentence " +
+         std::to_string(static_cast<double>(t.rounds) /
+                        static_cast<double>(std::max<std::size_t>(1, t.sentences - t.over_budget)));
 }
 
 }  // namespace

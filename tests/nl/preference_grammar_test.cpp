@@ -293,15 +293,15 @@ TEST_CASE("Preference grammar: bad input is refused with the word and its column
 
 TEST_CASE("Preference grammar: a preference past the chart's budget is refused, saying why",
           "[nl][pref]") {
-  // Six clauses that each say who does a task, 98 words: the chart would keep about 960,000
-  // derivations, past `preference_chart_budget`; the preference is refused as a whole (never
-  // read in part), and the reason says what to do. Two of the clauses are read.
+  // Nine clauses that each say who does a task, 147 words: a round of the chart would keep
+  // about 100,000 derivations, past `preference_chart_budget`; the preference is refused as a
+  // whole (never read in part), and the reason says what to do. Two of the clauses are read.
   const std::string clauses[] = {
       "I'll do the dishes myself, honestly, and you robots do the laundry, ",
       "so um well the trash is yours and I really hate watering the plants, ",
       "oh and mopping room 1 is mine but vacuuming room 1, that is up to you, "};
   std::string text;
-  for (int i = 0; i < 6; ++i) text += clauses[i % 3];
+  for (int i = 0; i < 9; ++i) text += clauses[i % 3];
   CHECK_THROWS_WITH(preference(text),
                     Catch::Contains("too long or too ambiguous for the grammar") &&
                         Catch::Contains("say it in shorter sentences"));

@@ -13,16 +13,36 @@
 /// rule may be empty, and the table must have no cycle of unit rules (checked by
 /// `check_rules`).
 ///
+/// Prediction is static: before position k is read, every rule is predicted there, in the
+/// order of the table, whose left side may be waited for at k (a symbol after the first of
+/// some rule; the root at 0; the first symbol of a root's rule, whose items skip words
+/// before it; the first symbols of the rules of those) and whose first symbol can begin
+/// with an edge at k (or with skipped words: the root). The items are those of predicting
+/// on demand, and some that nothing waits for; what is made no longer depends on the order
+/// in which other derivations were finalised, which is what makes the limit below exact.
+///
 /// Cost: the lexical edges are indexed by (position, terminal), so an item waiting for a
-/// terminal meets only the edges that fit it; and a derivation is kept only while it can
-/// still be one of its item's `max_parses` cheapest at its position (one that cannot would
-/// be dropped when finalised, so dropping it when made changes no parse). The budget counts
-/// the derivations kept. Each thread keeps the memory of its last parse for its next one
-/// (what is past about 16 MiB goes back), so `parse_chart` may run in several threads at once.
+/// terminal meets only the edges that fit it; a derivation is kept only while it can still
+/// be one of its item's `max_parses` cheapest at its position (one that cannot would be
+/// dropped when finalised, so dropping it when made changes no parse); and a derivation is
+/// dropped when no parse through it can cost at most a limit: its cost, plus the least cost
+/// of covering the words before its item and after its position (each word read by an edge
+/// or skipped), plus the least rule weight of the symbols its rule still needs, is more.
+/// The limit starts a little above the least cost of any parse and is raised (at last to
+/// none) until `max_parses` parses cost at most it; every parse within the limit is then
+/// found exactly as without one (a dropped derivation is dearer than every kept one of its
+/// item, and nothing a kept one does depends on a dropped one). The budget counts the
+/// derivations kept in one round. Each thread keeps the memory of its last parse and the
+/// tables of its last grammar for its next parse (what is past about 16 MiB goes back), so
+/// `parse_chart` may run in several threads at once.
 
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <iterator>
+#include <limits>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -63,13 +83,16 @@ class ChartBudgetExceeded : public Error {
 
 /// What one parse cost: the derivations kept (what the budget counts).
 struct ChartStats {
-  std::size_t derivations = 0;  ///< derivations kept (what the budget counts)
+  std::size_t derivations = 0;  ///< derivations kept, in the round that kept most (the budget's)
   std::size_t finalised = 0;    ///< derivations finalised (the rest were outpriced later)
+  std::size_t pruned = 0;       ///< derivations the last round's limit dropped
+  std::size_t rounds = 0;       ///< charts run (a parse takes several, see `parse_chart`)
 };
 
-/// The derivations a parse may keep unless its caller says otherwise: twice what the longest
-/// household development command needs (288,580 since the grammar's rules of 2026-12-24).
-inline constexpr std::size_t default_chart_budget = 600000;
+/// The derivations a round of a parse may keep unless its caller says otherwise: a little
+/// more than the longest navigation development paraphrase needs (189,452; the longest
+/// household development command needs 14,809).
+inline constexpr std::size_t default_chart_budget = 250000;
 
 /// The cheapest parses of words [0, `words`) as `root`, at most `max_parses`, cheapest
 /// first. `skip_cost[i]` is the cost of skipping word i. Throws `ChartBudgetExceeded` when
@@ -134,6 +157,16 @@ class SlotIndex {
     }
     return places_[i].value;
   }
+  /// The slot of `k`, or `none` when it has none.
+  std::uint32_t find(std::uint64_t k) const {
+    std::size_t i = place(k);
+    while (places_[i].generation == generation_) {
+      if (places_[i].key == k) return places_[i].value;
+      i = (i + 1) & (places_.size() - 1);
+    }
+    return none;
+  }
+  static constexpr std::uint32_t none = 0xffffffffU;
   void clear() {
     size_ = 0;
     if (places_.size() > (std::size_t{1} << 16) || ++generation_ == 0) {
@@ -214,20 +247,188 @@ inline Entry heap_pop(std::vector<Entry>& h) {
   return top;
 }
 
+/// What the chart needs of a table of rules, built once per table (and thread): the least
+/// rule weight of each rule's remaining symbols, which rules may begin with which terminal,
+/// and which nonterminals may be waited for at the first position and after it.
+struct Tables {
+  std::vector<ChartRule> rules;
+  int terminals = -1, root = -1;
+  std::vector<std::size_t> rest_first;  ///< rule r's remainders from rest[rest_first[r]]
+  std::vector<double> rest;             ///< per rule and dot: least weight of rhs[dot..]
+  std::vector<std::vector<std::int32_t>> starts_with;  ///< per terminal: the rules it can begin
+  std::vector<std::int32_t> start_anywhere;            ///< rules that can begin with skipped words
+  std::vector<char> wanted_first,
+      wanted_later;         ///< per nonterminal: may be waited for at 0, past 0
+  double root_least = 0;    ///< the least rule weight of a root
+  std::size_t symbols = 0;  ///< terminals and nonterminals
+  std::vector<std::vector<std::int32_t>> begun_by;  ///< per terminal: the symbols it can begin
+  std::vector<std::int32_t> begin_anywhere;         ///< symbols that can begin with skips
+
+  bool same(const std::vector<ChartRule>& r, int t, int rt) const {
+    if (t != terminals || rt != root || r.size() != rules.size()) return false;
+    for (std::size_t i = 0; i < r.size(); ++i)
+      if (r[i].lhs != rules[i].lhs || r[i].weight != rules[i].weight || r[i].rhs != rules[i].rhs)
+        return false;
+    return true;
+  }
+
+  double rest_of(std::int32_t rule, std::int32_t dot) const {
+    return rest[rest_first[static_cast<std::size_t>(rule)] + static_cast<std::size_t>(dot)];
+  }
+
+  void build(const std::vector<ChartRule>& r, int t, int rt) {
+    if (r.size() >= (std::size_t{1} << 24))
+      throw Error("chart parser: at most 2^24 rules (" + std::to_string(r.size()) + " rules)");
+    int top = rt;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (r[i].rhs.empty() || r[i].rhs.size() >= 256)
+        throw Error("chart parser: rule " + std::to_string(i) + " has " +
+                    std::to_string(r[i].rhs.size()) + " symbols (1 to 255)");
+      if (r[i].lhs < t)
+        throw Error("chart parser: rule " + std::to_string(i) + "'s lhs is a terminal");
+      top = std::max(top, r[i].lhs);
+      for (int s : r[i].rhs) top = std::max(top, s);
+    }
+    const auto nts = static_cast<std::size_t>(top - t + 1);
+    auto nt = [t](int s) { return static_cast<std::size_t>(s - t); };
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    // The least rule weight of a derivation of each nonterminal (weights are not negative:
+    // the relaxation settles in at most one pass per rule).
+    std::vector<double> least(nts, inf);
+    auto least_of = [&](int s) { return s < t ? 0.0 : least[nt(s)]; };
+    for (std::size_t pass = 0, changed = 1; changed != 0 && pass <= r.size(); ++pass) {
+      changed = 0;
+      for (const ChartRule& x : r) {
+        double w = x.weight;
+        for (int s : x.rhs) w += least_of(s);
+        if (w < least[nt(x.lhs)]) {
+          least[nt(x.lhs)] = w;
+          changed = 1;
+        }
+      }
+    }
+    rest_first.assign(r.size(), 0);
+    rest.clear();
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      rest_first[i] = rest.size();
+      rest.resize(rest.size() + r[i].rhs.size() + 1, 0.0);
+      for (std::size_t d = r[i].rhs.size(); d-- > 0;)
+        rest[rest_first[i] + d] = rest[rest_first[i] + d + 1] + least_of(r[i].rhs[d]);
+    }
+    root_least = least_of(rt);
+    // The terminals each nonterminal can begin with; `anywhere`: it can begin with skipped
+    // words (the root can, and whatever can begin with the root).
+    const auto terms = static_cast<std::size_t>(t);
+    std::vector<std::vector<char>> first(nts, std::vector<char>(terms, 0));
+    std::vector<char> anywhere(nts, 0);
+    if (rt >= t) anywhere[nt(rt)] = 1;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (const ChartRule& x : r) {
+        const int s = x.rhs.front();
+        auto& to = first[nt(x.lhs)];
+        if (s < t) {
+          changed = changed || to[static_cast<std::size_t>(s)] == 0;
+          to[static_cast<std::size_t>(s)] = 1;
+          continue;
+        }
+        if (anywhere[nt(s)] != 0 && anywhere[nt(x.lhs)] == 0) {
+          anywhere[nt(x.lhs)] = 1;
+          changed = true;
+        }
+        for (std::size_t k = 0; k < terms; ++k)
+          if (first[nt(s)][k] != 0 && to[k] == 0) {
+            to[k] = 1;
+            changed = true;
+          }
+      }
+    }
+    symbols = terms + nts;
+    begun_by.assign(terms, {});
+    begin_anywhere.clear();
+    for (std::size_t k = 0; k < terms; ++k) begun_by[k].push_back(static_cast<std::int32_t>(k));
+    for (std::size_t x = 0; x < nts; ++x) {
+      const auto sym = static_cast<std::int32_t>(terms + x);
+      if (anywhere[x] != 0) {
+        begin_anywhere.push_back(sym);
+        continue;
+      }
+      for (std::size_t k = 0; k < terms; ++k)
+        if (first[x][k] != 0) begun_by[k].push_back(sym);
+    }
+    starts_with.assign(terms, {});
+    start_anywhere.clear();
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const int s = r[i].rhs.front();
+      const auto id = static_cast<std::int32_t>(i);
+      if (r[i].lhs == rt || (s >= t && anywhere[nt(s)] != 0)) {
+        start_anywhere.push_back(id);
+      } else if (s < t) {
+        starts_with[static_cast<std::size_t>(s)].push_back(id);
+      } else {
+        for (std::size_t k = 0; k < terms; ++k)
+          if (first[nt(s)][k] != 0) starts_with[k].push_back(id);
+      }
+    }
+    // What may be waited for: a symbol after the first of a rule anywhere; the first symbols
+    // of the root's rules anywhere too (their items skip words before it); the root at 0;
+    // and the first symbols of the rules of what may be waited for.
+    auto close = [&](std::vector<char>& wanted) {
+      for (bool changed = true; changed;) {
+        changed = false;
+        for (const ChartRule& x : r)
+          if (wanted[nt(x.lhs)] != 0 && x.rhs.front() >= t && wanted[nt(x.rhs.front())] == 0) {
+            wanted[nt(x.rhs.front())] = 1;
+            changed = true;
+          }
+      }
+    };
+    wanted_later.assign(nts, 0);
+    for (const ChartRule& x : r) {
+      for (std::size_t d = 1; d < x.rhs.size(); ++d)
+        if (x.rhs[d] >= t) wanted_later[nt(x.rhs[d])] = 1;
+      if (x.lhs == rt && x.rhs.front() >= t) wanted_later[nt(x.rhs.front())] = 1;
+    }
+    close(wanted_later);
+    wanted_first = wanted_later;
+    if (rt >= t) wanted_first[nt(rt)] = 1;
+    close(wanted_first);
+    rules = r;
+    terminals = t;
+    root = rt;
+  }
+};
+
+/// A step of a parse with one derivation an item: the item it makes (`head`), from the item
+/// before it and its completed child (or none: an edge or a skip), at a cost. The steps give
+/// each item the least cost of completing it to a parse (its outside cost).
+struct Step {
+  std::uint32_t head = 0, prev = 0, child = SlotIndex::none;
+  double cost = 0, prev_cost = 0, child_cost = 0;
+};
+
 /// The memory of a parse, kept by each thread for its next parse (up to a size).
 struct Workspace {
+  Tables tables;
   std::vector<Deriv> ds;
   std::vector<Slot> slots;
   std::vector<double> best;  // max_parses costs per slot
   SlotIndex slot_of;
   std::vector<std::vector<Entry>> agenda;
-  // Per position: waiting items per nonterminal, scanners, the nonterminals predicted.
+  // Per position: waiting items per nonterminal, scanners.
   std::vector<std::unordered_map<int, std::vector<std::int32_t>>> waiting;
   std::vector<std::vector<std::int32_t>> scanning;
-  std::vector<std::vector<bool>> predicted;
+  std::vector<double> before, after;  // per position: the least cost of the words before, after
+  std::vector<double> gap;  // per symbol and position: the least cost of the words from there
+                            // on when the next child is that symbol
+  std::vector<std::uint32_t> mark;  // per rule: the position + 1 it was last a candidate at
+  std::vector<std::int32_t> candidates;
+  std::vector<Step> steps;    // of a round that records them
+  SlotIndex guide_of;         // the items of that round
+  std::vector<double> guide;  // per item of it: its outside cost
 
   /// Empty for `positions` positions; memory past about 16 MiB goes back.
-  void reset(std::size_t positions, std::size_t nonterminals) {
+  void reset(std::size_t positions) {
     constexpr std::size_t keep = std::size_t{1} << 18;  // derivations
     if (ds.capacity() > keep) {
       std::vector<Deriv>().swap(ds);
@@ -242,29 +443,28 @@ struct Workspace {
     if (agenda.size() < positions) agenda.resize(positions);
     if (waiting.size() < positions) waiting.resize(positions);
     if (scanning.size() < positions) scanning.resize(positions);
-    if (predicted.size() < positions) predicted.resize(positions);
     for (std::size_t k = 0; k < positions; ++k) {
       agenda[k].clear();
       waiting[k].clear();
       scanning[k].clear();
-      predicted[k].assign(nonterminals, false);
     }
+    mark.assign(tables.rules.size(), 0);
+    steps.clear();
   }
 };
 
-/// One chart over one text.
+/// One chart over one text, under a limit on the cost of the parses it may find.
 class Chart {
  public:
-  Chart(const std::vector<ChartRule>& rules, int terminals, int root,
-        const std::vector<LexEdge>& edges, const std::vector<double>& skip_cost,
-        std::size_t max_parses, std::size_t budget, Workspace& workspace)
-      : rules_(rules),
+  Chart(const Tables& tables, const std::vector<LexEdge>& edges,
+        const std::vector<double>& skip_cost, std::size_t budget, Workspace& workspace)
+      : tables_(tables),
+        rules_(tables.rules),
         edges_(edges),
         skip_(skip_cost),
-        terminals_(terminals),
-        root_(root),
+        terminals_(tables.terminals),
+        root_(tables.root),
         n_(skip_cost.size()),
-        k_(max_parses),
         budget_(budget),
         ds_(workspace.ds),
         slots_(workspace.slots),
@@ -273,24 +473,18 @@ class Chart {
         agenda_(workspace.agenda),
         waiting_(workspace.waiting),
         scanning_(workspace.scanning),
-        predicted_(workspace.predicted),
+        before_(workspace.before),
+        after_(workspace.after),
+        gap_(workspace.gap),
         workspace_(workspace) {
-    if (rules.size() >= (std::size_t{1} << 24) || n_ >= (std::size_t{1} << 16))
-      throw Error("chart parser: at most 2^24 rules and 2^16 words (" +
-                  std::to_string(rules.size()) + " rules, " + std::to_string(n_) + " words)");
-    for (std::size_t r = 0; r < rules.size(); ++r) {
-      if (rules[r].rhs.size() >= 256)
-        throw Error("chart parser: rule " + std::to_string(r) + " has more than 255 symbols");
-      const auto lhs = static_cast<std::size_t>(rules[r].lhs - terminals);
-      if (rules_of_.size() <= lhs) rules_of_.resize(lhs + 1);
-      rules_of_[lhs].push_back(static_cast<std::int32_t>(r));
-    }
+    if (n_ >= (std::size_t{1} << 16))
+      throw Error("chart parser: at most 2^16 words (" + std::to_string(n_) + " words)");
     // The edges by (position, terminal), in their order: edge_order_[edge_first_[k * T + t]
     // .. edge_first_[k * T + t + 1]) are the edges from k read as t.
-    const auto terms = static_cast<std::size_t>(terminals);
+    const auto terms = static_cast<std::size_t>(terminals_);
     edge_first_.assign((n_ + 1) * terms + 1, 0);
     for (const LexEdge& e : edges) {
-      TANDEM_ASSERT(e.from < e.to && e.to <= n_ && e.term >= 0 && e.term < terminals);
+      TANDEM_ASSERT(e.from < e.to && e.to <= n_ && e.term >= 0 && e.term < terminals_);
       ++edge_first_[e.from * terms + static_cast<std::size_t>(e.term) + 1];
     }
     for (std::size_t i = 1; i < edge_first_.size(); ++i) edge_first_[i] += edge_first_[i - 1];
@@ -300,24 +494,80 @@ class Chart {
       edge_order_[fill[edges[e].from * terms + static_cast<std::size_t>(edges[e].term)]++] = e;
   }
 
-  /// The finalised root derivations over the whole text, cheapest first.
-  std::vector<std::int32_t> run();
+  /// The least cost of any parse (the words covered as cheaply as they can be, and the root's
+  /// least rule weight); fills the per-position bounds the limit is checked with.
+  double least_parse() {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    before_.assign(n_ + 1, inf);
+    after_.assign(n_ + 1, inf);
+    before_[0] = 0;
+    const auto terms = static_cast<std::size_t>(terminals_);
+    for (std::size_t k = 0; k < n_; ++k) {
+      before_[k + 1] = std::min(before_[k + 1], before_[k] + skip_[k]);
+      for (std::size_t j = edge_first_[k * terms]; j < edge_first_[(k + 1) * terms]; ++j) {
+        const LexEdge& e = edges_[edge_order_[j]];
+        before_[e.to] = std::min(before_[e.to], before_[k] + e.cost);
+      }
+    }
+    after_[n_] = 0;
+    for (std::size_t k = n_; k-- > 0;) {
+      after_[k] = skip_[k] + after_[k + 1];
+      for (std::size_t j = edge_first_[k * terms]; j < edge_first_[(k + 1) * terms]; ++j) {
+        const LexEdge& e = edges_[edge_order_[j]];
+        after_[k] = std::min(after_[k], e.cost + after_[e.to]);
+      }
+    }
+    // The words from k to where the symbol can begin are skipped (a rule's next child
+    // begins where an edge it can begin with does, or anywhere for the root and its like).
+    const std::size_t stride = n_ + 1;
+    gap_.assign(tables_.symbols * stride, inf);
+    for (std::int32_t x : tables_.begin_anywhere)
+      for (std::size_t k = 0; k <= n_; ++k)
+        gap_[static_cast<std::size_t>(x) * stride + k] = after_[k];
+    for (std::size_t k = 0; k < n_; ++k)
+      for (std::size_t t = 0; t < terms; ++t)
+        if (edge_first_[k * terms + t] != edge_first_[k * terms + t + 1])
+          for (std::int32_t x : tables_.begun_by[t])
+            gap_[static_cast<std::size_t>(x) * stride + k] = after_[k];
+    for (std::size_t x = 0; x < tables_.symbols; ++x)
+      for (std::size_t k = n_; k-- > 0;) {
+        double& g = gap_[x * stride + k];
+        g = std::min(g, skip_[k] + gap_[x * stride + k + 1]);
+      }
+    return after_[0] + tables_.root_least;
+  }
+
+  /// The finalised root derivations over the whole text, cheapest first, of the parses that
+  /// may cost at most `limit` (and a hair more), keeping the `max_parses` cheapest
+  /// derivations of each item; `least_parse` must have been called. `record`: the steps are
+  /// kept for `guide_from`; `guided`: the outside costs of the last `guide_from` bound the
+  /// derivations (an item it does not have has none within its limit, which is at least
+  /// `limit`).
+  std::vector<std::int32_t> run(double limit, std::size_t max_parses, bool record = false,
+                                bool guided = false);
+
+  /// The outside cost of every item of the last run (which recorded its steps and kept one
+  /// derivation an item), for the guided runs after it.
+  void guide_from(const std::vector<std::int32_t>& roots);
 
   const std::vector<Deriv>& derivations() const { return ds_; }
   std::size_t finalised() const { return finalised_; }
+  std::size_t pruned() const { return pruned_; }
 
  private:
   void push(Deriv d);
-  void predict(int sym, std::size_t k);
+  void predict(std::size_t k);
 
+  const Tables& tables_;
   const std::vector<ChartRule>& rules_;
   const std::vector<LexEdge>& edges_;
   const std::vector<double>& skip_;
   int terminals_, root_;
-  std::size_t n_, k_, budget_;
-  std::vector<std::vector<std::int32_t>> rules_of_;
+  std::size_t n_, k_ = 1, budget_;
+  double limit_ = 0;
+  bool record_ = false, guided_ = false;
   std::vector<std::size_t> edge_first_, edge_order_;
-  std::size_t finalised_ = 0;
+  std::size_t finalised_ = 0, pruned_ = 0;
   std::vector<Deriv>& ds_;
   std::vector<Slot>& slots_;
   std::vector<double>& best_;
@@ -325,19 +575,48 @@ class Chart {
   std::vector<std::vector<Entry>>& agenda_;
   std::vector<std::unordered_map<int, std::vector<std::int32_t>>>& waiting_;
   std::vector<std::vector<std::int32_t>>& scanning_;
-  std::vector<std::vector<bool>>& predicted_;
+  std::vector<double>& before_;
+  std::vector<double>& after_;
+  std::vector<double>& gap_;
   Workspace& workspace_;
 };
 
-// Keeps `d` unless its item at its position has `k_` kept derivations as cheap: a derivation
-// made later at the same cost is finalised later, so it would be dropped then.
+// Drops `d` when no parse through it can cost at most the limit, or when its item at its
+// position has `k_` kept derivations as cheap (a derivation made later at the same cost is
+// finalised later, so it would be dropped then); keeps it otherwise.
 inline void Chart::push(Deriv d) {
+  const std::uint64_t k = key(d.rule, d.dot, d.origin, d.pos);
+  double bound = 0;
+  if (guided_) {
+    const std::uint32_t g = workspace_.guide_of.find(k);
+    bound = g == SlotIndex::none ? limit_ + 1 : d.cost + workspace_.guide[g];
+  } else {
+    const std::vector<int>& rhs = rules_[static_cast<std::size_t>(d.rule)].rhs;
+    const auto dot = static_cast<std::size_t>(d.dot);
+    const double tail = dot == rhs.size()
+                            ? after_[d.pos]
+                            : gap_[static_cast<std::size_t>(rhs[dot]) * (n_ + 1) + d.pos];
+    bound = before_[d.origin] + d.cost + tables_.rest_of(d.rule, d.dot) + tail;
+  }
+  if (bound > limit_) {
+    ++pruned_;
+    return;
+  }
   bool added = false;
-  const std::uint32_t slot = slot_of_.find_or_add(key(d.rule, d.dot, d.origin, d.pos),
-                                                  static_cast<std::uint32_t>(slots_.size()), added);
+  const std::uint32_t slot =
+      slot_of_.find_or_add(k, static_cast<std::uint32_t>(slots_.size()), added);
   if (added) {
     slots_.push_back({0, best_.size(), 0});
     best_.resize(best_.size() + k_);
+  }
+  if (record_ && d.prev >= 0) {
+    const Deriv& prev = ds_[static_cast<std::size_t>(d.prev)];
+    Step step{slot, prev.slot, SlotIndex::none, d.cost, prev.cost, 0};
+    if (d.child >= 0) {
+      step.child = ds_[static_cast<std::size_t>(d.child)].slot;
+      step.child_cost = ds_[static_cast<std::size_t>(d.child)].cost;
+    }
+    workspace_.steps.push_back(step);
   }
   Slot& s = slots_[slot];
   double* costs = best_.data() + s.offset;
@@ -357,11 +636,29 @@ inline void Chart::push(Deriv d) {
   heap_push(agenda_[d.pos], {d.cost, static_cast<std::int32_t>(ds_.size() - 1)});
 }
 
-inline void Chart::predict(int sym, std::size_t k) {
-  const auto nt = static_cast<std::size_t>(sym - terminals_);
-  if (nt >= rules_of_.size() || predicted_[k][nt]) return;
-  predicted_[k][nt] = true;
-  for (std::int32_t r : rules_of_[nt]) {
+// Predicts at `k`, in the order of the table, the rules that may be waited for there and can
+// begin there.
+inline void Chart::predict(std::size_t k) {
+  const auto terms = static_cast<std::size_t>(terminals_);
+  const std::vector<char>& wanted = k == 0 ? tables_.wanted_first : tables_.wanted_later;
+  auto& mark = workspace_.mark;
+  auto& cand = workspace_.candidates;
+  cand.clear();
+  const auto stamp = static_cast<std::uint32_t>(k + 1);
+  auto consider = [&](std::int32_t r) {
+    auto& m = mark[static_cast<std::size_t>(r)];
+    if (m == stamp) return;
+    m = stamp;
+    if (wanted[static_cast<std::size_t>(rules_[static_cast<std::size_t>(r)].lhs - terminals_)] != 0)
+      cand.push_back(r);
+  };
+  for (std::int32_t r : tables_.start_anywhere) consider(r);
+  if (k < n_)
+    for (std::size_t t = 0; t < terms; ++t)
+      if (edge_first_[k * terms + t] != edge_first_[k * terms + t + 1])
+        for (std::int32_t r : tables_.starts_with[t]) consider(r);
+  std::sort(cand.begin(), cand.end());
+  for (std::int32_t r : cand) {
     Deriv d;
     d.cost = rules_[static_cast<std::size_t>(r)].weight;
     d.rule = r;
@@ -370,12 +667,44 @@ inline void Chart::predict(int sym, std::size_t k) {
   }
 }
 
-inline std::vector<std::int32_t> Chart::run() {
-  workspace_.reset(n_ + 1, rules_of_.size());
+inline void Chart::guide_from(const std::vector<std::int32_t>& roots) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<double>& out = workspace_.guide;
+  out.assign(slots_.size(), inf);
+  for (std::int32_t id : roots) out[ds_[static_cast<std::size_t>(id)].slot] = 0;
+  // The steps make a graph without cycles; relax it, latest step first, until it settles.
+  const std::vector<Step>& steps = workspace_.steps;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = steps.size(); i-- > 0;) {
+      const Step& x = steps[i];
+      if (out[x.head] == inf) continue;
+      const double through = out[x.head] + x.cost;
+      if (through - x.prev_cost < out[x.prev]) {
+        out[x.prev] = through - x.prev_cost;
+        changed = true;
+      }
+      if (x.child != SlotIndex::none && through - x.child_cost < out[x.child]) {
+        out[x.child] = through - x.child_cost;
+        changed = true;
+      }
+    }
+  }
+  workspace_.guide_of = slot_of_;
+}
+
+inline std::vector<std::int32_t> Chart::run(double limit, std::size_t max_parses, bool record,
+                                            bool guided) {
+  k_ = max_parses;
+  record_ = record;
+  guided_ = guided;
+  workspace_.reset(n_ + 1);
+  limit_ = limit + 1e-9 * (1 + limit);
+  finalised_ = pruned_ = 0;
   const auto terms = static_cast<std::size_t>(terminals_);
-  predict(root_, 0);
   std::vector<std::int32_t> roots;
   for (std::size_t k = 0; k <= n_; ++k) {
+    predict(k);
     while (!agenda_[k].empty()) {
       const std::int32_t id = heap_pop(agenda_[k]).id;
       const Deriv d = ds_[static_cast<std::size_t>(id)];
@@ -404,12 +733,10 @@ inline std::vector<std::int32_t> Chart::run() {
         }
       } else {
         const int sym = rule.rhs[static_cast<std::size_t>(d.dot)];
-        if (sym >= terminals_) {
+        if (sym >= terminals_)
           waiting_[k][sym].push_back(id);
-          predict(sym, k);
-        } else {
+        else
           scanning_[k].push_back(id);
-        }
       }
       if (k < n_ && ((d.dot > 0 && !complete) || is_root)) {
         Deriv next = d;
@@ -470,6 +797,11 @@ inline void build(const std::vector<Deriv>& ds, std::int32_t id, const std::vect
   std::reverse(out.skipped.begin(), out.skipped.end());
 }
 
+/// The limits the rounds try: above the least cost of any parse for the cheapest parse, then
+/// above the cheapest parse's cost for `max_parses` of them; the last of each is none.
+inline constexpr double cheapest_slack[] = {2.0, 6.0, 15.0};
+inline constexpr double parses_slack[] = {0.6, 2.5, 8.0};
+
 }  // namespace chart_detail
 
 inline std::vector<ParseTree> parse_chart(const std::vector<ChartRule>& rules, int terminals,
@@ -477,23 +809,71 @@ inline std::vector<ParseTree> parse_chart(const std::vector<ChartRule>& rules, i
                                           const std::vector<double>& skip_cost,
                                           std::size_t max_parses, std::size_t budget,
                                           ChartStats* stats) {
+  using chart_detail::cheapest_slack;
+  using chart_detail::parses_slack;
   if (stats != nullptr) *stats = {};
   if (max_parses == 0) return {};
   thread_local chart_detail::Workspace workspace;
-  chart_detail::Chart chart(rules, terminals, root, edges, skip_cost, max_parses, budget,
-                            workspace);
-  const std::vector<std::int32_t> roots = chart.run();
-  if (stats != nullptr) {
-    stats->derivations = chart.derivations().size();
-    stats->finalised = chart.finalised();
+  if (!workspace.tables.same(rules, terminals, root)) {
+    workspace.tables = {};
+    workspace.tables.build(rules, terminals, root);
   }
-  std::vector<ParseTree> out;
-  for (std::int32_t id : roots) {
-    if (out.size() == max_parses) break;
-    out.emplace_back();
-    chart_detail::build(chart.derivations(), id, edges, out.back());
+  constexpr double none = std::numeric_limits<double>::infinity();
+  chart_detail::Chart chart(workspace.tables, edges, skip_cost, budget, workspace);
+  const double least = chart.least_parse();
+  std::size_t rounds = 0, most = 0;
+  auto counted = [&](std::vector<std::int32_t> roots) {
+    ++rounds;
+    most = std::max(most, chart.derivations().size());
+    return roots;
+  };
+  auto cost = [&chart](std::int32_t id) {
+    return chart.derivations()[static_cast<std::size_t>(id)].cost;
+  };
+  // The cheapest parse's cost, one derivation an item, under rising limits; the steps of the
+  // round that finds it give every item its outside cost up to that round's limit.
+  double cheapest = none, guided_to = -none;
+  for (std::size_t round = 0; least < none; ++round) {
+    const double limit = round < std::size(cheapest_slack) ? least + cheapest_slack[round] : none;
+    const std::vector<std::int32_t> roots = counted(chart.run(limit, 1, limit < none));
+    if (!roots.empty()) {
+      cheapest = cost(roots.front());
+      if (limit < none) {
+        chart.guide_from(roots);
+        guided_to = limit;
+      }
+      break;
+    }
+    if (limit == none || chart.pruned() == 0) break;  // no parse at all
   }
-  return out;
+  // The `max_parses` cheapest parses, under rising limits above the cheapest one's cost, each
+  // bounded by the outside costs of a round with one derivation an item and a limit as high.
+  for (std::size_t round = 0;; ++round) {
+    const double limit =
+        round < std::size(parses_slack) && cheapest < none ? cheapest + parses_slack[round] : none;
+    if (limit < none && limit > guided_to) {
+      chart.guide_from(counted(chart.run(limit, 1, true)));
+      guided_to = limit;
+    }
+    const std::vector<std::int32_t> roots =
+        counted(chart.run(limit, max_parses, false, limit < none));
+    std::size_t within = 0;
+    for (std::int32_t id : roots) within += cost(id) <= limit ? 1U : 0U;
+    if (limit < none && chart.pruned() != 0 && within < max_parses) continue;
+    if (stats != nullptr) {
+      stats->derivations = most;
+      stats->finalised = chart.finalised();
+      stats->pruned = chart.pruned();
+      stats->rounds = rounds;
+    }
+    std::vector<ParseTree> out;
+    for (std::int32_t id : roots) {
+      if (out.size() == max_parses) break;
+      out.emplace_back();
+      chart_detail::build(chart.derivations(), id, edges, out.back());
+    }
+    return out;
+  }
 }
 
 inline void check_rules(const std::vector<ChartRule>& rules, int terminals) {

@@ -38,10 +38,10 @@ namespace tandem::nl::grammar {
 /// is read, and the next one that means something else is the other reading.
 inline constexpr std::size_t preference_parses = 8;
 
-/// The derivations the chart may keep for one preference; past it the preference is refused
-/// as too long or too ambiguous (tests/nl/chart_test.cpp checks the development sentences
-/// need at most half of it: 247,000 the longest, 28,000 on average).
-inline constexpr std::size_t preference_chart_budget = 500000;
+/// The derivations the chart may keep in one round for one preference; past it the preference
+/// is refused as too long or too ambiguous (tests/nl/chart_test.cpp checks the development
+/// sentences need at most half of it: 22,924 the longest, 1,667 on average).
+inline constexpr std::size_t preference_chart_budget = 50000;
 
 /// One reading of a preference.
 struct PreferenceReading {
@@ -131,7 +131,8 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
   grammar::Lexed cx = lex_command(text, vocabulary);
   PLexed lx;
   // The command lexer reads a word one edit from a word of the vocabulary's phrases as that
-  // word ("bathrom"); a word of the preference lexicon is itself ("putting" is no "cutting").
+  // word ("bathrom") unless it is English; a word of the preference lexicon is itself, English
+  // or not ("bots" is no "both": tests/nl/preference_grammar_test.cpp checks every word).
   {
     static const auto own = [] {
       std::set<std::string> out;
