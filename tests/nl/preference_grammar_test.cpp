@@ -6,6 +6,7 @@
 /// Preferences are conjunctions of literals, so formulas compare by their literal sets
 /// (`==` after `ltl::conjunction` sorts them) and by DFA equivalence where they differ.
 
+#include <map>
 #include <set>
 #include <string>
 #include <string_view>
@@ -20,6 +21,7 @@
 #include <tandem/nl/grammar/preference_reader.hpp>
 #include <tandem/nl/offline_translator.hpp>
 
+#include "support/household_set.hpp"
 #include "support/same_language.hpp"
 
 namespace {
@@ -137,6 +139,8 @@ const std::vector<Row> rule_rows = {
     {"keep off: not you", "the dishes are mine, not you", "!dishes"},
     {"keep off: leave T alone", "leave the dishes alone", "!dishes"},
     {"keep off: keep away from T", "please keep away from the laundry", "!laundry"},
+    {"keep off: I will not let you do T", "I will not let you do the laundry", "!laundry"},
+    {"keep off: do not let you do T", "Please don't let the robots mop room 2", "!mop_room2"},
     {"hand over: you do T", "you take the trash out", "trash"},
     {"hand over: please do T", "please take out the trash", "trash"},
     {"hand over: T is yours", "the mopping of room 2 is up to you", "mop_room2"},
@@ -146,8 +150,10 @@ const std::vector<Row> rule_rows = {
     {"hand over: I would like you to do T (the tasks just named)",
      "the laundry, I would like you to do", "laundry"},
     {"hand over: I leave T to you", "I am leaving the dishes to you", "dishes"},
-    {"hand over: I leave T to you (the tasks just named)", "the dishes, I leave to you", "dishes"},
+    {"hand over: T, I leave to you", "the dishes, I leave to you", "dishes"},
     {"hand over: I leave to you T", "I leave to you the dishes", "dishes"},
+    {"hand over: T, I leave to you", "the laundry I leave to you", "laundry"},
+    {"hand over: I let you do T", "I'll let you do the dishes", "dishes"},
     {"hand over: I hand T over to you", "I am handing the dishes over to you", "dishes"},
     {"hand over: T, I hand over to you", "the watering I am handing over to you", "water_plants"},
     {"hand over: I put you in charge of T", "I am putting you in charge of the laundry", "laundry"},
@@ -186,6 +192,9 @@ bool uses(const tandem::nl::grammar::PreferenceReading& r, const std::string& ru
     if (base(u.rule) == base(rule)) return true;
   return false;
 }
+
+/// The sentences of preference_constructions.tsv the grammar reads right (of 61).
+constexpr int constructions_right = 58;
 
 }  // namespace
 
@@ -306,4 +315,81 @@ TEST_CASE("Preference grammar: a preference past the chart's budget is refused, 
                     Catch::Contains("too long or too ambiguous for the grammar") &&
                         Catch::Contains("say it in shorter sentences"));
   CHECK_NOTHROW(preference(clauses[0] + clauses[1]));
+}
+
+TEST_CASE("Preference grammar: the constructions set, scored by meaning",
+          "[nl][pref][constructions]") {
+  // tests/nl/data/preference_constructions.tsv: sentences written for this test, per
+  // construction (claiming, handing over, asking for help, refusing, exceptions over a list,
+  // split halves, polarity by who does the task); a refusal counts as wrong.
+  namespace household = tandem::testing::detail::household;
+  const std::string dir = TANDEM_TEST_DATA;
+  const auto worlds = tandem::testing::read_household_worlds(dir + "/household_worlds.tsv");
+  REQUIRE(worlds);
+  const auto lines = household::data_lines(dir + "/preference_constructions.tsv");
+  REQUIRE(lines);
+  std::map<std::string, Vocabulary> vocab;
+  for (const char* w : {"H", "F", "G"})
+    vocab.emplace(w, Vocabulary::from_names(tandem::testing::world_names(*worlds, w)));
+  std::map<std::string, std::pair<int, int>> by;  // construction: right, rows
+  int right = 0, rows = 0;
+  for (const auto& [number, line] : *lines) {
+    const auto cols = household::split(line, '\t');
+    INFO("preference_constructions.tsv:" << number << ": " << line);
+    REQUIRE(cols.size() == 4);
+    REQUIRE(vocab.count(cols[1]) == 1);
+    ++rows;
+    ++by[cols[0]].second;
+    std::string got;
+    bool ok = false;
+    try {
+      const Formula x = preference(cols[2], vocab.at(cols[1]));
+      got = tandem::ltl::to_string(x);
+      ok = same(x, f(cols[3]));
+    } catch (const TranslationError& e) {
+      got = std::string("(refused) ") + e.what();
+    }
+    if (ok) {
+      ++right;
+      ++by[cols[0]].first;
+    } else {
+      WARN("wrong: " << cols[2] << "\n  got  " << got << "\n  want " << cols[3]);
+    }
+  }
+  std::string summary;
+  for (const auto& [c, n] : by)
+    summary += c + " " + std::to_string(n.first) + "/" + std::to_string(n.second) + ", ";
+  WARN("constructions set: " << summary << "all " << right << "/" << rows);
+  CHECK(rows >= 60);
+  // What the grammar reads today (a regression fails here).
+  CHECK(right >= constructions_right);
+}
+
+TEST_CASE("Preference grammar: the lexer keeps every word of the preference lexicon as it is",
+          "[nl][pref][lexicon]") {
+  // The command lexer corrects a misspelt word to a word of the vocabulary's phrases unless it
+  // is English; a word the preference lexicon reads ("putting", "robts", "bots", which the
+  // command lexer would read as "both") reaches the preference grammar as written, in each
+  // household world and the demo's.
+  const std::string dir = TANDEM_TEST_DATA;
+  const auto worlds = tandem::testing::read_household_worlds(dir + "/household_worlds.tsv");
+  REQUIRE(worlds);
+  std::vector<Vocabulary> vocabularies{household()};
+  for (const char* w : {"H", "F", "G"})
+    vocabularies.push_back(Vocabulary::from_names(tandem::testing::world_names(*worlds, w)));
+  std::set<std::string> words;
+  for (const auto& w : tandem::nl::grammar::preference_words)
+    for (auto& x : tandem::nl::grammar::reader_detail::phrase_words(w.phrase)) words.insert(x);
+  REQUIRE(words.size() > 300);
+  for (const auto& v : vocabularies)
+    for (const auto& w : words) {
+      INFO(w);
+      const auto lx = tandem::nl::grammar::preference_detail::lex(w, v);
+      const auto as_written = tandem::nl::detail::split_words(w);
+      // The front end expands some words ("its" is "it is"): no correction, and no phrase of
+      // the lexicon reads the word either.
+      if (lx.words.size() != as_written.size()) continue;
+      for (std::size_t i = 0; i < as_written.size(); ++i)
+        CHECK(lx.words[i].text == as_written[i].text);
+    }
 }

@@ -69,6 +69,7 @@ enum class PTerm : std::uint8_t {
   which,       ///< which (a relative clause about the tasks just named)
   of,          ///< of ("of A, B and C, ...", "the watering of them")
   there_is,    ///< there is, there are (a list of tasks introduced)
+  let_you,     ///< let you, allow you, let the robots (the person lets the robots do a task)
   count_,      ///< number of terms
 };
 
@@ -220,6 +221,10 @@ inline constexpr PreferenceWord preference_words[] = {
     {"none of it", PTerm::neither},
     // Giving and keeping.
     {"let me", PTerm::let_me}, {"allow me", PTerm::let_me}, {"let us", PTerm::let_me},
+    {"let you", PTerm::let_you}, {"let u", PTerm::let_you}, {"allow you", PTerm::let_you},
+    {"let you robots", PTerm::let_you}, {"let the robots", PTerm::let_you},
+    {"let a robot", PTerm::let_you}, {"let one of you", PTerm::let_you},
+    {"let any of you", PTerm::let_you}, {"allow the robots", PTerm::let_you},
     {"leave", PTerm::leave}, {"leaving", PTerm::leave}, {"leave it to", PTerm::leave},
     {"alone", PTerm::alone}, {"well alone", PTerm::alone}, {"be", PTerm::alone},
     {"keep away from", PTerm::keep_away}, {"keep well away from", PTerm::keep_away},

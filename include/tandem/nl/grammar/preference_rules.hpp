@@ -13,6 +13,8 @@
 /// | "I hate T", "I need help with T", "T is too much for me"       | yes                |
 /// | "don't let me do T", "T is not my job", "I won't do T"         | yes                |
 /// | "I'm handing T over to you", "I'm putting you in charge of T"  | yes                |
+/// | "I'll let you do T", "T I leave to you"                        | yes                |
+/// | "I won't let you do T", "don't let the robots do T"            | no                 |
 ///
 /// Polarity comes from who does the task, never from one word: "me" in "don't let me vacuum"
 /// is the person kept from it. The tasks T of a clause are a list of the vocabulary's tasks
@@ -112,6 +114,7 @@ inline std::optional<int> pattern_symbol(std::string_view w) {
       {"help_with", static_cast<int>(PTerm::help_with)},
       {"neg", static_cast<int>(PTerm::neg)},
       {"let_me", static_cast<int>(PTerm::let_me)},
+      {"let_you", static_cast<int>(PTerm::let_you)},
       {"leave", static_cast<int>(PTerm::leave)},
       {"to_me", static_cast<int>(PTerm::to_me)},
       {"to_you", static_cast<int>(PTerm::to_you)},
@@ -165,6 +168,8 @@ inline constexpr Pattern patterns[] = {
     {"keep off: do not you touch T", "neg you touch T", false},
     {"keep off: leave T alone", "you? leave T alone", false},
     {"keep off: keep away from T", "you? keep_away T", false},
+    {"keep off: I will not let you do T", "me neg let_you do? T", false},
+    {"keep off: do not let you do T", "request? neg let_you do? T", false},
     // The person hands them over or asks.
     {"hand over: you do T", "you request? do? T for_me?", true},
     {"hand over: please do T", "request you? do? T for_me?", true},
@@ -173,6 +178,8 @@ inline constexpr Pattern patterns[] = {
     {"hand over: I would like you to do T", "me like you do? T", true},
     {"hand over: I leave T to you", "me? leave T to_you", true},
     {"hand over: I leave to you T", "me? leave to_you T", true},
+    {"hand over: T, I leave to you", "T me? leave to_you", true},
+    {"hand over: I let you do T", "me? let_you do? T", true},
     {"hand over: I hand T over to you", "me? hand_over T particle? to_you", true},
     {"hand over: I hand T over", "me hand_over T particle", true},
     {"hand over: T, I hand over to you", "T me? hand_over particle? to_you", true},
