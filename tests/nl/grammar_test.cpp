@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -326,7 +327,39 @@ const std::vector<Row> rule_rows = {
     {"last-once-all-done",
      "mop room 1 and vacuum room 2, and do the dishes last, once all of those are finished",
      "F(mop_room1 & F dishes) & F(vacuum_room2 & F dishes)"},
+    // Returns: a visit back to a place said before, after what comes between.
+    {"go-back", "visit the kitchen, go to the hall, and then return to the kitchen",
+     "F(kitchen & F(hall & F kitchen))"},
+    {"go-back-there", "vacuum room 2, then go to the kitchen, then go back there",
+     "F(vacuum_room2 & F kitchen)"},
+    // "Also" opens a new group of clauses: a "then" in it orders that group only.
+    {"also", "vacuum room 1, then mop it, and also take out the trash, then do the dishes",
+     "F(vacuum_room1 & F mop_room1) & F(trash & F dishes)"},
+    {"text-groups", "Vacuum room 1, then mop it. Also, do the dishes and then water the plants.",
+     "F(vacuum_room1 & F mop_room1) & F(dishes & F water_plants)"},
+    // The end of a keep-out once a goal is reached: nothing more than `U` says.
+    {"release-once",
+     "go to desk a, and on the way do not go into room 2. once you are at desk a, room 2 does not "
+     "matter anymore",
+     "!room2 U desk_a"},
+    {"release-once-it",
+     "go to the kitchen, but on the way do not go into room 1; once you are at the kitchen it "
+     "does not matter",
+     "!room1 U kitchen"},
+    // "On the way to Y" said first.
+    {"on-the-way-to", "on your way to the hall, do not go through room 3", "!room3 U hall"},
 };
+
+std::vector<std::string> columns(const std::string& line) {
+  std::vector<std::string> out(1);
+  for (char ch : line) {
+    if (ch == '\t')
+      out.emplace_back();
+    else
+      out.back() += ch;
+  }
+  return out;
+}
 
 bool uses(const tandem::nl::grammar::Reading& r, std::string_view rule) {
   return std::any_of(r.derivation.begin(), r.derivation.end(),
@@ -350,6 +383,49 @@ TEST_CASE("Grammar: every rule has a row, and every row reads right", "[nl][gram
     INFO("rule without a row: " << rule.name);
     CHECK(covered.count(std::string(rule.name)) == 1);
   }
+}
+
+/// The nl-cmd engineer's own development commands (tests/nl/data/household_commands_nlcmd.tsv,
+/// columns as household_commands_dev.tsv): general constructions written from their meanings.
+/// The offline translator answers every row right or refuses it, never wrong, and answers at
+/// least 90 of 100 rows right.
+TEST_CASE("Grammar: the own household development commands", "[nl][grammar][household]") {
+  std::map<std::string, std::vector<std::string>> names;
+  {
+    std::ifstream worlds(std::string(TANDEM_TEST_DATA) + "/household_worlds.tsv");
+    REQUIRE(worlds);
+    std::string line;
+    while (std::getline(worlds, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      const auto c = columns(line);
+      if (c.size() >= 2) names[c[0]].push_back(c[1]);
+    }
+  }
+  std::ifstream in(std::string(TANDEM_TEST_DATA) + "/household_commands_nlcmd.tsv");
+  REQUIRE(in);
+  std::size_t rows = 0, right = 0, refused = 0;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    auto c = columns(line);
+    c.resize(8);
+    INFO(c[0] << ": " << c[3]);
+    REQUIRE(names.count(c[1]) == 1);
+    const Vocabulary v = Vocabulary::from_names(names[c[1]]);
+    ++rows;
+    try {
+      const Formula got = command(c[3], v);
+      const bool ok = same(got, f(c[4])) || (!c[5].empty() && same(got, f(c[5])));
+      INFO("got " << tandem::ltl::to_string(got) << ", want " << c[4]);
+      CHECK(ok);  // right, or refused: never a wrong answer
+      right += ok ? 1U : 0U;
+    } catch (const TranslationError&) {
+      ++refused;
+    }
+  }
+  INFO(right << " of " << rows << " right, " << refused << " refused");
+  CHECK(rows >= 180);
+  CHECK(right * 10 >= rows * 9);
 }
 
 TEST_CASE("Grammar: the household commands of issue 12", "[nl][grammar][household]") {
@@ -416,6 +492,16 @@ TEST_CASE("Grammar: the household commands of issue 12", "[nl][grammar][househol
        "F laundry & (!hall U dishes) & F dishes"},
       {"take out the trash and dont go in the kitchn till thats done",
        "F trash & (!kitchen U trash)"},
+      // "Without" and a verb of entering, on the way or for ever.
+      {"go to desk b without passing through the kitchen on the way", "!kitchen U desk_b"},
+      {"vacuum room 1 without crossing the hall", "F vacuum_room1 & G !hall"},
+      {"Go to the hall, then the kitchen. Also take the cup to desk a.",
+       "F(hall & F kitchen) & F(cup & F desk_a)"},
+      // A negation inside a phrase that carries nothing negates nothing.
+      {"do the dishes and then, if you don't mind, water the plants", "F(dishes & F water_plants)"},
+      // "A before B" where B is a delivery: the pick-up waits, the delivery keeps its order.
+      {"do the dishes before you take the cup to the kitchen",
+       "(!cup U dishes) & F(cup & F kitchen)"},
       // Short typos of common words ("teh").
       {"take teh book to desk a", "F(book & F desk_a)"},
       // "If you could ..." is a request, not a condition.
@@ -436,6 +522,15 @@ TEST_CASE("Grammar: wrong answers of issue 12 are right or clear refusals",
   CHECK_THROWS_WITH(command("G !room2"), Catch::Contains("formula") && Catch::Contains("column"));
   // The return to room 1 is kept.
   CHECK(same(command("go to room 1 then room 2 then room 1"), f("F(room1 & F(room2 & F room1))")));
+  // In a household vocabulary a keep-out on the way and a return are the grammar's: the
+  // navigation reader read "on the way" as for ever and dropped a return said after a list.
+  CHECK(same(command("walk to the hall and on the way there stay out of room 3"),
+             f("!room3 U hall")));
+  CHECK(same(command("go to desk a, desk b, and then back to desk a"),
+             f("F(desk_a & F(desk_b & F desk_a))")));
+  // A misspelt verb before a place of tasks is refused, not read as a visit of the place.
+  CHECK_THROWS_WITH(command("swep room 2"),
+                    Catch::Contains("misspelt") && Catch::Contains("column 1"));
   // "and" and "or" mixed in one list.
   CHECK_THROWS_WITH(command("go to room 1 and room 2 or room 3"),
                     Catch::Contains("\"or\"") && Catch::Contains("column 25"));

@@ -101,7 +101,8 @@ inline constexpr std::string_view object_nouns =
     "blanket|pillow|snack|drink|coffee|tea|soda|umbrella|wallet|glasses|tablet|magazine|food|"
     "milk|sandwich|notebook|folder|documents|present|gift|vase|bowl|spoon|fork|knife|jar|"
     "hat|coat|jacket|sock|socks|slippers|pencil|paper|file|charger cable|cable|controller|"
-    "bucket|sponge|broom|vacuum cleaner|tool|tools|hammer|screwdriver|ladder|chair|lamp|"
+    "bucket|sponge|broom|vacuum cleaner|tool|tools|toolbox|tool "
+    "box|toolkit|hammer|screwdriver|ladder|chair|lamp|"
     "water bottle|pizza|fruit|banana|orange|bread|cake|wine|beer|can of soda|card|ticket|"
     "package box|luggage|suitcase|backpack|purse|watch|ring|headphones|camera|battery";
 

@@ -10,12 +10,15 @@
 /// 2. `expand_quantifiers`: "all four rooms" is every place of the noun (the number must
 ///    agree), less the exceptions; a pronoun bound by a quantifier ("vacuum each room, then
 ///    mop it") distributes the clause that holds both over the places.
-/// 3. `repeat_likewise`: "likewise for room 4" repeats the clause before it with room 4 in
+/// 3. `order_returns`: a return to a place ("..., and then come back to the kitchen") says
+///    the place was left for what comes between: in a sequence, an earlier set of steps that
+///    names the place ("visit the kitchen, go to the hall") does that place first.
+/// 4. `repeat_likewise`: "likewise for room 4" repeats the clause before it with room 4 in
 ///    place of its place.
-/// 4. `set_aside_own_part`: the person's own part ("I will clean them myself") leaves the
+/// 5. `set_aside_own_part`: the person's own part ("I will clean them myself") leaves the
 ///    meaning, once its references are resolved; the reading lists its goals.
-/// 5. `order_last`: "do A last" puts A after every other goal of the command.
-/// 6. `order_first`: "do A first" said beside other clauses puts A before each of them (as
+/// 6. `order_last`: "do A last" puts A after every other goal of the command.
+/// 7. `order_first`: "do A first" said beside other clauses puts A before each of them (as
 ///    "A before B": `!b U a`); in a sequence it is where it is said.
 ///
 /// Each pass throws `Refusal` (with the word it is about) when the text gives it nothing to
@@ -357,7 +360,50 @@ inline Meaning moved(Meaning m, const std::string& from, const std::string& to, 
 
 }  // namespace discourse_detail
 
+namespace discourse_detail {
+
+/// Whether `m` is a goal at `place` said before a return to it (the place, or a task there).
+inline bool at_place_before(const Meaning& m, const std::string& place, const Vocabulary& v) {
+  const Goal* g = m.goal();
+  if (g == nullptr || g->returns) return false;
+  if (g->name == place) return true;
+  const VocabularyEntry* e = v.find(g->name);
+  return e != nullptr && e->kind == EntryKind::task && e->place == place;
+}
+
+}  // namespace discourse_detail
+
 /// Pass 3 (see the file comment).
+inline void order_returns(Meaning& m, const Vocabulary& v) {
+  Compound* c = m.compound();
+  if (c == nullptr) return;
+  for (auto& p : c->parts) order_returns(p, v);
+  if (c->shape != Shape::sequence) return;
+  for (std::size_t i = 1; i < c->parts.size(); ++i) {
+    const Goal* r = c->parts[i].goal();
+    if (r == nullptr || !r->returns) continue;
+    const std::string place = r->name;
+    for (std::size_t j = i; j-- > 0;) {
+      if (discourse_detail::at_place_before(c->parts[j], place, v)) break;  // already first
+      Compound* set = c->parts[j].compound();
+      if (set == nullptr || set->shape != Shape::all) continue;
+      auto at = std::find_if(set->parts.begin(), set->parts.end(), [&](const Meaning& x) {
+        return discourse_detail::at_place_before(x, place, v);
+      });
+      if (at == set->parts.end()) continue;
+      Meaning first = std::move(*at);
+      set->parts.erase(at);
+      Meaning rest =
+          set->parts.size() == 1 ? std::move(set->parts.front()) : std::move(c->parts[j]);
+      c->parts[j] = std::move(first);
+      c->parts.insert(c->parts.begin() + static_cast<std::ptrdiff_t>(j) + 1, std::move(rest));
+      ++i;
+      break;
+    }
+  }
+}
+
+/// Pass 4 (see the file comment).
 inline void repeat_likewise(Meaning& m, const Vocabulary& v) {
   using namespace discourse_detail;
   Compound* c = m.compound();
@@ -394,7 +440,7 @@ inline void repeat_likewise(Meaning& m, const Vocabulary& v) {
   }
 }
 
-/// Pass 5 (see the file comment). One "last" said as a clause of the command is done after
+/// Pass 6 (see the file comment). One "last" said as a clause of the command is done after
 /// the rest of it, as the rest is ordered ("mop room 3 first, then water the plants, and
 /// vacuum room 4 last": in that order); otherwise after each other goal.
 inline void order_last(Meaning& m) {
@@ -444,7 +490,7 @@ inline void order_last(Meaning& m) {
   }
 }
 
-/// Pass 4 (see the file comment): the goals of the person's own part, in the order said.
+/// Pass 5 (see the file comment): the goals of the person's own part, in the order said.
 /// Throws `Refusal` when nothing is left for the robots.
 inline std::vector<std::string> set_aside_own_part(Meaning& m) {
   std::vector<std::string> own;
@@ -484,7 +530,7 @@ inline std::vector<std::string> set_aside_own_part(Meaning& m) {
   return own;
 }
 
-/// Pass 6 (see the file comment). A first task of a place goes before the clauses about that
+/// Pass 7 (see the file comment). A first task of a place goes before the clauses about that
 /// place ("vacuum room 3 and mop it, the vacuuming first; the same for room 4"), one without
 /// a place before every other clause.
 inline void order_first(Meaning& m, const Vocabulary& v) {
@@ -530,6 +576,7 @@ inline void order_first(Meaning& m, const Vocabulary& v) {
 inline std::vector<std::string> resolve_discourse(Meaning& m, const Vocabulary& v) {
   resolve_mentions(m, v);
   expand_quantifiers(m, v);
+  order_returns(m, v);
   repeat_likewise(m, v);
   std::vector<std::string> own = set_aside_own_part(m);
   order_last(m);

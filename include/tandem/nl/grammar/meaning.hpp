@@ -59,6 +59,7 @@ struct Goal {
   bool each = false;                ///< quantifier: "each"/"every" (binds a later pronoun)
   std::vector<std::string> except;  ///< quantifier: the places left out
   std::size_t word = 0;             ///< where it was said (word index), for references
+  bool returns = false;             ///< a return to a place said before ("come back to room 1")
   /// The first word of the list it was said in ("room 1 or room 2"), or `no_list`: the
   /// mentions of one list are one group for "them".
   std::size_t list = no_list;
@@ -164,6 +165,16 @@ inline void step_props(const Meaning& m, std::vector<Formula>& out) {
   for_each_goal(m, [&out](const Goal& g) { out.push_back(ap(g)); });
 }
 
+/// The props that start `m`: a sequence's first step's, each part's of a set.
+inline void first_props(const Meaning& m, std::vector<Formula>& out) {
+  if (m.is(Shape::sequence)) return first_props(m.compound()->parts.front(), out);
+  if (m.is(Shape::all) || m.is(Shape::any)) {
+    for (const auto& p : m.compound()->parts) first_props(p, out);
+    return;
+  }
+  step_props(m, out);
+}
+
 /// `m`, and then `rest` (a formula that must hold after `m` is done).
 inline Formula then(const Meaning& m, Formula rest) {
   if (const Goal* g = m.goal()) return ltl::finally(ap(*g) & rest);
@@ -216,14 +227,15 @@ inline Formula to_formula_impl(const Meaning& m) {
     case Shape::any:
       return then(m, Formula::tt());
     case Shape::order: {
-      // "A before B": B not until A, and B done: (!b U a) & F b for each a, b.
+      // "A before B": B does not start until A, and both are done: (!b U a) for each a of A
+      // and each first step b of B ("take the towel there": picking it up), and B as said.
       std::vector<Formula> fs;
       const auto firsts = props(c.parts[0]);
-      const auto seconds = props(c.parts[1]);
-      for (const auto& b : seconds) {
+      std::vector<Formula> starts;
+      first_props(c.parts[1], starts);
+      for (const auto& b : starts)
         for (const auto& a : firsts) fs.push_back(ltl::until(!b, a));
-        fs.push_back(ltl::finally(b));
-      }
+      fs.push_back(to_formula_impl(c.parts[1]));
       fs.push_back(to_formula_impl(c.parts[0]));
       return ltl::conjunction(fs);
     }

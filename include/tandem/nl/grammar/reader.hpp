@@ -382,14 +382,27 @@ inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
                        : skip_known;
     }
   }
-  // "if" opening a phrase that carries nothing ("if you could pick it up") is no condition.
+  // "if" opening a phrase that carries nothing ("if you could pick it up") is no condition,
+  // and a negation inside one ("if you don't mind", "no problem") negates nothing.
   {
     std::vector<bool> filler_at(n, false);
+    std::vector<std::pair<std::size_t, std::size_t>> filler_spans;
     for (const auto& e : lx.edges)
-      if (e.term == static_cast<int>(Term::filler)) filler_at[e.from] = true;
+      if (e.term == static_cast<int>(Term::filler)) {
+        filler_at[e.from] = true;
+        filler_spans.emplace_back(e.from, e.to);
+      }
+    auto inside_filler = [&filler_spans](const LexEdge& x) {
+      return std::any_of(filler_spans.begin(), filler_spans.end(),
+                         [&x](const auto& f) { return f.first <= x.from && x.to <= f.second; });
+    };
     std::size_t kept = 0;
     for (std::size_t e = 0; e < lx.edges.size(); ++e) {
       if (lx.edges[e].term == static_cast<int>(Term::if_) && filler_at[lx.edges[e].from]) continue;
+      if ((lx.edges[e].term == static_cast<int>(Term::never) ||
+           lx.edges[e].term == static_cast<int>(Term::not_)) &&
+          inside_filler(lx.edges[e]))
+        continue;
       if (kept != e) {
         lx.edges[kept] = lx.edges[e];
         lx.values[kept] = std::move(lx.values[e]);
@@ -441,9 +454,10 @@ inline bool opens_slot(const Lexed& lx, std::size_t word) {
         !(lx.edges[e].to + 1 == word && word >= 1 && lx.words[word - 1].text == "the"))
       continue;
     const auto t = static_cast<Term>(lx.edges[e].term);
-    if (t == Term::to || t == Term::go || t == Term::carry || t == Term::drop || t == Term::enter ||
-        t == Term::avoid || t == Term::task_verb || t == Term::pick || t == Term::avoiding ||
-        t == Term::general_verb || t == Term::and_ || t == Term::do_)
+    if (t == Term::to || t == Term::go || t == Term::go_back || t == Term::carry ||
+        t == Term::drop || t == Term::enter || t == Term::avoid || t == Term::task_verb ||
+        t == Term::pick || t == Term::avoiding || t == Term::general_verb || t == Term::and_ ||
+        t == Term::do_)
       return true;
   }
   return false;
@@ -498,6 +512,7 @@ inline std::optional<std::string> unread_marker(const Lexed& lx, std::size_t wor
       case Term::but:  // a connective ("..., but on the way do not enter room 1")
         return std::nullopt;
       case Term::on_the_way:
+      case Term::go_back:
       case Term::until_done:
       case Term::until:
       case Term::before:
@@ -559,6 +574,21 @@ inline bool in_skipped_filler(const Lexed& lx, std::size_t word, const std::vect
   return false;
 }
 
+/// Whether a place of the vocabulary where tasks are done is said at `word` ("the porch",
+/// "room 2").
+inline bool starts_place_of_tasks(const Lexed& lx, std::size_t word, const Vocabulary& v) {
+  for (std::size_t e = 0; e < lx.edges.size(); ++e) {
+    const LexEdge& x = lx.edges[e];
+    if (x.term != static_cast<int>(Term::place) ||
+        !(x.from == word ||
+          (x.from == word + 1 && word < lx.words.size() && lx.words[word].text == "the")))
+      continue;
+    for (const auto& entry : v.entries())
+      if (entry.kind == EntryKind::task && entry.place == lx.values[e].text) return true;
+  }
+  return false;
+}
+
 inline std::string where(const Lexed& lx, std::size_t word) {
   if (word >= lx.words.size()) return "at the end";
   return "\"" + lx.words[word].text + "\" (column " + std::to_string(lx.words[word].column) + ")";
@@ -595,6 +625,11 @@ inline CommandReadings read_command(std::string_view text, const Vocabulary& voc
           throw Refusal{"\"" + *marker + "\" is read by no construction here", s};
         if (lx.unknown[s] && opens_slot(lx, s))
           throw Refusal{"it is no place, task or object of the vocabulary", s};
+        // A misspelt word right before a place of tasks ("swep the porch") may be the verb of
+        // a task there: reading the place as a visit would guess, and so would another reader.
+        if (lx.unknown[s] && !is_real_word(lx.words[s].text) &&
+            starts_place_of_tasks(lx, s + 1, vocabulary))
+          throw Refusal{"an unknown word before a place of tasks (a misspelt verb?)", s, true};
         // A word of a phrase that carries nothing, skipped whole ("make sure", "if that
         // makes sense"), drops nothing.
         if (in_skipped_filler(lx, s, is_skipped)) continue;

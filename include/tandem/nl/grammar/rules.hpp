@@ -43,6 +43,7 @@ enum class Nt : int {
   response,
   count,
   verbs,
+  groups,
 };
 
 /// A symbol of a rule: a terminal or a nonterminal.
@@ -252,6 +253,17 @@ inline Value pick_reference(std::vector<Value>& k, const ActionContext&) {
   return v;
 }
 
+/// "come back to room 1", "go back there": a visit that returns to a place said before (the
+/// discourse pass `order_returns` orders the visits before it).
+inline Value go_back(std::vector<Value>& k, const ActionContext&) {
+  Value v = std::move(k[1]);
+  for_each_goal(v.meaning, [](Goal& g) {
+    g.returns = true;
+    g.kind = EntryKind::place;
+  });
+  return v;
+}
+
 /// "go there": the pronoun names a place.
 inline Value go_reference(std::vector<Value>& k, const ActionContext&) {
   Value v = std::move(k[1]);
@@ -361,6 +373,20 @@ inline Value any_order(std::vector<Value>& k, const ActionContext& cx) {
   for (std::size_t i = 1; i < c->parts.size(); ++i) group.push_back(std::move(c->parts[i]));
   seq.back() = Meaning(Shape::all, std::move(group));
   v.meaning = Meaning(Shape::sequence, std::move(seq));
+  return v;
+}
+
+/// "on the way to Y, keep out of K": `!k U y`.
+inline Value on_the_way_to(std::vector<Value>& k, const ActionContext&) {
+  std::vector<Meaning> ms = meanings(k);
+  return of(Meaning(Shape::avoid_until, {std::move(ms[1]), std::move(ms[0])}), k.front().word);
+}
+
+/// "once you are at desk A, room 2 does not matter": a keep-out said before ends there, as
+/// `!k U a` says already; the clause adds nothing.
+inline Value released(std::vector<Value>& k, const ActionContext&) {
+  Value v;
+  v.word = k.front().word;
   return v;
 }
 
@@ -615,6 +641,8 @@ inline const std::vector<Rule>& command_rules() {
   static const std::vector<Rule> rules = {
       {"text", N::text, {N::clauses}, 0, a::pass},
       {"text-stop", N::text, {N::clauses, T::stop}, 0, a::pass},
+      // Groups of clauses opened by "also" (a "then" in a group orders that group only).
+      {"text-groups", N::text, {N::groups}, 0, a::pass},
       // Clauses.
       {"one-clause", N::clauses, {N::clause}, 0, a::pass},
       {"and", N::clauses, {N::clauses, T::and_, N::clause}, 0.1, a::join<Shape::all>},
@@ -627,6 +655,8 @@ inline const std::vector<Rule>& command_rules() {
       {"but", N::clauses, {N::clauses, T::but, N::clause}, 0.1, a::join<Shape::all>},
       {"sentence", N::clauses, {N::clauses, T::stop, N::clause}, 0.1, a::join<Shape::all>},
       {"then", N::clauses, {N::clauses, T::then, N::clause}, 0, a::join<Shape::sequence>},
+      // "A, then B. Also, C, and after that D": "also" opens a new group of clauses.
+      {"also", N::groups, {N::clauses, T::also, N::clauses}, 0, a::join<Shape::all>},
       {"or", N::clauses, {N::clauses, T::or_, N::clause}, 0.3, a::join<Shape::any>},
       {"then-group", N::clauses, {N::clauses, T::then, N::group}, 0, a::join<Shape::sequence>},
       {"comma-then-group",
@@ -711,6 +741,18 @@ inline const std::vector<Rule>& command_rules() {
       {"release", N::clauses, {N::clauses, T::then, N::places, T::fine}, 0, a::release},
       {"release-it", N::clauses, {N::clauses, T::then, T::pronoun, T::fine}, 0, a::release},
       {"release-then", N::clauses, {N::clauses, T::then, T::fine}, 0, a::release},
+      {"release-once",
+       N::clause,
+       {T::once, N::action, T::comma, N::places, T::fine},
+       0,
+       a::released},
+      {"release-once-it", N::clause, {T::once, N::action, T::fine}, 0, a::released},
+      // "On your way to the hall, don't go through room 3": the keep-out ends at the place.
+      {"on-the-way-to",
+       N::clause,
+       {T::on_the_way, T::to, N::places, T::comma, N::keep_out},
+       0,
+       a::on_the_way_to},
       {"keep-out-enter", N::keep_out, {T::never, T::enter, N::places}, 0, a::pass},
       {"keep-out-go", N::keep_out, {T::never, T::go, N::places}, 0, a::pass},
       {"keep-out-go-to", N::keep_out, {T::never, T::go, T::to, N::places}, 0, a::pass},
@@ -927,6 +969,8 @@ inline const std::vector<Rule>& command_rules() {
       {"go", N::action, {T::go, N::places}, 0, a::pass},
       {"go-to", N::action, {T::go, T::to, N::places}, 0, a::pass},
       {"go-there", N::action, {T::go, T::pronoun}, 0.1, a::go_reference},
+      {"go-back", N::action, {T::go_back, N::places}, 0, a::go_back},
+      {"go-back-there", N::action, {T::go_back, T::pronoun}, 0.1, a::go_back},
       {"enter", N::action, {T::enter, N::places}, 0.1, a::pass},
       {"deliver", N::action, {T::carry, N::objects, T::to, N::places}, 0, a::deliver},
       // A delivery said without its verb, or of the objects ("book to desk a", "the cup
