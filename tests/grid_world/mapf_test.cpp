@@ -446,3 +446,136 @@ TEST_CASE("MAPF: a hopeless budget ends with a clear message, never a hang", "[g
   const MapfResult r = solve_prioritized(g, p, o);
   CHECK(r.status == MapfStatus::budget_exhausted);
 }
+
+TEST_CASE("Distance: the cache keeps fields within its budget and its distances stay exact",
+          "[grid_world][distance][memory]") {
+  const Grid g = random_grid(60, 40, 0.2, 7);
+  const std::vector<std::uint8_t> comp = largest_free_component(g);
+  std::vector<Cell> cells;
+  for (std::size_t i = 0; i < g.size() && cells.size() < 12; i += 97)
+    if (comp[i] != 0) cells.push_back(g.cell(i));
+  REQUIRE(cells.size() >= 8);
+  const std::size_t one = DistanceField(g, cells.front()).memory_bytes();
+  // A budget of three fields: never more kept, whatever is asked.
+  DistanceCache cache(g, {}, 3 * one);
+  for (const Cell a : cells)
+    for (const Cell b : cells) {
+      CHECK(cache.distance(a, b) == bfs_distance(g, a, b, {}));
+      CHECK(cache.size() <= 3);
+      CHECK(cache.memory_bytes() <= 3 * one);
+    }
+  // Symmetric: the field of either end answers, and a pair asked before needs none.
+  const std::size_t made = cache.fields_made();
+  for (const Cell a : cells)
+    for (const Cell b : cells) CHECK(cache.distance(b, a) == cache.distance(a, b));
+  CHECK(cache.fields_made() == made);
+  // A budget smaller than one field still keeps the last two (a reference from field()
+  // outlives one more request).
+  DistanceCache tiny(g, {}, 1);
+  const DistanceField& f0 = tiny.field(cells[0]);
+  const DistanceField& f1 = tiny.field(cells[1]);
+  CHECK(f0.target() == cells[0]);
+  CHECK(f1.target() == cells[1]);
+  CHECK(tiny.size() == DistanceCache::min_fields);
+  tiny.field(cells[2]);
+  CHECK(tiny.size() == DistanceCache::min_fields);
+  // With a forbidden mask: exact too (the mask's cells are never entered).
+  std::vector<std::uint8_t> mask(g.size(), 0);
+  for (int y = 10; y < 30; ++y) mask[g.index(Cell{30, y})] = 1;
+  DistanceCache masked(g, mask, 2 * one);
+  for (const Cell a : cells)
+    for (const Cell b : cells) {
+      const int want =
+          mask[g.index(a)] != 0 || mask[g.index(b)] != 0 ? -1 : bfs_distance(g, a, b, mask);
+      const std::int32_t got = masked.distance(a, b);
+      CHECK((want < 0 ? got >= DistanceField::unreachable : got == want));
+    }
+}
+
+TEST_CASE("Distance: one field per grid and target is shared while someone keeps it",
+          "[grid_world][distance][memory]") {
+  Grid g = random_grid(30, 30, 0.1, 3);
+  const std::vector<std::uint8_t> comp = largest_free_component(g);
+  std::size_t first = 0;
+  while (comp[first] == 0) ++first;
+  const Cell target = g.cell(first);
+  const auto a = shared_field(g, target);
+  const auto b = shared_field(g, target);
+  CHECK(a.get() == b.get());
+  // The world's cache and a motion instance of the same grid share it too.
+  DistanceCache cache(g);
+  CHECK(&cache.field(target) == a.get());
+  // A copy is another grid: its own field, equal in value.
+  const Grid copy = g;
+  CHECK(copy.identity() != g.identity());
+  const auto c = shared_field(copy, target);
+  CHECK(c.get() != a.get());
+  CHECK(c->at(g.cell(g.size() - 1)) == a->at(g.cell(g.size() - 1)));
+  // A changed grid never gets the field of what it was.
+  const std::uint64_t before = g.identity();
+  std::size_t wall = first + 1;
+  while (wall < g.size() && comp[wall] == 0) ++wall;
+  REQUIRE(wall < g.size());
+  g.set_blocked(g.cell(wall));
+  CHECK(g.identity() != before);
+  const auto d = shared_field(g, target);
+  CHECK(d.get() != a.get());
+  CHECK(d->at(g.cell(wall)) >= DistanceField::unreachable);
+}
+
+TEST_CASE("MAPF: the reservation table takes memory only where paths go",
+          "[grid_world][mapf][memory]") {
+  // A 10,000 x 10,000 map: 1e8 cells; a table of two short paths holds a few pages.
+  const std::size_t cells = 100'000'000;
+  detail::ReservationTable table(cells);
+  const std::vector<std::uint32_t> p0{0, 1, 2, 3, 3};
+  const std::vector<std::uint32_t> p1{99'999'999, 99'999'998, 99'989'998};
+  table.reserve(0, p0);
+  table.reserve(1, p1);
+  CHECK(table.pages() <= 4);
+  CHECK(table.occupant(2, 2) == 0);
+  CHECK(table.occupant(3, 100) == 0);  // parked at its goal
+  CHECK(table.occupant(99'999'998, 1) == 1);
+  CHECK(table.occupant(5'000'000, 1) == detail::none);
+  CHECK(table.blocked(4, 3, 2));              // into agent 0's cell at step 3
+  CHECK(table.blocked(3, 2, 2));              // swap with agent 0 (2 -> 3 while 3 -> 2)
+  CHECK_FALSE(table.blocked(50, 51, 7));      // nobody there
+  CHECK(table.free_from(3) == detail::none);  // parked
+  CHECK(table.free_from(1) == 2);
+  CHECK(table.parked_from(99'989'998) == 2);
+  CHECK(table.passes(5'000'000).empty());
+  std::vector<std::uint32_t> who;
+  table.visitors(99'999'998, who);
+  CHECK(who == std::vector<std::uint32_t>{1});
+  table.release(0, p0);
+  CHECK(table.occupant(2, 2) == detail::none);
+  CHECK(table.occupant(3, 100) == detail::none);
+  table.clear();
+  CHECK(table.pages() == 0);
+  CHECK(table.occupant(99'999'998, 1) == detail::none);
+  table.reserve(1, p1);  // pages are reused after clear()
+  CHECK(table.occupant(99'999'998, 1) == 1);
+}
+
+TEST_CASE("MAPF: validation needs no memory by the map's size and still finds conflicts",
+          "[grid_world][mapf][memory]") {
+  const Grid g(2000, 2000);
+  MapfProblem p;
+  p.starts = {Cell{0, 0}, Cell{1, 0}};
+  p.goals = {Cell{1, 0}, Cell{0, 0}};
+  // A swap.
+  CHECK(
+      validate_solution(g, p, {{Cell{0, 0}, Cell{1, 0}}, {Cell{1, 0}, Cell{0, 0}}}).value_or("") ==
+      "agent 0 and agent 1 swap cells between steps 0 and 1");
+  // A shared cell.
+  p.starts = {Cell{0, 0}, Cell{2, 0}};
+  p.goals = {Cell{1, 1}, Cell{2, 0}};
+  const auto shared = validate_solution(
+      g, p, {{Cell{0, 0}, Cell{1, 0}, Cell{1, 1}}, {Cell{2, 0}, Cell{1, 0}, Cell{2, 0}}});
+  CHECK(shared.value_or("") == "agent 1 and agent 0 share [1, 0] at step 1");
+  // Following is allowed.
+  p.starts = {Cell{1, 0}, Cell{0, 0}};
+  p.goals = {Cell{2, 0}, Cell{1, 0}};
+  CHECK_FALSE(
+      validate_solution(g, p, {{Cell{1, 0}, Cell{2, 0}}, {Cell{0, 0}, Cell{1, 0}}}).has_value());
+}

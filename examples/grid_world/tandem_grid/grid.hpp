@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -58,6 +59,12 @@ class Grid {
   Grid() = default;
   /// An obstacle-free `width` x `height` grid (both at least 1).
   Grid(int width, int height);
+  // Copies and moves are new grids: each gets its own identity (see `identity()`).
+  Grid(const Grid& other);
+  Grid(Grid&& other) noexcept;
+  Grid& operator=(const Grid& other);
+  Grid& operator=(Grid&& other) noexcept;
+  ~Grid() = default;
 
   int width() const noexcept { return width_; }
   int height() const noexcept { return height_; }
@@ -71,6 +78,7 @@ class Grid {
   bool free(std::size_t i) const noexcept { return !blocked_bit(i); }
   void set_blocked(Cell c, bool blocked = true) {
     TANDEM_ASSERT(in_bounds(c));
+    identity_ = next_identity();
     const std::size_t i = index(c);
     const std::uint64_t bit = std::uint64_t{1} << (i % 64);
     if (blocked) {
@@ -99,8 +107,16 @@ class Grid {
   std::size_t memory_bytes() const noexcept { return blocked_.size() * sizeof(std::uint64_t); }
   /// The obstacles, row by row.
   std::vector<Cell> obstacles() const;
+  /// A number no other grid of this process has had, nor this grid before its last change
+  /// (a copy or an assignment is a new grid): distance fields computed on this grid are
+  /// shared under it (distance.hpp).
+  std::uint64_t identity() const noexcept { return identity_; }
 
  private:
+  static std::uint64_t next_identity() noexcept {
+    static std::atomic<std::uint64_t> counter{0};
+    return counter.fetch_add(1, std::memory_order_relaxed) + 1;
+  }
   bool blocked_bit(std::size_t i) const noexcept {
     return ((blocked_[i / 64] >> (i % 64)) & 1U) != 0;
   }
@@ -109,6 +125,7 @@ class Grid {
   int height_ = 0;
   std::size_t size_ = 0;
   std::vector<std::uint64_t> blocked_;  ///< bit i % 64 of word i / 64: cell i is an obstacle
+  std::uint64_t identity_ = next_identity();
 };
 
 /// The largest side of a map, in cells (MovingAI header or inline rows).
@@ -189,6 +206,40 @@ inline Grid::Grid(int width, int height) : width_(width), height_(height) {
                    " x " + std::to_string(height));
   size_ = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   blocked_.assign((size_ + 63) / 64, 0);
+}
+
+inline Grid::Grid(const Grid& other)
+    : width_(other.width_), height_(other.height_), size_(other.size_), blocked_(other.blocked_) {}
+
+inline Grid::Grid(Grid&& other) noexcept
+    : width_(other.width_),
+      height_(other.height_),
+      size_(other.size_),
+      blocked_(std::move(other.blocked_)) {
+  other.identity_ = next_identity();  // emptied: no longer the grid it was
+}
+
+inline Grid& Grid::operator=(const Grid& other) {
+  if (this != &other) {
+    width_ = other.width_;
+    height_ = other.height_;
+    size_ = other.size_;
+    blocked_ = other.blocked_;
+    identity_ = next_identity();
+  }
+  return *this;
+}
+
+inline Grid& Grid::operator=(Grid&& other) noexcept {
+  if (this != &other) {
+    width_ = other.width_;
+    height_ = other.height_;
+    size_ = other.size_;
+    blocked_ = std::move(other.blocked_);
+    identity_ = next_identity();
+    other.identity_ = next_identity();
+  }
+  return *this;
 }
 
 inline std::size_t Grid::neighbors(std::size_t i, std::array<std::size_t, 4>& out) const noexcept {

@@ -11,8 +11,8 @@
 /// rectangle the free cell nearest its centre (for a region with no entrance, or an agent
 /// already inside). So the planner's travel to a region is the travel to its nearest
 /// entrance, which is where the simulation's agents start working. Travel costs are BFS
-/// distances (distance fields, cached per target and avoided-region set), divided by the
-/// agent's speed.
+/// distances (distance fields, one cache per avoided-region set, each within a memory
+/// budget: distance.hpp), divided by the agent's speed.
 
 #include <algorithm>
 #include <cmath>
@@ -192,7 +192,9 @@ inline double GridWorld::travel_cost(std::size_t i, Cell from, Cell to,
     std::vector<std::string> regions;
     for (const std::string& p : avoid)
       if (scenario_->region(p) != nullptr) regions.push_back(p);
-    it = avoiding_.emplace(avoid, std::make_unique<DistanceCache>(grid(), region_mask(regions)))
+    it = avoiding_
+             .emplace(avoid, std::make_unique<DistanceCache>(grid(), region_mask(regions),
+                                                             DistanceCache::default_budget / 4))
              .first;
   }
   DistanceCache& cache = *it->second;

@@ -6,7 +6,8 @@
 /// shared by two agents, masks or speeds of the wrong size) and a goal that cannot be reached
 /// from its start, naming the agent, before any search. `detail::Instance` is what the
 /// solvers share once the problem passed: cell indices, one BFS distance field per agent
-/// (its heuristic, avoiding its forbidden cells), the sum of distances (the lower bound
+/// (its heuristic, avoiding its forbidden cells; without any, the grid's `shared_field`),
+/// the sum of distances (the lower bound
 /// every solver reports at least), and the period of the agents' speeds.
 
 #include <algorithm>
@@ -103,7 +104,7 @@ class Instance {
   std::optional<std::pair<MapfStatus, std::string>> error_;
   std::vector<std::uint32_t> start_;
   std::vector<std::uint32_t> goal_;
-  std::vector<std::unique_ptr<DistanceField>> fields_;
+  std::vector<std::shared_ptr<const DistanceField>> fields_;  ///< shared when unmasked
   std::vector<std::int32_t> start_dist_;
   std::size_t lower_bound_ = 0;
   bool full_speed_ = true;
@@ -222,7 +223,11 @@ inline std::optional<std::pair<MapfStatus, std::string>> detail::Instance::prepa
     start_[i] = static_cast<std::uint32_t>(grid.index(p.starts[i]));
     goal_[i] = static_cast<std::uint32_t>(grid.index(p.goals[i]));
     const auto& mask = p.forbidden_of(i);
-    fields_.push_back(std::make_unique<DistanceField>(grid, p.goals[i], &mask));
+    // Without forbidden cells the field is the grid's shared one (the world's cache may
+    // hold it already): no second BFS, no second two bytes a cell.
+    fields_.push_back(mask.empty()
+                          ? shared_field(grid, p.goals[i])
+                          : std::make_shared<const DistanceField>(grid, p.goals[i], &mask));
     const DistanceField& d = *fields_.back();
     std::int32_t sd = d.at(start_[i]);
     if (sd >= DistanceField::unreachable && !mask.empty() && mask[start_[i]] != 0) {

@@ -8,8 +8,10 @@
 /// would swap cells with someone.
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <utility>
 #include <vector>
 
@@ -20,12 +22,14 @@ namespace tandem::grid::detail {
 class ReservationTable {
  public:
   explicit ReservationTable(std::size_t cells)
-      : at_(cells), parked_agent_(cells, none), parked_since_(cells, none) {}
+      : page_of_((cells + page_cells - 1) / page_cells, none) {}
 
   /// Who is at `cell` at step `t` (none: nobody).
   std::uint32_t occupant(std::uint32_t cell, std::uint32_t t) const {
-    if (parked_agent_[cell] != none && t >= parked_since_[cell]) return parked_agent_[cell];
-    const auto& v = at_[cell];
+    const Slot* s = slot(cell);
+    if (s == nullptr) return none;
+    if (s->parked_agent != none && t >= s->parked_since) return s->parked_agent;
+    const auto& v = s->at;
     auto it = std::lower_bound(v.begin(), v.end(), Entry{t, 0}, earlier);
     return it != v.end() && it->first == t ? it->second : none;
   }
@@ -40,36 +44,43 @@ class ReservationTable {
   }
   /// The first step from which nobody passes through `cell` any more (none if parked).
   std::uint32_t free_from(std::uint32_t cell) const {
-    if (parked_agent_[cell] != none) return none;
-    return at_[cell].empty() ? 0 : at_[cell].back().first + 1;
+    const Slot* s = slot(cell);
+    if (s == nullptr) return 0;
+    if (s->parked_agent != none) return none;
+    return s->at.empty() ? 0 : s->at.back().first + 1;
   }
   /// (step, agent) of everyone passing through `cell`, by step.
   const std::vector<std::pair<std::uint32_t, std::uint32_t>>& passes(std::uint32_t cell) const {
-    return at_[cell];
+    static const std::vector<Entry> nobody;
+    const Slot* s = slot(cell);
+    return s == nullptr ? nobody : s->at;
   }
   /// The step from which someone rests in `cell` for ever (none: nobody).
   std::uint32_t parked_from(std::uint32_t cell) const {
-    return parked_agent_[cell] != none ? parked_since_[cell] : none;
+    const Slot* s = slot(cell);
+    return s != nullptr && s->parked_agent != none ? s->parked_since : none;
   }
   /// The agents that pass through or rest in `cell`, at any step, each once.
   void visitors(std::uint32_t cell, std::vector<std::uint32_t>& out) const {
     out.clear();
-    for (const auto& entry : at_[cell])
+    const Slot* s = slot(cell);
+    if (s == nullptr) return;
+    for (const auto& entry : s->at)
       if (std::find(out.begin(), out.end(), entry.second) == out.end()) out.push_back(entry.second);
-    if (parked_agent_[cell] != none &&
-        std::find(out.begin(), out.end(), parked_agent_[cell]) == out.end())
-      out.push_back(parked_agent_[cell]);
+    if (s->parked_agent != none && std::find(out.begin(), out.end(), s->parked_agent) == out.end())
+      out.push_back(s->parked_agent);
   }
   /// One more than the last step of any reserved path.
   std::uint32_t horizon() const noexcept { return horizon_; }
+  /// Pages of cells in use (each `page_cells` cells), for the memory figures.
+  std::size_t pages() const noexcept { return pages_.size() - free_pages_.size(); }
 
   void reserve(std::uint32_t agent, const std::vector<std::uint32_t>& path) {
     // Trailing waits at the goal are the parking, not entries.
     std::size_t end = path.size() - 1;
     while (end > 0 && path[end - 1] == path.back()) --end;
     for (std::size_t t = 0; t < end; ++t) {
-      auto& v = at_[path[t]];
-      if (v.empty()) touched_.push_back(path[t]);
+      auto& v = touch(path[t]).at;
       const Entry e{static_cast<std::uint32_t>(t), agent};
       if (v.empty() || v.back().first < e.first) {
         v.push_back(e);
@@ -77,42 +88,81 @@ class ReservationTable {
         v.insert(std::upper_bound(v.begin(), v.end(), e, earlier), e);
       }
     }
-    const std::uint32_t last = path.back();
-    parked_agent_[last] = agent;
-    parked_since_[last] = static_cast<std::uint32_t>(end);
-    touched_.push_back(last);
+    Slot& last = touch(path.back());
+    last.parked_agent = agent;
+    last.parked_since = static_cast<std::uint32_t>(end);
     horizon_ = std::max(horizon_, static_cast<std::uint32_t>(end + 1));
   }
   /// Takes back what `reserve(agent, path)` entered (the horizon stays).
   void release(std::uint32_t agent, const std::vector<std::uint32_t>& path) {
     for (std::uint32_t c : path) {
-      auto& v = at_[c];
+      Slot* s = slot(c);
+      if (s == nullptr) continue;
+      auto& v = s->at;
       v.erase(std::remove_if(v.begin(), v.end(), [&](const auto& e) { return e.second == agent; }),
               v.end());
     }
-    const std::uint32_t last = path.back();
-    if (parked_agent_[last] == agent) {
-      parked_agent_[last] = none;
-      parked_since_[last] = none;
+    if (Slot* s = slot(path.back()); s != nullptr && s->parked_agent == agent) {
+      s->parked_agent = none;
+      s->parked_since = none;
     }
   }
   void clear() {
-    for (std::uint32_t c : touched_) {
-      at_[c].clear();
-      parked_agent_[c] = none;
-      parked_since_[c] = none;
+    for (const std::uint32_t p : used_) {
+      for (Slot& s : pages_[page_of_[p]]) {
+        s.at.clear();  // keeps its capacity for the next attempt
+        s.parked_agent = none;
+        s.parked_since = none;
+      }
+      free_pages_.push_back(page_of_[p]);
+      page_of_[p] = none;
     }
-    touched_.clear();
+    used_.clear();
     horizon_ = 0;
   }
 
  private:
   using Entry = std::pair<std::uint32_t, std::uint32_t>;  // step, agent
+  /// What one cell holds.
+  struct Slot {
+    std::vector<Entry> at;  ///< sorted by step
+    std::uint32_t parked_agent = none;
+    std::uint32_t parked_since = none;
+  };
+  /// Cells are kept in pages of this many consecutive cells, made when a path first enters
+  /// one: four bytes a page of the map, and a page's slots only where paths go (a vector
+  /// per cell of the whole map took 24 bytes a cell, 2.4 GB on a 10,000 x 10,000 map).
+  static constexpr std::size_t page_cells = 16;
+  using Page = std::array<Slot, page_cells>;
+
   static bool earlier(const Entry& a, const Entry& b) { return a.first < b.first; }
-  std::vector<std::vector<Entry>> at_;  // by cell, sorted by step
-  std::vector<std::uint32_t> parked_agent_;
-  std::vector<std::uint32_t> parked_since_;
-  std::vector<std::uint32_t> touched_;
+  const Slot* slot(std::uint32_t cell) const {
+    const std::uint32_t p = page_of_[cell / page_cells];
+    return p == none ? nullptr : &pages_[p][cell % page_cells];
+  }
+  Slot* slot(std::uint32_t cell) {
+    const std::uint32_t p = page_of_[cell / page_cells];
+    return p == none ? nullptr : &pages_[p][cell % page_cells];
+  }
+  Slot& touch(std::uint32_t cell) {
+    std::uint32_t& p = page_of_[cell / page_cells];
+    if (p == none) {
+      used_.push_back(cell / page_cells);
+      if (!free_pages_.empty()) {
+        p = free_pages_.back();
+        free_pages_.pop_back();
+      } else {
+        p = static_cast<std::uint32_t>(pages_.size());
+        pages_.emplace_back();
+      }
+    }
+    return pages_[p][cell % page_cells];
+  }
+
+  std::vector<std::uint32_t> page_of_;  ///< by cell / page_cells: index in pages_, or none
+  std::deque<Page> pages_;              ///< a deque: slots do not move when pages are added
+  std::vector<std::uint32_t> free_pages_;
+  std::vector<std::uint32_t> used_;  ///< the entries of page_of_ set, for clear()
   std::uint32_t horizon_ = 0;
 };
 

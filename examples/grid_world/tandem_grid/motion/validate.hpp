@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "../grid.hpp"
@@ -54,28 +55,30 @@ inline std::optional<std::string> validate_solution(const Grid& grid, const Mapf
         return who + ": moves faster than its speed at step " + std::to_string(t);
     }
   }
-  // Who stands where, at step t and at step t - 1.
-  std::vector<std::uint32_t> now(grid.size(), detail::none);
-  std::vector<std::uint32_t> before(grid.size(), detail::none);
+  // Who stands where, at step t and at step t - 1: by cell index, only the agents' cells
+  // (a vector of the whole map took eight bytes a cell).
+  std::unordered_map<std::size_t, std::uint32_t> now, before;
+  now.reserve(2 * paths.size());
+  before.reserve(2 * paths.size());
   for (std::size_t t = 0; t < len; ++t) {
+    now.clear();
     for (std::size_t i = 0; i < paths.size(); ++i) {
-      const std::size_t c = grid.index(paths[i][t]);
-      if (now[c] != detail::none)
-        return detail::agent_name(i) + " and " + detail::agent_name(now[c]) + " share " +
+      const auto [it, fresh] = now.emplace(grid.index(paths[i][t]), static_cast<std::uint32_t>(i));
+      if (!fresh)
+        return detail::agent_name(i) + " and " + detail::agent_name(it->second) + " share " +
                to_string(paths[i][t]) + " at step " + std::to_string(t);
-      now[c] = static_cast<std::uint32_t>(i);
     }
     if (t > 0) {
       for (std::size_t i = 0; i < paths.size(); ++i) {
         if (paths[i][t] == paths[i][t - 1]) continue;
         // Who stood at step t - 1 where agent i stands at step t? Did it go where i was?
-        const std::uint32_t j = before[grid.index(paths[i][t])];
-        if (j != detail::none && j != i && paths[j][t] == paths[i][t - 1])
+        const auto it = before.find(grid.index(paths[i][t]));
+        if (it == before.end()) continue;
+        const std::uint32_t j = it->second;
+        if (j != i && paths[j][t] == paths[i][t - 1])
           return detail::agent_name(i) + " and " + detail::agent_name(j) +
                  " swap cells between steps " + std::to_string(t - 1) + " and " + std::to_string(t);
       }
-      for (std::size_t i = 0; i < paths.size(); ++i)
-        before[grid.index(paths[i][t - 1])] = detail::none;
     }
     now.swap(before);
   }
