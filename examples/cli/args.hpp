@@ -26,7 +26,8 @@ class Args {
  public:
   /// `valued`: the options that take a value; `flags`: those that do not.
   Args(const std::vector<std::string>& argv, std::set<std::string> valued,
-       std::set<std::string> flags = {}) {
+       std::set<std::string> flags = {})
+      : valued_(valued) {
     flags.insert("help");
     bool options_done = false;
     for (std::size_t i = 0; i < argv.size(); ++i) {
@@ -96,8 +97,11 @@ class Args {
     return x;
   }
   const std::vector<std::string>& positional() const { return positional_; }
+  /// Does the command take `--name VALUE`? (For messages that name the option to raise.)
+  bool accepts(const std::string& name) const { return valued_.count(name) != 0; }
 
  private:
+  std::set<std::string> valued_;
   std::vector<std::string> positional_;
   std::map<std::string, std::string> values_;
   std::set<std::string> flags_;

@@ -7,7 +7,8 @@
 /// [--semantics ...] F G` prints `equivalent`, or `different: ` and a shortest word on which
 /// the two disagree (exit 1). Both bound the construction by the budgets of DfaOptions
 /// (--max-states, --max-nodes, --max-memory, --timeout), say which one ran out and which
-/// option raises it, and show a progress line on a terminal once a build passes a second.
+/// option raises it, and show a progress line on a terminal once a build passes a second
+/// (output_file.hpp's rules: TANDEM_PROGRESS, --quiet).
 
 #include <cstddef>
 #include <cstdio>
@@ -18,7 +19,6 @@
 #include <set>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include <tandem/automata/budget.hpp>
@@ -33,6 +33,7 @@
 #include <tandem/nl/safe_text.hpp>
 
 #include "args.hpp"
+#include "output_file.hpp"
 
 namespace tandem::cli {
 
@@ -84,47 +85,14 @@ inline std::string budget_message(const automata::BudgetError& e) {
   return e.reason() + "; raise it with " + option_for(e.resource());
 }
 
-/// A progress line on standard error while it is a terminal: rewritten in place, erased
-/// when the build ends.
-class ProgressLine {
- public:
-  explicit ProgressLine(std::ostream& err, bool on) : err_(err), on_(on) {}
-  ProgressLine(const ProgressLine&) = delete;
-  ProgressLine& operator=(const ProgressLine&) = delete;
-  ~ProgressLine() { clear(); }
+/// The progress line (output_file.hpp: the same for every long command).
+using ProgressLine = tandem::cli::ProgressLine;
+using tandem::cli::is_terminal;
 
-  void show(const automata::DfaProgress& p) {
-    if (!on_) return;
-    std::ostringstream s;
-    s << "\rtandem: " << p.phase << ": " << with_commas(p.states) << " states";
-    if (p.frontier > 0) s << " (" << with_commas(p.frontier) << " to expand)";
-    char tail[96];
-    std::snprintf(tail, sizeof tail, ", %.1f M diagram nodes, %zu MiB, %.1f s",
-                  static_cast<double>(p.bdd_nodes) / 1e6, p.memory >> 20U, p.seconds);
-    s << tail << "\x1b[K";
-    err_ << s.str() << std::flush;
-    shown_ = true;
-  }
-  void clear() {
-    if (!shown_) return;
-    err_ << "\r\x1b[K" << std::flush;
-    shown_ = false;
-  }
-
- private:
-  static std::string with_commas(std::size_t n) {
-    std::string s = std::to_string(n);
-    for (std::size_t i = s.size(); i > 3; i -= 3) s.insert(i - 3, ",");
-    return s;
-  }
-  std::ostream& err_;
-  bool on_;
-  bool shown_ = false;
-};
-
-/// Is `err` the process's standard error, and a terminal?
-inline bool is_terminal(const std::ostream& err) {
-  return (&err == &std::cerr || &err == &std::clog) && ::isatty(STDERR_FILENO) == 1;
+/// The progress line of `command` (`dfa`, `equiv`): on when `progress_stream` says so
+/// (a terminal, or TANDEM_PROGRESS=always; never with --quiet), in place on a terminal.
+inline ProgressLine progress_line(const Args& args, std::ostream& err, const char* command) {
+  return ProgressLine(err, progress_stream(args, err) != nullptr, is_terminal(err), command);
 }
 
 inline automata::DfaOptions options(const Args& args, ProgressLine& line) {
@@ -153,7 +121,7 @@ inline automata::DfaOptions options(const Args& args, ProgressLine& line) {
   o.construction = c == "direct"          ? automata::Construction::direct
                    : c == "compositional" ? automata::Construction::compositional
                                           : automata::Construction::automatic;
-  if (!args.flag("quiet")) o.progress = [&line](const automata::DfaProgress& p) { line.show(p); };
+  line.attach(o);
   return o;
 }
 
@@ -168,7 +136,8 @@ inline const char* options_help() {
          "  --max-memory    ... past this many MiB of tables (default 4096)\n"
          "  --timeout       ... past this many seconds (default: none)\n"
          "  --max-propositions  ... for a formula with more (default 100000)\n"
-         "  --quiet         no progress line on a terminal for builds longer than a second\n";
+         "  --quiet         no progress line (shown on a terminal for builds longer than a\n"
+         "                  second, or anywhere with TANDEM_PROGRESS=always)\n";
 }
 
 inline const std::vector<std::string>& valued_options() {
@@ -208,7 +177,7 @@ inline int run_dfa_command(const std::vector<std::string>& argv, std::istream& i
   const std::string to = args.choice("to", {"hoa", "dot", "json", "stats"}, "hoa");
   const bool transition = args.choice("minimal", {"state", "transition"}, "state") == "transition";
   const automata::Semantics sem = detail::dfa::semantics(args);
-  detail::dfa::ProgressLine progress(err, detail::dfa::is_terminal(err));
+  detail::dfa::ProgressLine progress = detail::dfa::progress_line(args, err, "dfa");
   const automata::DfaOptions opts = detail::dfa::options(args, progress);
   auto one = [&](const std::string& text, std::size_t line) {
     const auto f = detail::dfa::read_formula(text, line, err);
@@ -295,7 +264,7 @@ inline int run_equiv_command(const std::vector<std::string>& argv, std::istream&
   const auto f = detail::dfa::read_formula(args.positional()[0], 1, err);
   const auto g = detail::dfa::read_formula(args.positional()[1], 2, err);
   if (!f || !g) return 1;
-  detail::dfa::ProgressLine progress(err, detail::dfa::is_terminal(err));
+  detail::dfa::ProgressLine progress = detail::dfa::progress_line(args, err, "equiv");
   const automata::DfaOptions o = detail::dfa::options(args, progress);
   std::optional<automata::Word> word;
   try {

@@ -6,11 +6,14 @@
 /// (`cannot write out.json: Permission denied`); a folder of outputs that holds files the
 /// tool did not write is refused unless forced; and progress lines for long work go to
 /// standard error only when it is a terminal (`--quiet` silences them; the environment
-/// variable `TANDEM_PROGRESS=always` prints them anywhere, for logs and tests).
+/// variable `TANDEM_PROGRESS=always` prints them anywhere, for logs and tests, `never`
+/// nowhere; `TANDEM_PROGRESS_AFTER=SECONDS` moves the first line from one second). Every
+/// command that can run long (dfa, equiv, plan, simulate, demo) follows these rules.
 
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -30,6 +33,7 @@
 #define TANDEM_CLI_POSIX_FILES 1
 #endif
 
+#include <tandem/automata/options.hpp>
 #include <tandem/config.hpp>
 
 #include "args.hpp"
@@ -229,16 +233,37 @@ inline std::ostream* progress_stream(const Args& args, std::ostream& err) {
   return nullptr;
 }
 
-/// Prints a progress line at most once a second, and only after the first second.
+/// Seconds of work before the first progress line: 1, or `TANDEM_PROGRESS_AFTER` (a number
+/// of seconds from 0 to 3600; for logs and tests, which want a line from a short run).
+inline double progress_after() {
+  if (const char* env = std::getenv("TANDEM_PROGRESS_AFTER"); env != nullptr && *env != '\0') {
+    char* end = nullptr;
+    const double s = std::strtod(env, &end);
+    if (end != env && *end == '\0' && s >= 0.0 && s <= 3600.0) return s;
+  }
+  return 1.0;
+}
+
+/// Is `err` the process's standard error, and a terminal?
+inline bool is_terminal(const std::ostream& err) {
+#ifdef TANDEM_CLI_POSIX_FILES
+  return (&err == &std::cerr || &err == &std::clog) && ::isatty(2) == 1;
+#else
+  (void)err;
+  return false;
+#endif
+}
+
+/// Prints a progress line at most once a second, and only after `progress_after()`.
 class ProgressClock {
  public:
-  explicit ProgressClock(std::ostream* out) : out_(out), began_(std::chrono::steady_clock::now()) {}
+  explicit ProgressClock(std::ostream* out)
+      : out_(out), began_(std::chrono::steady_clock::now()), after_(progress_after()) {}
   /// Is it time for a line? (False when there is no stream.)
   bool due() {
     if (out_ == nullptr) return false;
     const auto now = std::chrono::steady_clock::now();
-    if (now - began_ < std::chrono::seconds(1) || now - last_ < std::chrono::seconds(1))
-      return false;
+    if (now - began_ < after_ || now - last_ < std::chrono::seconds(1)) return false;
     last_ = now;
     return true;
   }
@@ -251,6 +276,72 @@ class ProgressClock {
  private:
   std::ostream* out_;
   std::chrono::steady_clock::time_point began_, last_{};
+  std::chrono::duration<double> after_;
+};
+
+/// The progress of an automaton's construction (`tandem dfa`, `equiv`, and the task's
+/// automaton of `plan`, `simulate`, `demo`), one format for all: on a terminal a line
+/// rewritten in place and erased when the build ends; elsewhere (`TANDEM_PROGRESS=always`)
+/// one line each time. `PREFIX: PHASE: N states (F to expand), X M diagram nodes[, Y MiB],
+/// T s` (the memory only where the phase measures it, in KiB below a MiB: never "0 MiB").
+class ProgressLine {
+ public:
+  ProgressLine(std::ostream& err, bool on, bool in_place = true, std::string prefix = "tandem")
+      : err_(err), on_(on), in_place_(in_place), prefix_(std::move(prefix)) {}
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
+  ~ProgressLine() { clear(); }
+
+  /// The options' progress hook: this line, after `progress_after()`, at most once a second
+  /// when not in place.
+  void attach(automata::DfaOptions& o) {
+    if (!on_) return;
+    o.progress = [this](const automata::DfaProgress& p) { show(p); };
+    o.progress_after = progress_after();
+    o.progress_every = in_place_ ? 0.5 : 1.0;
+  }
+  void show(const automata::DfaProgress& p) {
+    if (!on_) return;
+    std::string s = in_place_ ? "\r" : "";
+    s += text(p);
+    s += in_place_ ? "\x1b[K" : "\n";
+    err_ << s << std::flush;
+    shown_ = in_place_;
+  }
+  void clear() {
+    if (!shown_) return;
+    err_ << "\r\x1b[K" << std::flush;
+    shown_ = false;
+  }
+  std::string text(const automata::DfaProgress& p) const {
+    std::string s =
+        prefix_ + ": " + std::string(p.phase) + ": " + with_commas(p.states) + " states";
+    if (p.frontier > 0) s += " (" + with_commas(p.frontier) + " to expand)";
+    char tail[96];
+    std::snprintf(tail, sizeof tail, ", %.1f M diagram nodes",
+                  static_cast<double>(p.bdd_nodes) / 1e6);
+    s += tail;
+    // The tables' memory where the phase measures it, in MiB, or KiB below one MiB.
+    if (p.memory >= (std::size_t{1} << 20U)) {
+      s += ", " + std::to_string(p.memory >> 20U) + " MiB";
+    } else if (p.memory > 0) {
+      s += ", " + std::to_string((p.memory + 1023) >> 10U) + " KiB";
+    }
+    std::snprintf(tail, sizeof tail, ", %.1f s", p.seconds);
+    return s + tail;
+  }
+
+ private:
+  static std::string with_commas(std::size_t n) {
+    std::string s = std::to_string(n);
+    for (std::size_t i = s.size(); i > 3; i -= 3) s.insert(i - 3, ",");
+    return s;
+  }
+  std::ostream& err_;
+  bool on_;
+  bool in_place_;
+  std::string prefix_;
+  bool shown_ = false;
 };
 
 }  // namespace tandem::cli

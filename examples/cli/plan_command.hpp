@@ -84,17 +84,24 @@ struct PlannerChoice {
   std::uint64_t seed = 1;
   double budget = default_budget;  ///< the anytime planner's wall-clock seconds
   std::ostream* progress = nullptr;
+  std::string command = "plan";  ///< the command that plans, first on its progress lines
 };
 
 /// Prints the optimal search's progress once a second after the first second.
 struct SearchProgressLine {
   ProgressClock* clock;
   const char* who;
+  const std::string* command;
   void on_search(const plan::SearchProgress& s) const {
     if (clock == nullptr || !clock->due()) return;
-    clock->out() << "plan: " << who << ": " << s.expanded
+    clock->out() << *command << ": " << who << ": " << s.expanded
                  << (std::string_view(who) == "anytime" ? " plans completed" : " nodes expanded")
-                 << ", " << s.frontier << " in the frontier, " << (s.bytes >> 20) << " MiB, ";
+                 << ", " << s.frontier << " in the frontier, ";
+    if (s.bytes >= (std::size_t{1} << 20U)) {
+      clock->out() << (s.bytes >> 20U) << " MiB, ";
+    } else {
+      clock->out() << ((s.bytes + 1023) >> 10U) << " KiB, ";
+    }
     if (std::isfinite(s.incumbent))
       clock->out() << "best makespan " << s.incumbent;
     else
@@ -110,13 +117,13 @@ plan::Plan<grid::Cell> run_planner(const plan::Planner<grid::GridWorld>& planner
   if (c.name == "greedy") return planner.plan(from, plan::Greedy{});
   if (c.name == "random") return planner.plan(from, plan::Random{c.seed});
   if (c.name == "optimal") {
-    SearchProgressLine line{&clock, "optimal search"};
+    SearchProgressLine line{&clock, "optimal search", &c.command};
     return planner.plan(from, plan::Optimal{}, line);
   }
   plan::Anytime a;
   a.max_seconds = c.budget;
   a.seed = c.seed;
-  SearchProgressLine line{&clock, "anytime"};
+  SearchProgressLine line{&clock, "anytime", &c.command};
   return planner.plan(from, a, line);
 }
 
@@ -172,33 +179,32 @@ inline PlannerChoice planner_choice(const Args& args, std::ostream& err) {
   return c;
 }
 
-/// The task's DFA within the state budget of `--max-states`; a budget that runs out is an
-/// error that names the option.
-inline automata::Dfa task_dfa(const ltl::Formula& task, const Args& args, std::ostream* progress) {
+/// The task's DFA within the state budget of `--max-states`. A budget that runs out is an
+/// error that names the budget once, and the option of `command` that raises it (or that it
+/// has none; `demo`, the one caller that names no command, has no --max-states). The
+/// build's progress follows output_file.hpp's rules (`progress` null: none).
+inline automata::Dfa task_dfa(const ltl::Formula& task, const Args& args, std::ostream* progress,
+                              const std::string& command = "demo") {
   automata::DfaOptions o;
   const long long max_states = args.integer("max-states", 1'000'000, 1, 1'000'000'000);
   o.max_states = static_cast<std::size_t>(max_states);
-  auto clock = std::make_shared<ProgressClock>(progress);
-  if (progress != nullptr) {
-    o.progress = [clock](const automata::DfaProgress& p) {
-      if (clock->due())
-        clock->out() << "plan: building the task's automaton: " << p.states << " states, "
-                     << p.bdd_nodes << " decision-diagram nodes, "
-                     << static_cast<long long>(clock->seconds()) << " s\n"
-                     << std::flush;
-    };
-  }
-  const std::string raise = "; raise it with --max-states N (now " + std::to_string(max_states) +
-                            "), or give a smaller task";
+  ProgressLine line(progress != nullptr ? *progress : std::cerr, progress != nullptr,
+                    progress != nullptr && is_terminal(*progress),
+                    command + ": the task's automaton");
+  line.attach(o);
   try {
     return automata::to_dfa(task, automata::Semantics::finite, o);
   } catch (const automata::BudgetError& e) {
-    if (e.resource() == automata::Resource::states)
-      throw BudgetError("the task's automaton: " + e.reason() + " (the state budget ran out)" +
-                        raise);
-    throw BudgetError("the task's automaton: " + e.reason() + " (its " +
-                      std::string(automata::option_name(e.resource())) +
-                      " budget ran out; plan has no option that raises it: give a smaller task)");
+    line.clear();
+    // The reason names the budget ("the state budget ran out: ...").
+    std::string message = "the task's automaton: " + e.reason();
+    if (e.resource() == automata::Resource::states && args.accepts("max-states")) {
+      message += "; raise it with --max-states N (now " + std::to_string(max_states) +
+                 "), or give a smaller task";
+    } else if (e.raisable()) {
+      message += "; no option of tandem " + command + " raises it: give a smaller task";
+    }
+    throw BudgetError(message);
   }
 }
 
@@ -240,7 +246,8 @@ inline std::string other_planner(const plan::Planner<grid::GridWorld>& planner,
 /// its map are inputs, and the `outputs` options are claimed (refused before any work when
 /// one names an input).
 inline Planned make_plan(const Args& args, std::ostream& err, OutputPlan* files = nullptr,
-                         const std::vector<std::string>& outputs = {}) {
+                         const std::vector<std::string>& outputs = {},
+                         const std::string& command = "plan") {
   const auto file = args.value("scenario");
   if (!file) throw UsageError("--scenario FILE is required");
   {
@@ -250,6 +257,7 @@ inline Planned make_plan(const Args& args, std::ostream& err, OutputPlan* files 
   }
   Planned p{grid::load_scenario(*file), nullptr, std::nullopt, {}, {}, {},
             planner_choice(args, err),  {}};
+  p.choice.command = command;
   if (files != nullptr) {
     files->input(*file);
     if (p.scenario.map != "inline")
@@ -259,7 +267,7 @@ inline Planned make_plan(const Args& args, std::ostream& err, OutputPlan* files 
   }
   p.mission = mission_of(p.scenario);
   p.world = std::make_unique<grid::GridWorld>(p.scenario);
-  p.dfa = task_dfa(p.mission.task, args, p.choice.progress);
+  p.dfa = task_dfa(p.mission.task, args, p.choice.progress, p.choice.command);
   if (p.mission.preference) p.preferences = plan::Preferences::from_formula(*p.mission.preference);
   const plan::Planner planner(*p.world);
   p.plan = run_planner(planner, planner.start(*p.dfa, p.preferences), p.choice);
@@ -405,7 +413,7 @@ inline int run_simulate_command(const std::vector<std::string>& argv, std::istre
       throw UsageError(std::string("--") + e.what());
     }
   }
-  auto p = plan_detail::make_plan(args, err, &files, {"trace", "svg", "html"});
+  auto p = plan_detail::make_plan(args, err, &files, {"trace", "svg", "html"}, "simulate");
   if (!p.plan) return plan_detail::report_no_plan(p, err);
   grid::SimulationOptions opts;
   opts.seed = seed;

@@ -11,11 +11,14 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 #include <boost/json.hpp>
 #include <catch2/catch.hpp>
 
+#include "cli/demo_command.hpp"
+#include "cli/dfa_command.hpp"
 #include "cli/output_file.hpp"
 #include "cli/plan_command.hpp"
 #include "grid_world/trace_checker.hpp"
@@ -337,4 +340,156 @@ TEST_CASE("CLI: progress lines go to a terminal, or where asked; --quiet silence
   CHECK_FALSE(none.due());
   tandem::cli::ProgressClock clock(&err);
   CHECK_FALSE(clock.due());  // nothing in the first second
+}
+
+namespace {
+
+/// `F a0 & F a1 & ... & F a(n-1)` over one-cell regions of an n x 2 map, one robot.
+std::string visits_scenario(int n) {
+  std::string regions, task, row(static_cast<std::size_t>(n), '.');
+  for (int i = 0; i < n; ++i) {
+    const std::string k = std::to_string(i);
+    regions += (i == 0 ? "" : ", ") + std::string("\"a") + k + "\": [[" + k + ",0," + k + ",0]]";
+    task += (i == 0 ? "" : " & ") + std::string("F a") + k;
+  }
+  return R"({"map": {"width": )" + std::to_string(n) + R"(, "height": 2, "rows": [")" + row +
+         R"(", ")" + row + R"("]}, "regions": {)" + regions +
+         R"(}, "robots": [{"name": "r1", "start": [0, 1]}], "task": ")" + task + R"("})";
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("CLI: every long command reports progress the same way; --quiet silences it",
+          "[grid_world][cli][progress]") {
+  using tandem::cli::run_dfa_command;
+  using tandem::cli::run_plan_command;
+  using tandem::cli::run_simulate_command;
+  const auto scenario = scenario_file("tandem_cli_progress", visits_scenario(12));
+  std::string visits;
+  for (int i = 0; i < 12; ++i) visits += (i == 0 ? "F p" : " & F p") + std::to_string(i);
+  // As a log would have them: TANDEM_PROGRESS=always, from the first check on.
+  ::setenv("TANDEM_PROGRESS", "always", 1);
+  ::setenv("TANDEM_PROGRESS_AFTER", "0", 1);
+  const Run d = run(run_dfa_command, {"--to", "stats", visits});
+  CHECK_THAT(d.out, Catch::StartsWith("states: 4096 "));
+  CHECK_THAT(d.err, Catch::StartsWith("dfa: ") && Catch::Contains(" states") &&
+                        Catch::Contains("diagram nodes") && Catch::EndsWith(" s\n"));
+  CHECK(d.err.find("\r") == std::string::npos);  // lines, not a terminal's line in place
+  CHECK(d.err.find(" 0 MiB") == std::string::npos);
+  CHECK(run(run_dfa_command, {"--to", "stats", "--quiet", visits}).err.empty());
+  const Run p = run(run_plan_command, {"--scenario", scenario.string(), "--planner", "greedy"});
+  REQUIRE(p.status == 0);
+  CHECK_THAT(p.err, Catch::StartsWith("plan: the task's automaton: ") &&
+                        Catch::Contains(" states") && Catch::Contains("diagram nodes"));
+  const Run o = run(run_plan_command,
+                    {"--scenario", scenario_file("tandem_cli_progress2", two_rooms).string(),
+                     "--planner", "optimal"});
+  REQUIRE(o.status == 0);
+  CHECK_THAT(o.err, Catch::Contains("plan: optimal search: "));
+  const Run s = run(run_simulate_command, {"--scenario", scenario.string(), "--planner", "greedy"});
+  REQUIRE(s.status == 0);
+  CHECK_THAT(s.err, Catch::StartsWith("simulate: the task's automaton: "));
+  // --quiet: only the run's summary line.
+  const Run sq = run(run_simulate_command,
+                     {"--scenario", scenario.string(), "--planner", "greedy", "--quiet"});
+  REQUIRE(sq.status == 0);
+  CHECK_THAT(sq.err, Catch::StartsWith("simulate: satisfied"));
+  CHECK(count(sq.err, "\n") == 1);
+  CHECK(run(run_plan_command, {"--scenario", scenario.string(), "--planner", "greedy", "--quiet"})
+            .err.empty());
+  // TANDEM_PROGRESS=never: nothing either.
+  ::setenv("TANDEM_PROGRESS", "never", 1);
+  CHECK(run(run_dfa_command, {"--to", "stats", visits}).err.empty());
+  ::unsetenv("TANDEM_PROGRESS");
+  ::unsetenv("TANDEM_PROGRESS_AFTER");
+  // Not a terminal, not asked: nothing.
+  CHECK(run(run_dfa_command, {"--to", "stats", visits}).err.empty());
+  std::filesystem::remove_all(scenario.parent_path());
+  std::filesystem::remove_all(std::filesystem::temp_directory_path() / "tandem_cli_progress2");
+}
+
+TEST_CASE("CLI: a budget message names the budget once and the option of the command run",
+          "[grid_world][cli][budget]") {
+  using tandem::cli::run_plan_command;
+  using tandem::cli::run_simulate_command;
+  // "Visit 30 places": far more states than the budget given.
+  const auto scenario = scenario_file("tandem_cli_budget30", visits_scenario(30));
+  for (const auto command : {run_plan_command, run_simulate_command}) {
+    std::string message;
+    try {
+      run(command, {"--scenario", scenario.string(), "--max-states", "1000", "--quiet"});
+    } catch (const tandem::Error& e) {
+      message = e.what();
+    }
+    INFO(message);
+    CHECK(count(message, "budget ran out") == 1);
+    CHECK_THAT(message, Catch::StartsWith("the task's automaton: the state budget ran out") &&
+                            Catch::Contains("raise it with --max-states N (now 1000)"));
+    CHECK(message.find("max_states") == std::string::npos);  // DfaOptions' name, not an option
+    CHECK(message.find("DfaOptions") == std::string::npos);
+  }
+  std::filesystem::remove_all(scenario.parent_path());
+}
+
+TEST_CASE("CLI: an input under another name, a read-only folder, a folder of someone else's",
+          "[grid_world][cli][files]") {
+  namespace fs = std::filesystem;
+  using tandem::cli::run_plan_command;
+  using tandem::cli::run_simulate_command;
+  const auto scenario = scenario_file("tandem_cli_names", two_rooms);
+  const auto dir = scenario.parent_path();
+  const std::string before = slurp(scenario);
+  // ./s.json from the scenario's folder, and a symbolic link to it.
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir);
+  CHECK_THROWS_WITH(run(run_simulate_command, {"--scenario", "s.json", "--trace", "./s.json"}),
+                    Catch::Contains("would write over an input"));
+  fs::current_path(cwd);
+  fs::create_symlink(scenario, dir / "link.json");
+  CHECK_THROWS_WITH(run(run_simulate_command,
+                        {"--scenario", scenario.string(), "--trace", (dir / "link.json").string()}),
+                    Catch::Contains("would write over an input"));
+  CHECK_THROWS_WITH(run(run_simulate_command,
+                        {"--scenario", (dir / "link.json").string(), "--html", scenario.string()}),
+                    Catch::Contains("would write over an input"));
+  CHECK(slurp(scenario) == before);
+  CHECK(fs::is_symlink(dir / "link.json"));
+  // A directory as --scenario says it is one, for plan as for simulate.
+  CHECK_THROWS_WITH(run(run_plan_command, {"--scenario", dir.string()}),
+                    Catch::Contains("is a directory, not a scenario file"));
+  // A read-only folder: the system's reason, and nothing written.
+  const auto locked = dir / "locked";
+  fs::create_directories(locked);
+  fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
+  if (::geteuid() == 0) {
+    WARN(
+        "running as root: a read-only folder is writable, the Permission denied check is "
+        "skipped");
+  } else {
+    CHECK_THROWS_WITH(run(run_simulate_command, {"--scenario", scenario.string(), "--trace",
+                                                 (locked / "t.json").string(), "--quiet"}),
+                      Catch::Contains("cannot write " + (locked / "t.json").string()) &&
+                          Catch::Contains("Permission denied"));
+    CHECK(fs::is_empty(locked));
+  }
+  fs::permissions(locked, fs::perms::owner_all);
+  // tandem demo --out into a folder with a file the tool did not write: refused before any
+  // work, the file untouched, nothing written; the message says how to go on.
+  const auto out = dir / "demo";
+  fs::create_directories(out);
+  std::ofstream(out / "notes.txt") << "mine";
+  ::unsetenv("TANDEM_LLM_URL");  // offline: this build has no HTTP client
+  CHECK_THROWS_WITH(run(tandem::cli::run_demo_command, {"--out", out.string(), "--quiet"}),
+                    Catch::Contains("notes.txt") && Catch::Contains("--force"));
+  CHECK(slurp(out / "notes.txt") == "mine");
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(out)) ++files;
+  CHECK(files == 1);
+  fs::remove_all(dir);
 }
