@@ -133,7 +133,8 @@ TEST_CASE("Offline: in a household, places read while words were skipped are not
       "Would one of you go to the kitchen, please? There is nothing you need to do there.";
   bool refused = false;
   try {
-    CHECK(same_language(command(text, house), f("F kitchen")));
+    const Formula read = command(text, house);
+    CHECK(same_language(read, f("F kitchen")));
   } catch (const TranslationError& e) {
     refused = true;
     CHECK_THAT(std::string(e.what()), Catch::Contains("say it in other words"));
