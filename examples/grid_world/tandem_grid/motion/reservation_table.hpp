@@ -147,7 +147,7 @@ class ReservationTable {
   Slot& touch(std::uint32_t cell) {
     std::uint32_t& p = page_of_[cell / page_cells];
     if (p == none) {
-      used_.push_back(cell / page_cells);
+      used_.push_back(static_cast<std::uint32_t>(cell / page_cells));
       if (!free_pages_.empty()) {
         p = free_pages_.back();
         free_pages_.pop_back();
