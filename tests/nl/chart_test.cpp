@@ -446,7 +446,9 @@ TEST_CASE("Chart: every development sentence parses as with the reference chart,
   CHECK(preferences.over_budget == 0);
   CHECK(preferences.most * 2 <= preference_chart_budget);
   CHECK(navigation.over_budget * 50 <= navigation.sentences);
-  // Most sentences are compared with the reference.
+  // Most sentences are compared with the reference (a share of all of them: under the
+  // sanitizers, where every 8th is parsed, the share of a sample is not checked).
+  if (tandem::testing::sanitized) return;
   CHECK(household.compared * 10 >= household.sentences * 9);
   CHECK(navigation.compared * 4 >= navigation.sentences * 3);
   CHECK(preferences.compared * 4 >= preferences.sentences * 3);
