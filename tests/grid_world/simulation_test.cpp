@@ -166,6 +166,20 @@ Checked run_checked(const std::string& text, Strategy strategy, std::uint64_t se
   return c;
 }
 
+/// Every strategy plans the scenario, and its run satisfies the task, passes the trace
+/// checks and finishes within 4 steps of the plan.
+void check_every_strategy(const std::string& text) {
+  for (Strategy s : {Strategy::greedy, Strategy::anytime, Strategy::optimal, Strategy::random}) {
+    const Checked c = run_checked(text, s, 3);
+    INFO("strategy " << static_cast<int>(s) << ": " << c.failure);
+    REQUIRE(c.planned);
+    CHECK(c.satisfied);
+    CHECK_FALSE(c.violated);
+    CHECK(c.check == "");
+    CHECK(c.makespan <= c.planned_makespan + 4);
+  }
+}
+
 /// A 3x3 (clipped) rectangle around a random free cell of the largest component, not
 /// overlapping `taken`.
 Rect random_region(const Grid& g, const std::vector<std::uint8_t>& component,
@@ -655,15 +669,7 @@ TEST_CASE("Simulation: an idle robot waits outside the task's regions and holds 
       g, {{"a", Rect{1, 1, 1, 1}}, {"b", Rect{10, 1, 10, 1}}, {"ws1", Rect{10, 3, 10, 3}}},
       {{"w1", {"ws1", 2}}}, {Cell{1, 3}, Cell{8, 1}}, std::nullopt,
       "F a & G(a -> F b) & F b & F w1 & (!w1 U b)");
-  for (Strategy s : {Strategy::greedy, Strategy::anytime, Strategy::optimal, Strategy::random}) {
-    const Checked c = run_checked(text, s, 3);
-    INFO("strategy " << static_cast<int>(s) << ": " << c.failure);
-    REQUIRE(c.planned);
-    CHECK(c.satisfied);
-    CHECK_FALSE(c.violated);
-    CHECK(c.check == "");
-    CHECK(c.makespan <= c.planned_makespan + 4);
-  }
+  check_every_strategy(text);
 }
 
 TEST_CASE("Simulation: a robot leaving b for a under G(a -> !b) goes on to a, not back into b",
@@ -677,13 +683,5 @@ TEST_CASE("Simulation: a robot leaving b for a under G(a -> !b) goes on to a, no
   const std::string text =
       scenario_text(g, {{"a", Rect{2, 1, 2, 1}}, {"b", Rect{2, 3, 2, 3}}, {"c", Rect{8, 5, 8, 5}}},
                     {}, {Cell{1, 4}}, Cell{4, 1}, "F a & F b & G(a -> !b)");
-  for (Strategy s : {Strategy::greedy, Strategy::anytime, Strategy::optimal, Strategy::random}) {
-    const Checked c = run_checked(text, s, 3);
-    INFO("strategy " << static_cast<int>(s) << ": " << c.failure);
-    REQUIRE(c.planned);
-    CHECK(c.satisfied);
-    CHECK_FALSE(c.violated);
-    CHECK(c.check == "");
-    CHECK(c.makespan <= c.planned_makespan + 4);
-  }
+  check_every_strategy(text);
 }
