@@ -14,6 +14,9 @@ set(TANDEM_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 set(TANDEM_TESTS_OPTIMIZE "-O1" CACHE STRING
   "Optimisation flag of the test suites in Release and RelWithDebInfo builds (empty: the build type's)")
 
+option(TANDEM_TESTS_UNITY_BUILD "Compile each test suite's files together, a batch at a time" ON)
+set(TANDEM_TESTS_UNITY_BATCH 8 CACHE STRING "Test files a unity batch holds (0: a suite in one)")
+
 # tandem_add_test_suite(name source...): one test executable, every TEST_CASE listed in CTest.
 function(tandem_add_test_suite name)
   add_executable(${name} ${ARGN})
@@ -29,6 +32,23 @@ function(tandem_add_test_suite name)
     endif()
   endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  # Unity build: the files of a suite compile as one translation unit per batch, so the
+  # library's inline code they all reach is compiled once a batch, not once a file (a test file
+  # that calls the offline translator is 25 s of CPU at -O1, 22 s of it the library's code).
+  # Each test file keeps its names in a namespace of its own (`namespace grammar_test {`).
+  foreach(source IN LISTS ARGN)
+    get_filename_component(stem ${source} NAME_WE)
+    file(STRINGS ${source} opens REGEX "^namespace ${stem} {$")
+    if(source MATCHES "_test\\.cpp$" AND NOT opens)
+      message(FATAL_ERROR "${source}: a test file keeps its names in `namespace ${stem} {` "
+        "(after the includes, closed on the last line), so that the unity build cannot mix "
+        "them with another file's")
+    endif()
+  endforeach()
+  if(TANDEM_TESTS_UNITY_BUILD)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON
+      UNITY_BUILD_BATCH_SIZE ${TANDEM_TESTS_UNITY_BATCH})
+  endif()
   target_compile_definitions(${name} PRIVATE
     TANDEM_SHARED_DATA="${TANDEM_SHARED_DATA}"
     TANDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -10,6 +10,8 @@
 
 #include <tandem/automata.hpp>
 
+namespace budget_test {
+
 namespace {
 
 using tandem::automata::Construction;
@@ -136,3 +138,5 @@ TEST_CASE("Budgets: a long build reports its progress", "[automata][budget][prog
   (void)tandem::automata::to_dfa(visits(10), Semantics::finite, late);
   CHECK(calls == 0);
 }
+
+}  // namespace budget_test

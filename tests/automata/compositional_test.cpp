@@ -21,6 +21,8 @@
 #include "support/sanitizer.hpp"
 #include "support/skip.hpp"
 
+namespace compositional_test {
+
 namespace {
 
 using tandem::automata::Construction;
@@ -231,3 +233,5 @@ TEST_CASE("Compositional: each state's formula describes the language from that 
     }
   }
 }
+
+}  // namespace compositional_test

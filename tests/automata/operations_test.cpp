@@ -20,6 +20,8 @@
 #include "support/random_formula.hpp"
 #include "support/skip.hpp"
 
+namespace operations_test {
+
 namespace {
 
 using tandem::automata::Dfa;
@@ -265,3 +267,5 @@ TEST_CASE("MONA: the regression formulas", "[automata][mona]") {
   CHECK(m1->minimal_states == 5);
   CHECK(tandem::automata::equivalent(d1, m1->dfa));
 }
+
+}  // namespace operations_test

@@ -20,6 +20,8 @@
 #include "support/random_formula.hpp"
 #include "support/sanitizer.hpp"
 
+namespace to_dfa_test {
+
 namespace {
 
 using tandem::automata::Dfa;
@@ -325,3 +327,5 @@ TEST_CASE("to_dfa: co-safe good prefixes contain the informative ones and are cl
     });
   }
 }
+
+}  // namespace to_dfa_test

@@ -18,6 +18,8 @@
 #include "support/random_formula.hpp"
 #include "support/sanitizer.hpp"
 
+namespace transition_based_test {
+
 namespace {
 
 using tandem::automata::Dfa;
@@ -98,3 +100,5 @@ TEST_CASE("Transition-based: random formulas, counts of an independent minimizer
     }
   }
 }
+
+}  // namespace transition_based_test

@@ -18,6 +18,8 @@
 #include "support/sanitizer.hpp"
 #include "support/skip.hpp"
 
+namespace wide_test {
+
 namespace {
 
 using tandem::automata::Dfa;
@@ -260,3 +262,5 @@ TEST_CASE("Wide: a Dfa over 70 propositions, its letters, products and output",
   CHECK(tandem::automata::equivalent(explicit_dfa,
                                      tandem::automata::to_dfa(q(69) & next(Formula::ff()))));
 }
+
+}  // namespace wide_test

@@ -11,6 +11,8 @@
 #include "cli/html_template.hpp"
 #include "cli/run_program.hpp"
 
+namespace demo_parts_test {
+
 using tandem::cli::find_program;
 using tandem::cli::HtmlTemplate;
 using tandem::cli::run_program;
@@ -53,3 +55,5 @@ TEST_CASE("run_program: arguments reach the program as they are, no shell") {
   CHECK_FALSE(run_program("/nonexistent/program", {}));
   CHECK_FALSE(find_program("no-such-program-tandem"));
 }
+
+}  // namespace demo_parts_test

@@ -23,6 +23,8 @@
 #include "cli/plan_command.hpp"
 #include "grid_world/trace_checker.hpp"
 
+namespace cli_test {
+
 namespace {
 
 struct Run {
@@ -540,3 +542,5 @@ TEST_CASE("CLI: demo --out with --force keeps the stranger's file; errors name t
   CHECK(fs::is_regular_file(scenario));
   fs::remove_all(dir);
 }
+
+}  // namespace cli_test

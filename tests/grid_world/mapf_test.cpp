@@ -21,6 +21,8 @@
 #include "tandem_grid/grid.hpp"
 #include "tandem_grid/scen.hpp"
 
+namespace mapf_test {
+
 using namespace tandem::grid;
 namespace tt = tandem::testing;
 
@@ -612,3 +614,5 @@ TEST_CASE("MAPF: heuristic fields the caller keeps are used as given, and checke
   p.agent_fields.resize(2);
   CHECK(solve_mapf(g, p).status == MapfStatus::invalid);
 }
+
+}  // namespace mapf_test

@@ -26,6 +26,8 @@
 #include "tandem_grid/mapf.hpp"
 #include "tandem_grid/scen.hpp"
 
+namespace motion_test {
+
 using namespace tandem::grid;
 namespace tt = tandem::testing;
 
@@ -673,3 +675,5 @@ TEST_CASE("Motion: SIPP's cost bound, and LNS under it keeps every state a solut
   CHECK(independent_check(crowd, q, improved) == "");
   CHECK(improved.sum_of_costs == lns.sum_of_costs());
 }
+
+}  // namespace motion_test

@@ -14,6 +14,8 @@
 
 #include "cli/parse_command.hpp"
 
+namespace scenario_test {
+
 using namespace tandem::grid;
 
 namespace {
@@ -219,3 +221,5 @@ TEST_CASE("Scenario and parse errors never print raw control characters from the
   CHECK(caret.back() == '^');
   CHECK(caret.size() <= shown.size() + 1);  // the caret stays on the shown line (or one past)
 }
+
+}  // namespace scenario_test

@@ -27,6 +27,8 @@
 #include "tandem_grid/simulate.hpp"
 #include "tandem_grid/world.hpp"
 
+namespace simulation_test {
+
 using namespace tandem;
 using namespace tandem::grid;
 
@@ -802,3 +804,5 @@ TEST_CASE(
   CHECK(stuck.steps.size() == 1);  // stopped at step 0
   CHECK(stuck.motion_plans <= 4);
 }
+
+}  // namespace simulation_test

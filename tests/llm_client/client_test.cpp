@@ -11,6 +11,8 @@
 #include "llm_client/openai_client.hpp"
 #include "llm_client/test_server.hpp"
 
+namespace client_test {
+
 using Catch::Matchers::Contains;
 using tandem::llm_client::ClientOptions;
 using tandem::llm_client::HttpStatusError;
@@ -587,3 +589,5 @@ TEST_CASE("LLM client: what the server writes reaches messages escaped, the key 
     }
   }
 }
+
+}  // namespace client_test

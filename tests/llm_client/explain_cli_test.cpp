@@ -14,6 +14,8 @@
 #include "grid_world/tandem_grid/vocabulary.hpp"
 #include "llm_client/cli_commands.hpp"
 
+namespace explain_cli_test {
+
 using Catch::Matchers::Contains;
 
 namespace {
@@ -149,3 +151,5 @@ TEST_CASE("translate --explain: the other reading of an ambiguous sentence, and 
                                  "room 1, then mop room 1\n") &&
                         Contains("explain: rule verb-pronoun reads \"mop it\" (column 26)\n"));
 }
+
+}  // namespace explain_cli_test

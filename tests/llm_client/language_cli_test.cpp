@@ -11,6 +11,8 @@
 #include "grid_world/tandem_grid/scenario.hpp"
 #include "llm_client/cli_commands.hpp"
 
+namespace language_cli_test {
+
 using Catch::Matchers::Contains;
 
 namespace {
@@ -130,3 +132,5 @@ TEST_CASE("Scenario: sizes out of range say the range", "[grid_world][scenario]"
              Contains("tasks.vacuum_room1.duration: must be a whole number of steps from 1 to "
                       "1000000, not 2000000"));
 }
+
+}  // namespace language_cli_test

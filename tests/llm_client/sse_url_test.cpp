@@ -10,6 +10,8 @@
 #include "llm_client/sse.hpp"
 #include "llm_client/url.hpp"
 
+namespace sse_url_test {
+
 using Catch::Matchers::Contains;
 using tandem::llm_client::parse_url;
 using tandem::llm_client::SseParser;
@@ -118,3 +120,5 @@ TEST_CASE("URL: bad base URLs say what is wrong", "[llm_client][url]") {
   CHECK_THROWS_WITH(parse_url("http://[::1/v1"), Contains("["));
   CHECK_THROWS_AS(parse_url("http://host/v1?x=1"), UrlError);
 }
+
+}  // namespace sse_url_test

@@ -15,6 +15,8 @@
 #include "llm_client/cli_commands.hpp"
 #include "llm_client/test_server.hpp"
 
+namespace translate_cli_test {
+
 using Catch::Matchers::Contains;
 using tandem::test::Connection;
 using tandem::test::http_response;
@@ -209,3 +211,5 @@ TEST_CASE("translate --llm: a bad URL is a usage error", "[llm_client][cli]") {
   CHECK_THROWS_AS(run({"--llm", "http://127.0.0.1:8080/v1", "--timeout", "soon", "x"}),
                   tandem::cli::UsageError);
 }
+
+}  // namespace translate_cli_test

@@ -13,6 +13,8 @@
 
 #include <tandem/ltl/formula.hpp>
 
+namespace formula_memory_test {
+
 using tandem::ltl::Formula;
 using tandem::ltl::formula_table_stats;
 using tandem::ltl::interned_node_count;
@@ -189,3 +191,5 @@ TEST_CASE("Formula memory: building, copying and dropping from several threads",
   held.clear();
   CHECK(interned_node_count() == before);
 }
+
+}  // namespace formula_memory_test

@@ -15,6 +15,8 @@
 #include "support/bounded_equivalence.hpp"
 #include "support/ltlf_eval.hpp"
 
+namespace formula_test {
+
 using tandem::ltl::Formula;
 using tandem::ltl::Op;
 using namespace tandem::ltl;
@@ -321,3 +323,5 @@ TEST_CASE("Formula: bad construction is refused", "[ltl][formula]") {
   CHECK_THROWS_AS(Formula::binop(Op::finally, a(), b()), tandem::Error);
   CHECK_THROWS_AS(Formula::multop(Op::until, {a(), b()}), tandem::Error);
 }
+
+}  // namespace formula_test

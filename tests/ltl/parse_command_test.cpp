@@ -10,6 +10,8 @@
 
 #include <catch2/catch.hpp>
 
+namespace parse_command_test {
+
 namespace {
 
 struct Run {
@@ -79,3 +81,5 @@ TEST_CASE("CLI parse: a byte-order mark at the start of standard input is skippe
                        "X[!] a"})
             .out == "X[!] a\n");
 }
+
+}  // namespace parse_command_test

@@ -21,6 +21,8 @@
 #include "support/random_formula.hpp"
 #include "support/skip.hpp"
 
+namespace parse_test {
+
 using tandem::ltl::Formula;
 using tandem::ltl::Op;
 using tandem::ltl::parse;
@@ -666,3 +668,5 @@ TEST_CASE("Parse: a byte-order mark at the start is skipped, elsewhere it is an 
         "expected a formula");
   CHECK_FALSE(try_parse(bom + bom + "a"));
 }
+
+}  // namespace parse_test

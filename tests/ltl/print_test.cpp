@@ -18,6 +18,8 @@
 #include "support/random_formula.hpp"
 #include "support/skip.hpp"
 
+namespace print_test {
+
 namespace {
 
 using tandem::ltl::Formula;
@@ -313,3 +315,5 @@ TEST_CASE("Print: the Lang2LTL formulas round-trip in every readable syntax",
     CHECK(L::parse(to_string(f, Syntax::unicode)) == f);
   }
 }
+
+}  // namespace print_test

@@ -17,6 +17,8 @@
 #include "support/ltlf_eval.hpp"
 #include "support/random_formula.hpp"
 
+namespace simplify_test {
+
 namespace {
 
 using tandem::ltl::Formula;
@@ -226,3 +228,5 @@ TEST_CASE("Simplify: wide alternations of & and | stay cheap", "[ltl][simplify]"
   CHECK(s.tree_size() <= f.tree_size());
   CHECK(L::simplify(s) == s);
 }
+
+}  // namespace simplify_test

@@ -19,6 +19,8 @@
 #include "support/bounded_equivalence.hpp"
 #include "support/random_formula.hpp"
 
+namespace transform_test {
+
 namespace {
 
 using tandem::ltl::Formula;
@@ -256,3 +258,5 @@ TEST_CASE("Classes: cached bits agree with an independent definition", "[ltl][cl
   CHECK(cosafe > 100);
   CHECK(safety > 100);
 }
+
+}  // namespace transform_test

@@ -35,6 +35,8 @@
 #include "support/household_set.hpp"
 #include "support/sanitizer.hpp"
 
+namespace chart_test {
+
 namespace {
 
 using tandem::nl::grammar::ChartRule;
@@ -453,3 +455,5 @@ TEST_CASE("Chart: every development sentence parses as with the reference chart,
   CHECK(navigation.compared * 4 >= navigation.sentences * 3);
   CHECK(preferences.compared * 4 >= preferences.sentences * 3);
 }
+
+}  // namespace chart_test

@@ -26,6 +26,8 @@
 #include "support/same_language.hpp"
 #include "support/sanitizer.hpp"
 
+namespace explain_test {
+
 using namespace tandem::nl;
 using Catch::Matchers::Contains;
 using tandem::ltl::Formula;
@@ -281,3 +283,5 @@ TEST_CASE("Explain: the round trip on the household development sets", "[nl][exp
     CHECK(same >= floor);
   }
 }
+
+}  // namespace explain_test

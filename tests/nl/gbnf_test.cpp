@@ -20,6 +20,8 @@
 #include <tandem/nl/gbnf.hpp>
 #include <tandem/nl/llm_translator.hpp>
 
+namespace gbnf_test {
+
 using namespace tandem::nl;
 using Catch::Matchers::Contains;
 
@@ -413,3 +415,5 @@ TEST_CASE("GBNF: literals are escaped as llama.cpp reads them", "[nl][gbnf]") {
   Sampler s(rules, 1U);
   CHECK(s.sample("root", 3) == "q\"\\\n");
 }
+
+}  // namespace gbnf_test

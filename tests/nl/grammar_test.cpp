@@ -24,6 +24,8 @@
 
 #include "support/same_language.hpp"
 
+namespace grammar_test {
+
 namespace {
 
 using tandem::ltl::Formula;
@@ -776,3 +778,5 @@ TEST_CASE("Grammar: the chart parser refuses bad rule tables", "[nl][grammar][ch
   CHECK(skipped[0].cost == Approx(0.25));
   CHECK(skipped[0].skipped == std::vector<std::size_t>{0});
 }
+
+}  // namespace grammar_test

@@ -31,6 +31,8 @@
 #include "support/mona.hpp"
 #include "support/skip.hpp"
 
+namespace household_sets_test {
+
 namespace {
 
 using tandem::automata::Dfa;
@@ -350,3 +352,5 @@ TEST_CASE("Household sets: MONA's DFA of every gold and alt is tandem's", "[nl][
   CHECK(compared == all.size());
   CHECK(compared >= 500);
 }
+
+}  // namespace household_sets_test

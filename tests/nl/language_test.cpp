@@ -16,6 +16,8 @@
 #include <tandem/nl/prompt.hpp>
 #include <tandem/nl/translator.hpp>
 
+namespace language_test {
+
 using namespace tandem::nl;
 using Catch::Matchers::Contains;
 using tandem::ltl::Formula;
@@ -274,3 +276,5 @@ TEST_CASE("Translator: the request and error types", "[nl][translator]") {
   CHECK(e.reason() == "no usable answer");
   CHECK(e.text() == "go there");
 }
+
+}  // namespace language_test

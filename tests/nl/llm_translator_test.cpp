@@ -14,6 +14,8 @@
 
 #include "support/household_world.hpp"
 
+namespace llm_translator_test {
+
 using namespace tandem::nl;
 using Catch::Matchers::Contains;
 using tandem::ltl::Formula;
@@ -282,3 +284,5 @@ TEST_CASE("read_answer: a proposition with control characters is refused", "[nl]
   CHECK_FALSE(r);
   CHECK_THAT(r.problem, Contains("control characters") && Contains("\\x1b[2J"));
 }
+
+}  // namespace llm_translator_test

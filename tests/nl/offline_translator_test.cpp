@@ -18,6 +18,8 @@
 
 #include "support/same_language.hpp"
 
+namespace offline_translator_test {
+
 namespace {
 
 using tandem::ltl::Formula;
@@ -330,3 +332,5 @@ TEST_CASE("Offline: held-out paraphrases are mostly right", "[nl][offline][heldo
   INFO(right << " of " << rows.size() << " held-out paraphrases right");
   CHECK(accuracy >= 0.70);
 }
+
+}  // namespace offline_translator_test

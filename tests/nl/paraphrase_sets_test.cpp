@@ -17,6 +17,8 @@
 #include "support/same_language.hpp"
 #include "support/sanitizer.hpp"
 
+namespace paraphrase_sets_test {
+
 namespace {
 
 struct Score {
@@ -75,3 +77,5 @@ TEST_CASE("Offline: the writers' paraphrase sets stay above their marks",
     CHECK(dev.at(p).rate() >= 0.80);
   }
 }
+
+}  // namespace paraphrase_sets_test

@@ -24,6 +24,8 @@
 #include "support/household_set.hpp"
 #include "support/same_language.hpp"
 
+namespace preference_grammar_test {
+
 namespace {
 
 using tandem::ltl::Formula;
@@ -429,3 +431,5 @@ TEST_CASE("Preference grammar: the lexer keeps every word of the preference lexi
   // And the preference grammar reads "bots" as the robots.
   CHECK(same(preference("bots do the dishes"), f("dishes")));
 }
+
+}  // namespace preference_grammar_test

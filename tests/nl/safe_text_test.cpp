@@ -7,6 +7,8 @@
 
 #include <tandem/nl/safe_text.hpp>
 
+namespace safe_text_test {
+
 using tandem::nl::masked;
 using tandem::nl::Newlines;
 using tandem::nl::printable;
@@ -59,3 +61,5 @@ TEST_CASE("masked: every occurrence of the key, and only a real key", "[nl][safe
   CHECK(masked("anything", "") == "anything");
   CHECK(masked("sk-abc123sk-abc123", "sk-abc123") == "[API key][API key]");
 }
+
+}  // namespace safe_text_test

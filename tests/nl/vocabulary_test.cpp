@@ -20,6 +20,8 @@
 #include "support/household_world.hpp"
 #include "support/skip.hpp"
 
+namespace vocabulary_test {
+
 namespace {
 
 using tandem::nl::EntryKind;
@@ -284,3 +286,5 @@ TEST_CASE("Vocabulary: inflections agree with WordNet's exception list",
   }
   CHECK(checked >= 8);
 }
+
+}  // namespace vocabulary_test

@@ -18,6 +18,8 @@
 
 #include "plan/fixtures.hpp"
 
+namespace anytime_test {
+
 using namespace tandem;
 using testing::ap;
 using testing::F;
@@ -213,3 +215,5 @@ TEST_CASE("Optimal: every budget bounds the search, inside an expansion too",
   planner.plan(dfa, o, seen);
   CHECK(seen.calls > 0);
 }
+
+}  // namespace anytime_test

@@ -17,6 +17,8 @@
 
 #include "support/archetypes.hpp"
 
+namespace assignment_test {
+
 using namespace tandem;
 
 namespace {
@@ -201,3 +203,5 @@ TEST_CASE("GraphWorld: Dijkstra distances equal Floyd-Warshall, avoidance detour
   CHECK(grid.distance(0, 4) == 4.0 + 8.0);  // down to row 4, across, back up
   CHECK(grid.distance(0, 2) == inf);        // a wall cell has no roads
 }
+
+}  // namespace assignment_test

@@ -17,6 +17,8 @@
 
 #include "plan/fixtures.hpp"
 
+namespace execution_test {
+
 using namespace tandem;
 using testing::line_world;
 
@@ -238,3 +240,5 @@ TEST_CASE("Disturbances: P:K is read with clear errors, drawn reproducibly",
   bad.human_pace = 0.0;
   CHECK_THROWS_AS(plan::DisturbanceRun(bad, 3, std::nullopt), plan::PlanError);
 }
+
+}  // namespace execution_test

@@ -19,6 +19,8 @@
 #include "plan/fixtures.hpp"
 #include "support/random_formula.hpp"
 
+namespace planner_test {
+
 using namespace tandem;
 using testing::ap;
 using testing::F;
@@ -600,3 +602,5 @@ TEST_CASE("Planner: the paper's scenarios (Figure 1 with a preference, the clean
   CHECK(p.steps[0].assignments[0].travel == 9.0);  // around room1
   CHECK(p.makespan == 9.0 + 4.0 + 3.0);
 }
+
+}  // namespace planner_test

@@ -14,6 +14,8 @@
 
 #include "plan/fixtures.hpp"
 
+namespace replan_test {
+
 using namespace tandem;
 using testing::ap;
 using testing::F;
@@ -174,3 +176,5 @@ TEST_CASE("Replan: advancing a whole plan accomplishes the mission", "[plan][rep
   CHECK(nothing.steps.empty());
   CHECK_THROWS_AS(planner.advance(start, p, p.steps.size() + 1), plan::PlanError);
 }
+
+}  // namespace replan_test

@@ -10,6 +10,8 @@
 
 #include <catch2/catch.hpp>
 
+namespace dfa_command_test {
+
 namespace {
 
 struct Run {
@@ -118,3 +120,5 @@ TEST_CASE("tandem equiv: budgets too", "[automata][cli]") {
   CHECK(tandem::cli::run_equiv_command({"a U b", "F b"}, in, out, err) == 1);
   CHECK(out.str() == "different: {};{b}\n");
 }
+
+}  // namespace dfa_command_test
