@@ -661,6 +661,29 @@ TEST_CASE("Simulation: motion that cannot exist stops the run at once, naming wh
   CHECK(r.steps.size() == 1);
 }
 
+TEST_CASE("Simulation: a run stopped by its tick limit says who is still on the way",
+          "[grid_world][simulate]") {
+  // Three ticks are not enough to cross the corridor: the robot is on its way when the run
+  // stops, and the reason says so (it said "r1 cannot reach c", which nothing had shown).
+  const Grid g = grid_from_rows({"............"});
+  const std::string text =
+      scenario_text(g, {{"c", Rect{11, 0, 11, 0}}}, {}, {Cell{0, 0}}, std::nullopt, "F c");
+  const Scenario s = parse_scenario(text);
+  const GridWorld world(s);
+  const automata::Dfa dfa = automata::to_dfa(*s.task_formula);
+  plan::Planner planner(world);
+  const auto p = planner.plan(dfa, plan::Greedy{});
+  REQUIRE(p);
+  SimulationOptions o;
+  o.max_ticks = 3;
+  const SimulationResult r = simulate(world, dfa, p, o);
+  INFO(r.failure);
+  CHECK_FALSE(r.satisfied);
+  CHECK_THAT(r.failure, Catch::Contains("not accomplished within 3 steps") &&
+                            Catch::Contains("r1 is on its way to c"));
+  CHECK_THAT(r.failure, !Catch::Contains("cannot reach"));
+}
+
 TEST_CASE("Simulation: an idle robot waits outside the task's regions and holds nobody up",
           "[grid_world][simulate][execution]") {
   // Under G(a -> F b), a robot that stayed in a after visiting it would keep a true at every

@@ -358,8 +358,12 @@ inline std::string Executor::describe_waits() const {
         why += " (held back: moving now would take the task off the plan)";
       else if (blocker[i])
         why += " by " + world.agent_name(*blocker[i]) + " at " + to_string(pos[*blocker[i]]);
+    } else if (!motion.empty() && motion.more(i)) {
+      why = world.agent_name(i) + " is on its way to " + j.prop;
     } else {
-      why = world.agent_name(i) + " cannot reach " + j.prop;
+      // Not "cannot reach": a motion search that ran out of time proves nothing, and one
+      // that proved unreachability says so in its own message, which comes first.
+      why = world.agent_name(i) + " has no motion plan to " + j.prop;
     }
     s += (s.empty() ? "" : "; ") + why;
   }
