@@ -2,7 +2,8 @@
 """Regenerates the word lists of include/tandem/nl/detail/english_words.hpp from Debian's
 wordnet-base (WordNet 3.0): `lemmas`, the lemmas of three or more letters with a sense tagged
 in SemCor (cntlist.rev), and `irregular`, the exception lists' forms of them. The code of the
-header is kept as it is; run clang-format on the header afterwards.
+header is kept as it is; the lists are rewritten in place, between the header's
+`// clang-format off` and `// clang-format on`.
 
 Usage: tests/nl/data/make_english_words.py include/tandem/nl/detail/english_words.hpp
 """
@@ -28,14 +29,23 @@ def words():
     return lemmas, forms - lemmas
 
 
+# The widest line of the table. The lists hold 168 k characters: at clang-format's 100
+# columns they took 1,960 lines; at 280 the header stays under 800 lines (issue 15). The
+# table sits between `// clang-format off` and `on`, so clang-format keeps these lines.
+WIDTH = 280
+
+
 def literal(ws):
-    lines, line = [], '    "'
+    """The words, sorted, each followed by '|', as adjacent string literals: a new line at
+    each first letter (the b words start a line) and before a line would pass WIDTH."""
+    lines, line, first = [], "", None
     for w in sorted(ws):
-        if len(line) + len(w) + 2 > 96:
-            lines.append(line + '"')
-            line = '    "'
+        if line and (w[0] != first or 6 + len(line) + len(w) + 1 > WIDTH):
+            lines.append(f'    "{line}"')
+            line = ""
+        first = w[0]
         line += w + "|"
-    lines.append(line + '"')
+    lines.append(f'    "{line}"')
     return "\n".join(lines)
 
 
