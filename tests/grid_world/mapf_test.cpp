@@ -15,14 +15,15 @@
 
 #include <catch2/catch.hpp>
 
-#include "grid_world/path_checker.hpp"
+#include "support/mapf_check.hpp"
 #include "support/skip.hpp"
 #include "tandem_grid/distance.hpp"
 #include "tandem_grid/grid.hpp"
 #include "tandem_grid/scen.hpp"
 
 using namespace tandem::grid;
-namespace tt = tandem::testing;
+using tandem::testing::independent_check;
+using tandem::testing::MapCase;
 
 namespace {
 
@@ -67,26 +68,6 @@ MapfProblem random_problem(const Grid& g, std::size_t k, std::uint64_t seed,
     p.goals.push_back(g.cell(t));
   }
   return p;
-}
-
-std::string independent_check(const Grid& g, const MapfProblem& p, const MapfResult& r) {
-  std::vector<std::vector<tt::XY>> paths;
-  for (const auto& path : r.paths) {
-    paths.emplace_back();
-    for (Cell c : path) paths.back().push_back({c.x, c.y});
-  }
-  std::vector<tt::XY> s, e;
-  for (Cell c : p.starts) s.push_back({c.x, c.y});
-  for (Cell c : p.goals) e.push_back({c.x, c.y});
-  return tt::check_paths(
-      g.width(), g.height(),
-      [&](int x, int y) {
-        return !g.free(Cell{x, y});
-      },
-      [&](int x, int y) {
-        return !p.forbidden.empty() && p.forbidden[g.index(Cell{x, y})] != 0;
-      },
-      paths, s, e);
 }
 
 }  // namespace
@@ -299,12 +280,7 @@ TEST_CASE("Distance: the Eigen field equals an independent BFS", "[grid_world][d
 
 TEST_CASE("MAPF: solutions on seeded random maps are collision-free and reach every goal",
           "[grid_world][mapf]") {
-  struct Kind {
-    const char* name;
-    Grid grid;
-    std::size_t agents;
-  };
-  std::vector<Kind> kinds;
+  std::vector<MapCase> kinds;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     kinds.push_back({"random", random_grid(40, 40, 0.15, seed), 40});
     kinds.push_back({"blocks", obstacle_blocks(40, 40, 0.2, 5, seed), 30});

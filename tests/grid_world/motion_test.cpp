@@ -20,37 +20,17 @@
 
 #include <catch2/catch.hpp>
 
-#include "grid_world/path_checker.hpp"
+#include "support/mapf_check.hpp"
 #include "support/skip.hpp"
 #include "tandem_grid/grid.hpp"
 #include "tandem_grid/mapf.hpp"
 #include "tandem_grid/scen.hpp"
 
 using namespace tandem::grid;
-namespace tt = tandem::testing;
+using tandem::testing::independent_check;
+using tandem::testing::MapCase;
 
 namespace {
-
-/// The independent checker's verdict ("" when the paths obey the rules).
-std::string independent_check(const Grid& g, const MapfProblem& p, const MapfResult& r) {
-  std::vector<std::vector<tt::XY>> paths;
-  for (const auto& path : r.paths) {
-    paths.emplace_back();
-    for (Cell c : path) paths.back().push_back({c.x, c.y});
-  }
-  std::vector<tt::XY> s, e;
-  for (Cell c : p.starts) s.push_back({c.x, c.y});
-  for (Cell c : p.goals) e.push_back({c.x, c.y});
-  return tt::check_paths(
-      g.width(), g.height(),
-      [&](int x, int y) {
-        return !g.free(Cell{x, y});
-      },
-      [&](int x, int y) {
-        return !p.forbidden.empty() && p.forbidden[g.index(Cell{x, y})] != 0;
-      },
-      paths, s, e);
-}
 
 MapfProblem problem(std::vector<Cell> starts, std::vector<Cell> goals) {
   MapfProblem p;
@@ -404,33 +384,16 @@ TEST_CASE("Motion: slow agents and forbidden cells hold under LaCAM", "[grid_wor
 
 TEST_CASE("Motion: the default solver on seeded random maps and crowds",
           "[grid_world][motion][default]") {
-  struct Kind {
-    const char* name;
-    Grid grid;
-    std::size_t agents;
-  };
-  std::vector<Kind> kinds;
+  std::vector<MapCase> kinds;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     kinds.push_back({"random crowd", random_grid(20, 20, 0.1, seed), 150});
     kinds.push_back({"rooms", rooms_with_doors(33, 33, 7, seed), 120});
     kinds.push_back({"corridors", narrow_corridors(30, 30, seed), 60});
   }
   std::uint64_t seed = 500;
-  for (const Kind& k : kinds) {
-    std::mt19937_64 rng(++seed);
-    const std::vector<std::uint8_t> comp = largest_free_component(k.grid);
-    std::vector<std::size_t> cells;
-    for (std::size_t i = 0; i < comp.size(); ++i)
-      if (comp[i] != 0) cells.push_back(i);
-    REQUIRE(cells.size() > k.agents);
-    std::vector<std::size_t> a = cells, b = cells;
-    std::shuffle(a.begin(), a.end(), rng);
-    std::shuffle(b.begin(), b.end(), rng);
-    MapfProblem p;
-    for (std::size_t i = 0; i < k.agents; ++i) {
-      p.starts.push_back(k.grid.cell(a[i]));
-      p.goals.push_back(k.grid.cell(b[i]));
-    }
+  for (const MapCase& k : kinds) {
+    const MapfProblem p = random_pairs(k.grid, k.agents, ++seed);
+    REQUIRE(p.starts.size() == k.agents);  // room for every agent
     for (auto solve : {&solve_mapf, &solve_lacam}) {
       const MapfResult r = solve(k.grid, p, budget(30000));
       INFO(k.name << " seed " << seed << ": " << r.message);
