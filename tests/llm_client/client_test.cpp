@@ -10,6 +10,7 @@
 
 #include "llm_client/openai_client.hpp"
 #include "llm_client/test_server.hpp"
+#include "support/http_errors.hpp"
 
 using Catch::Matchers::Contains;
 using tandem::llm_client::ClientOptions;
@@ -19,6 +20,7 @@ using tandem::llm_client::TimeoutError;
 using tandem::nl::ChatRequest;
 using tandem::nl::LlmError;
 using tandem::test::Connection;
+using tandem::test::error_reply;
 using tandem::test::http_chunk;
 using tandem::test::http_response;
 using tandem::test::TestServer;
@@ -250,9 +252,7 @@ TEST_CASE("LLM client: empty choices and missing content are errors", "[llm_clie
 }
 
 TEST_CASE("LLM client: 500s then success is retried with backoff", "[llm_client][http][retry]") {
-  auto fail = [](Connection& c) {
-    c.write(http_response(500, "Internal Server Error", R"({"error":{"message":"busy"}})"));
-  };
+  const auto fail = error_reply(500, "Internal Server Error", "busy");
   TestServer server({fail, fail, answer(ok_body)});
   OpenAiClient client(fast_options(server));
   CHECK(client.complete(simple_request()).text == "F(a & F b)");
@@ -262,9 +262,7 @@ TEST_CASE("LLM client: 500s then success is retried with backoff", "[llm_client]
 
 TEST_CASE("LLM client: retries are bounded and the error carries the server's message",
           "[llm_client][http][retry]") {
-  TestServer server({[](Connection& c) {
-    c.write(http_response(503, "Service Unavailable", R"({"error":{"message":"model crashed"}})"));
-  }});
+  TestServer server({error_reply(503, "Service Unavailable", "model crashed")});
   ClientOptions o = fast_options(server);
   o.max_retries = 2;
   OpenAiClient client(o);
@@ -276,12 +274,7 @@ TEST_CASE("LLM client: retries are bounded and the error carries the server's me
 
 TEST_CASE("LLM client: 429 honours Retry-After, capped", "[llm_client][http][retry]") {
   SECTION("a short Retry-After is waited for") {
-    TestServer server({[](Connection& c) {
-                         c.write(http_response(429, "Too Many Requests",
-                                               R"({"error":{"message":"slow down"}})",
-                                               "Retry-After: 1\r\n"));
-                       },
-                       answer(ok_body)});
+    TestServer server({error_reply(429, "Too Many Requests", "slow down", 1), answer(ok_body)});
     OpenAiClient client(fast_options(server));
     const auto t0 = std::chrono::steady_clock::now();
     CHECK(client.complete(simple_request()).text == "F(a & F b)");
@@ -306,10 +299,7 @@ TEST_CASE("LLM client: 429 honours Retry-After, capped", "[llm_client][http][ret
 }
 
 TEST_CASE("LLM client: client errors (4xx) are not retried", "[llm_client][http]") {
-  TestServer server({[](Connection& c) {
-    c.write(http_response(401, "Unauthorized",
-                          R"({"error":{"message":"Incorrect API key provided"}})"));
-  }});
+  TestServer server({error_reply(401, "Unauthorized", "Incorrect API key provided")});
   OpenAiClient client(fast_options(server));
   try {
     client.complete(simple_request());
@@ -479,10 +469,7 @@ TEST_CASE("LLM client: HTTPS with certificate checks", "[llm_client][https]") {
 TEST_CASE("LLM client: the request's deadline caps a Retry-After, and says so",
           "[llm_client][http][retry][budget]") {
   // Issue 14: `--timeout 5` against a 429 with `Retry-After: 100000` held the tool 90 s.
-  TestServer server({[](Connection& c) {
-    c.write(http_response(429, "Too Many Requests", R"({"error":{"message":"slow down"}})",
-                          "Retry-After: 100000\r\n"));
-  }});
+  TestServer server({error_reply(429, "Too Many Requests", "slow down", 100000)});
   ClientOptions o = fast_options(server);
   o.max_retry_after = 30s;
   int waits = 0;
@@ -501,12 +488,7 @@ TEST_CASE("LLM client: the request's deadline caps a Retry-After, and says so",
 
 TEST_CASE("LLM client: a wait that fits the budget is announced, then taken",
           "[llm_client][http][retry][budget]") {
-  TestServer server({[](Connection& c) {
-                       c.write(http_response(429, "Too Many Requests",
-                                             R"({"error":{"message":"slow down"}})",
-                                             "Retry-After: 1\r\n"));
-                     },
-                     answer(ok_body)});
+  TestServer server({error_reply(429, "Too Many Requests", "slow down", 1), answer(ok_body)});
   ClientOptions o = fast_options(server);
   std::vector<tandem::llm_client::RetryWait> waits;
   o.on_retry_wait = [&](const tandem::llm_client::RetryWait& w) { waits.push_back(w); };

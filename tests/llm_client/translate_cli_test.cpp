@@ -14,6 +14,7 @@
 
 #include "llm_client/cli_commands.hpp"
 #include "llm_client/test_server.hpp"
+#include "support/http_errors.hpp"
 
 using Catch::Matchers::Contains;
 using tandem::test::Connection;
@@ -114,10 +115,7 @@ TEST_CASE("translate --llm: --timeout bounds a request", "[llm_client][cli][time
 TEST_CASE("translate --llm: --timeout is the whole budget; a Retry-After past it ends at once",
           "[llm_client][cli][time][budget]") {
   // Issue 14's reproduction: 429 with `Retry-After: 100000` held `--timeout 5` for 90 s.
-  TestServer server({[](Connection& c) {
-    c.write(http_response(429, "Too Many Requests", R"({"error":{"message":"rate limited"}})",
-                          "Retry-After: 100000\r\n"));
-  }});
+  TestServer server({tandem::test::error_reply(429, "Too Many Requests", "rate limited", 100000)});
   const auto t0 = std::chrono::steady_clock::now();
   const Run r = run({"--llm", server.url(), "--timeout", "5", "go somewhere"});
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -130,12 +128,8 @@ TEST_CASE("translate --llm: --timeout is the whole budget; a Retry-After past it
 
 TEST_CASE("translate --llm: a wait within the budget is said on standard error",
           "[llm_client][cli][time][budget]") {
-  TestServer server({[](Connection& c) {
-                       c.write(http_response(503, "Service Unavailable",
-                                             R"({"error":{"message":"loading model"}})",
-                                             "Retry-After: 1\r\n"));
-                     },
-                     says("F a")});
+  TestServer server(
+      {tandem::test::error_reply(503, "Service Unavailable", "loading model", 1), says("F a")});
   const Run r =
       run({"--llm", server.url(), "--timeout", "10", "--vocabulary", "dock", "go to the dock"});
   CHECK(r.status == 0);
