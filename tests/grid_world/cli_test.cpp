@@ -23,6 +23,12 @@
 #include "cli/plan_command.hpp"
 #include "grid_world/trace_checker.hpp"
 
+namespace fs = std::filesystem;
+using tandem::cli::run_demo_command;
+using tandem::cli::run_dfa_command;
+using tandem::cli::run_plan_command;
+using tandem::cli::run_simulate_command;
+
 namespace {
 
 struct Run {
@@ -53,8 +59,6 @@ std::string slurp(const std::filesystem::path& p) {
 
 TEST_CASE("CLI: plan and simulate a scenario, trace checked by the independent checker",
           "[grid_world][cli]") {
-  using tandem::cli::run_plan_command;
-  using tandem::cli::run_simulate_command;
   const auto dir = std::filesystem::temp_directory_path() / "tandem_grid_cli_test";
   std::filesystem::create_directories(dir);
   const auto scenario = dir / "s.json";
@@ -114,8 +118,6 @@ TEST_CASE("CLI: plan and simulate a scenario, trace checked by the independent c
 }
 
 TEST_CASE("CLI: no plan says why and writes no trace; usage errors", "[grid_world][cli]") {
-  using tandem::cli::run_plan_command;
-  using tandem::cli::run_simulate_command;
   const auto dir = std::filesystem::temp_directory_path() / "tandem_grid_cli_test2";
   std::filesystem::create_directories(dir);
   const auto scenario = dir / "s.json";
@@ -167,7 +169,6 @@ const char* two_rooms = R"({
 
 TEST_CASE("CLI: no file lost: an output never names an input, is written whole, says why",
           "[grid_world][cli][files]") {
-  using tandem::cli::run_simulate_command;
   const auto scenario = scenario_file("tandem_cli_files", two_rooms);
   const auto dir = scenario.parent_path();
   const std::string before = slurp(scenario);
@@ -218,7 +219,6 @@ TEST_CASE("CLI: no file lost: an output never names an input, is written whole, 
 
 TEST_CASE("CLI: an output folder with files the tool did not write is refused unless forced",
           "[grid_world][cli][files]") {
-  namespace fs = std::filesystem;
   const auto dir = fs::temp_directory_path() / "tandem_cli_folder";
   fs::remove_all(dir);
   {
@@ -242,8 +242,6 @@ TEST_CASE("CLI: an output folder with files the tool did not write is refused un
 
 TEST_CASE("CLI: plan refuses extra arguments; plan and simulate count distance alike",
           "[grid_world][cli]") {
-  using tandem::cli::run_plan_command;
-  using tandem::cli::run_simulate_command;
   const auto scenario = scenario_file("tandem_cli_distance", two_rooms);
   CHECK_THROWS_WITH(run(run_plan_command, {"--scenario", scenario.string(), "extra"}),
                     Catch::Contains("unexpected argument 'extra'"));
@@ -284,8 +282,6 @@ TEST_CASE("CLI: plan refuses extra arguments; plan and simulate count distance a
 
 TEST_CASE("CLI: delays, budgets and the planner to try say what they mean",
           "[grid_world][cli][budget]") {
-  using tandem::cli::run_plan_command;
-  using tandem::cli::run_simulate_command;
   const auto scenario = scenario_file("tandem_cli_delays", two_rooms);
   const auto dir = scenario.parent_path();
   // Delays: the run still satisfies the task; its trace passes the checker.
@@ -367,9 +363,6 @@ std::size_t count(const std::string& text, const std::string& what) {
 
 TEST_CASE("CLI: every long command reports progress the same way; --quiet silences it",
           "[grid_world][cli][progress]") {
-  using tandem::cli::run_dfa_command;
-  using tandem::cli::run_plan_command;
-  using tandem::cli::run_simulate_command;
   const auto scenario = scenario_file("tandem_cli_progress", visits_scenario(12));
   std::string visits;
   for (int i = 0; i < 12; ++i) visits += (i == 0 ? "F p" : " & F p") + std::to_string(i);
@@ -421,8 +414,6 @@ TEST_CASE("CLI: every long command reports progress the same way; --quiet silenc
 
 TEST_CASE("CLI: a budget message names the budget once and the option of the command run",
           "[grid_world][cli][budget]") {
-  using tandem::cli::run_plan_command;
-  using tandem::cli::run_simulate_command;
   // "Visit 30 places": far more states than the budget given.
   const auto scenario = scenario_file("tandem_cli_budget30", visits_scenario(30));
   for (const auto command : {run_plan_command, run_simulate_command}) {
@@ -444,9 +435,6 @@ TEST_CASE("CLI: a budget message names the budget once and the option of the com
 
 TEST_CASE("CLI: an input under another name, a read-only folder, a folder of someone else's",
           "[grid_world][cli][files]") {
-  namespace fs = std::filesystem;
-  using tandem::cli::run_plan_command;
-  using tandem::cli::run_simulate_command;
   const auto scenario = scenario_file("tandem_cli_names", two_rooms);
   const auto dir = scenario.parent_path();
   const std::string before = slurp(scenario);
@@ -490,7 +478,7 @@ TEST_CASE("CLI: an input under another name, a read-only folder, a folder of som
   fs::create_directories(out);
   std::ofstream(out / "notes.txt") << "mine";
   ::unsetenv("TANDEM_LLM_URL");  // offline: this build has no HTTP client
-  CHECK_THROWS_WITH(run(tandem::cli::run_demo_command, {"--out", out.string(), "--quiet"}),
+  CHECK_THROWS_WITH(run(run_demo_command, {"--out", out.string(), "--quiet"}),
                     Catch::Contains("notes.txt") && Catch::Contains("--force"));
   CHECK(slurp(out / "notes.txt") == "mine");
   std::size_t files = 0;
@@ -501,9 +489,6 @@ TEST_CASE("CLI: an input under another name, a read-only folder, a folder of som
 
 TEST_CASE("CLI: demo --out with --force keeps the stranger's file; errors name the reason",
           "[grid_world][cli][files]") {
-  namespace fs = std::filesystem;
-  using tandem::cli::run_demo_command;
-  using tandem::cli::run_simulate_command;
   const auto scenario = scenario_file("tandem_cli_force", two_rooms);
   const auto dir = scenario.parent_path();
   ::unsetenv("TANDEM_LLM_URL");  // offline: this build has no HTTP client
