@@ -23,17 +23,15 @@ inline Lexicon make_lexicon(bool preference) {
   Lexicon l;
   using S = Sym;
   // Shared by both grammars.
-  l.many({"u",          "ya",       "one of you", "a robot",    "you lot", "robts",     "one of u",
-          "you",        "your",     "yourself",   "yourselves", "robot",   "robots",    "the robot",
-          "the robots", "team",     "the team",   "bot",        "the bot", "the agent", "agent",
-          "guys",       "you guys", "you all",    "you two"},
-         S::you);
-  l.many({"the", "an", "this", "that", "those", "these"}, S::article);
+  l.many(
+      "u|ya|one of you|a robot|you lot|robts|one of u|you|your|yourself|yourselves|robot|"
+      "robots|the robot|the robots|team|the team|bot|the bot|the agent|agent|guys|you guys|"
+      "you all|you two",
+      S::you);
+  l.many("the|an|this|that|those|these", S::article);
   l.add("a", {S::article});
-  l.many({"and", "as well as", "along with", "together with", "plus", "&", "and also",
-          "in addition to"},
-         S::and_);
-  l.many({"or", "either", "or else"}, S::or_);
+  l.many("and|as well as|along with|together with|plus|&|and also|in addition to", S::and_);
+  l.many("or|either|or else", S::or_);
   if (!preference) {
     add_motion_words(l);
     add_order_words(l);
@@ -41,17 +39,13 @@ inline Lexicon make_lexicon(bool preference) {
   } else {
     add_preference_words(l);
   }
-  for (auto n :
-       {"trip",    "time",     "round",       "quick",    "single",   "couple",    "few",
-        "total",   "maximum",  "minimum",     "lap",      "way",      "point",     "moment",
-        "number",  "second",   "little",      "bit",      "detour",   "location",  "place",
-        "visitor", "lot",      "fan",         "pain",     "struggle", "nightmare", "chance",
-        "favor",   "favour",   "task",        "job",      "room",     "spot",      "area",
-        "region",  "landmark", "destination", "site",     "zone",     "target",    "waypoint",
-        "goal",    "station",  "checkpoint",  "building", "robot",    "wide",      "long",
-        "short",   "good",     "great",       "bad",      "new",      "single",    "subsequent",
-        "brief"})
-    l.article_nouns[n] = true;
+  for_each_phrase(
+      "trip|time|round|quick|single|couple|few|total|maximum|minimum|lap|way|point|moment|"
+      "number|second|little|bit|detour|location|place|visitor|lot|fan|pain|struggle|"
+      "nightmare|chance|favor|favour|task|job|room|spot|area|region|landmark|destination|"
+      "site|zone|target|waypoint|goal|station|checkpoint|building|robot|wide|long|short|"
+      "good|great|bad|new|single|subsequent|brief",
+      [&](std::string_view n) { l.article_nouns[std::string(n)] = true; });
   for (auto& [first, entries] : l.by_first_word) {
     std::stable_sort(entries.begin(), entries.end(),
                      [](const auto& a, const auto& b) { return a.words.size() > b.words.size(); });

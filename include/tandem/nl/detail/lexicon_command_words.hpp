@@ -11,477 +11,113 @@ namespace tandem::nl::detail {
 inline void add_motion_words(Lexicon& l) {
   using S = Sym;
   // Movement and visiting.
-  l.many({"visit",
-          "visits",
-          "visiting",
-          "visited",
-          "go",
-          "goes",
-          "going",
-          "went",
-          "gone",
-          "reach",
-          "reaches",
-          "reaching",
-          "reached",
-          "head",
-          "heading",
-          "headed",
-          "navigate",
-          "navigating",
-          "navigated",
-          "move",
-          "moving",
-          "moved",
-          "travel",
-          "traveling",
-          "travelling",
-          "travelled",
-          "traveled",
-          "arrive",
-          "arriving",
-          "arrived",
-          "get",
-          "getting",
-          "got",
-          "come",
-          "coming",
-          "came",
-          "enter",
-          "entering",
-          "entered",
-          "walk",
-          "walking",
-          "drive",
-          "driving",
-          "proceed",
-          "proceeding",
-          "stop by",
-          "stopping by",
-          "stop at",
-          "drop by",
-          "swing by",
-          "pop by",
-          "pass by",
-          "pass through",
-          "passing through",
-          "pass",
-          "make it to",
-          "make your way to",
-          "make a trip to",
-          "take a trip to",
-          "find",
-          "explore",
-          "exploring",
-          "attend",
-          "run to",
-          "run over to",
-          "see",
-          "seeing",
-          "saw",
-          "seen",
-          "check out",
-          "checking out",
-          "touch base at",
-          "show up at",
-          "end up at",
-          "end up in",
-          "be at",
-          "be in",
-          "arrival at",
-          "trip to",
-          "journey to",
-          "cross",
-          "crossing",
-          "tour",
-          "hit",
-          "land at",
-          "fly to",
-          "fly",
-          "roam to",
-          "wander to",
-          "pay a visit to",
-          "drop in on",
-          "stop over at",
-          "call at",
-          "call on",
-          "be present at",
-          "set foot in",
-          "set foot on",
-          "access",
-          "accessing",
-          "occupy",
-          "frequent",
-          "frequenting"},
-         S::visit);
-  l.many({"stay",
-          "stays",
-          "staying",
-          "remain",
-          "remains",
-          "remaining",
-          "wait",
-          "waits",
-          "waiting",
-          "linger",
-          "lingering",
-          "stay put",
-          "hang around",
-          "hang out",
-          "hold",
-          "hold position",
-          "park",
-          "loiter",
-          "dwell",
-          "sit",
-          "stand by",
-          "keep staying",
-          "continue staying",
-          "be stationed",
-          "stick around",
-          "stick to",
-          "idle"},
-         S::stay);
-  l.many({"leave", "leaving", "exit", "exiting", "depart", "departing", "depart from",
-          "move away from", "go away from", "get out of"},
-         S::leave);
-  l.many({"avoid",
-          "avoids",
-          "avoiding",
-          "avoided",
-          "stay away from",
-          "staying away from",
-          "keep away from",
-          "keeping away from",
-          "keep out of",
-          "stay out of",
-          "staying out of",
-          "steer clear of",
-          "steering clear of",
-          "evade",
-          "evading",
-          "shun",
-          "shunning",
-          "bypass",
-          "bypassing",
-          "skip",
-          "skipping",
-          "stay clear of",
-          "keep clear of",
-          "keep off",
-          "stay off",
-          "refrain from",
-          "refraining from",
-          "abstain from",
-          "go around",
-          "circumvent",
-          "dodge",
-          "dodging",
-          "elude",
-          "keep off of",
-          "ignore",
-          "ignoring",
-          "forbidden",
-          "prohibited",
-          "banned",
-          "off limits",
-          "out of bounds",
-          "keep your distance from",
-          "stay far from",
-          "stay far away from",
-          "keep far from",
-          "be kept away from",
-          "not allowed in",
-          "keep clear",
-          "give a wide berth to",
-          "shy away from"},
-         S::avoid);
-  l.many({"not", "no", "nor", "without", "none"}, S::neg);
-  l.many({"never", "at no time", "at no point", "under no circumstances", "not ever", "in no case",
-          "not once", "no matter what", "never ever", "not at any time", "at no moment",
-          "on no account"},
-         S::never);
-  l.many({"always", "at all times", "globally", "constantly", "all along"}, S::always);
-  l.many({"keep",
-          "keeps",
-          "keeping",
-          "repeatedly",
-          "repeat",
-          "repeating",
-          "again and again",
-          "over and over",
-          "infinitely often",
-          "infinitely many times",
-          "infinitely",
-          "forever",
-          "endlessly",
-          "indefinitely",
-          "continuously",
-          "continually",
-          "perpetually",
-          "periodically",
-          "regularly",
-          "frequently",
-          "routinely",
-          "time and again",
-          "without end",
-          "never stop",
-          "do not stop",
-          "keep on",
-          "continue",
-          "continue to",
-          "continues",
-          "cycle",
-          "cycle through",
-          "circle",
-          "loop",
-          "loop through",
-          "round and round",
-          "on repeat",
-          "nonstop",
-          "non stop",
-          "all the time",
-          "from time to time",
-          "every so often",
-          "often",
-          "patrol",
-          "patrolling",
-          "patrols",
-          "guard",
-          "monitor",
-          "ceaselessly",
-          "incessantly",
-          "eternally",
-          "without stopping",
-          "never cease",
-          "never quit",
-          "cyclically",
-          "over and over again",
-          "an infinite number of times",
-          "again",
-          "recurrently",
-          "unceasingly",
-          "on a loop",
-          "in a loop",
-          "without ceasing"},
-         S::repeat);
-  l.many({"until", "till", "til", "unless", "up until", "up till", "until after", "till after",
-          "not until after"},
-         S::until);
+  l.many(
+      "visit|visits|visiting|visited|go|goes|going|went|gone|reach|reaches|reaching|"
+      "reached|head|heading|headed|navigate|navigating|navigated|move|moving|moved|travel|"
+      "traveling|travelling|travelled|traveled|arrive|arriving|arrived|get|getting|got|"
+      "come|coming|came|enter|entering|entered|walk|walking|drive|driving|proceed|"
+      "proceeding|stop by|stopping by|stop at|drop by|swing by|pop by|pass by|pass through|"
+      "passing through|pass|make it to|make your way to|make a trip to|take a trip to|find|"
+      "explore|exploring|attend|run to|run over to|see|seeing|saw|seen|check out|"
+      "checking out|touch base at|show up at|end up at|end up in|be at|be in|arrival at|"
+      "trip to|journey to|cross|crossing|tour|hit|land at|fly to|fly|roam to|wander to|"
+      "pay a visit to|drop in on|stop over at|call at|call on|be present at|set foot in|"
+      "set foot on|access|accessing|occupy|frequent|frequenting",
+      S::visit);
+  l.many(
+      "stay|stays|staying|remain|remains|remaining|wait|waits|waiting|linger|lingering|"
+      "stay put|hang around|hang out|hold|hold position|park|loiter|dwell|sit|stand by|"
+      "keep staying|continue staying|be stationed|stick around|stick to|idle",
+      S::stay);
+  l.many(
+      "leave|leaving|exit|exiting|depart|departing|depart from|move away from|go away from|"
+      "get out of",
+      S::leave);
+  l.many(
+      "avoid|avoids|avoiding|avoided|stay away from|staying away from|keep away from|"
+      "keeping away from|keep out of|stay out of|staying out of|steer clear of|"
+      "steering clear of|evade|evading|shun|shunning|bypass|bypassing|skip|skipping|"
+      "stay clear of|keep clear of|keep off|stay off|refrain from|refraining from|"
+      "abstain from|go around|circumvent|dodge|dodging|elude|keep off of|ignore|ignoring|"
+      "forbidden|prohibited|banned|off limits|out of bounds|keep your distance from|"
+      "stay far from|stay far away from|keep far from|be kept away from|not allowed in|"
+      "keep clear|give a wide berth to|shy away from",
+      S::avoid);
+  l.many("not|no|nor|without|none", S::neg);
+  l.many(
+      "never|at no time|at no point|under no circumstances|not ever|in no case|not once|"
+      "no matter what|never ever|not at any time|at no moment|on no account",
+      S::never);
+  l.many("always|at all times|globally|constantly|all along", S::always);
+  l.many(
+      "keep|keeps|keeping|repeatedly|repeat|repeating|again and again|over and over|"
+      "infinitely often|infinitely many times|infinitely|forever|endlessly|indefinitely|"
+      "continuously|continually|perpetually|periodically|regularly|frequently|routinely|"
+      "time and again|without end|never stop|do not stop|keep on|continue|continue to|"
+      "continues|cycle|cycle through|circle|loop|loop through|round and round|on repeat|"
+      "nonstop|non stop|all the time|from time to time|every so often|often|patrol|"
+      "patrolling|patrols|guard|monitor|ceaselessly|incessantly|eternally|without stopping|"
+      "never cease|never quit|cyclically|over and over again|an infinite number of times|"
+      "again|recurrently|unceasingly|on a loop|in a loop|without ceasing",
+      S::repeat);
+  l.many("until|till|til|unless|up until|up till|until after|till after|not until after", S::until);
   l.add("before reaching", {S::before, S::visit});
-  l.many({"before", "prior to", "ahead of", "earlier than", "in advance of", "previous to",
-          "preceding", "beforehand"},
+  l.many("before|prior to|ahead of|earlier than|in advance of|previous to|preceding|beforehand",
          S::before);
   l.add("only then", {S::only, S::then});
   l.add("and only then", {S::only, S::then});
   l.add("only after that", {S::only, S::then});
   l.add("only afterwards", {S::only, S::then});
   l.add("only later", {S::only, S::then});
-  l.many({"in any order",
-          "in no particular order",
-          "regardless of order",
-          "any order",
-          "does not matter",
-          "do not matter",
-          "is not important",
-          "no matter the order",
-          "no matter which order",
-          "no matter in which order",
-          "in whatever order",
-          "whatever order",
-          "in any sequence",
-          "order does not matter",
-          "the order does not matter",
-          "order is not important",
-          "in either order",
-          "in random order",
-          "at random",
-          "randomly",
-          "in an arbitrary order",
-          "arbitrarily"},
-         S::filler);
-  l.many({"hold off on", "hold off", "wait with", "hold back from", "put off", "postpone", "delay",
-          "hold off visiting", "hold off going to"},
-         S::avoid);
-  l.many({"earlier", "sooner", "previously", "prior"}, S::filler);
-  l.many({"sooner than", "no later than"}, S::before);
+  l.many(
+      "in any order|in no particular order|regardless of order|any order|does not matter|"
+      "do not matter|is not important|no matter the order|no matter which order|"
+      "no matter in which order|in whatever order|whatever order|in any sequence|"
+      "order does not matter|the order does not matter|order is not important|"
+      "in either order|in random order|at random|randomly|in an arbitrary order|arbitrarily",
+      S::filler);
+  l.many(
+      "hold off on|hold off|wait with|hold back from|put off|postpone|delay|"
+      "hold off visiting|hold off going to",
+      S::avoid);
+  l.many("earlier|sooner|previously|prior", S::filler);
+  l.many("sooner than|no later than", S::before);
 }
 
 /// Fillers: known words with no meaning for the grammar.
 inline void add_filler_words(Lexicon& l) {
   using S = Sym;
   // Fillers: known words with no meaning for the grammar.
-  l.many({"eventually",
-          "sometime",
-          "some time",
-          "someday",
-          "at some point",
-          "ultimately go",
-          "sure",
-          "certain",
-          "certainly",
-          "definitely",
-          "surely",
-          "okay",
-          "ok",
-          "alright",
-          "now",
-          "soon",
-          "is",
-          "are",
-          "be",
-          "been",
-          "being",
-          "was",
-          "were",
-          "am",
-          "have",
-          "has",
-          "had",
-          "having",
-          "so",
-          "that",
-          "which",
-          "who",
-          "what",
-          "there",
-          "here",
-          "thing",
-          "things",
-          "way",
-          "ways",
-          "whole",
-          "entire",
-          "any",
-          "some",
-          "task",
-          "tasks",
-          "job",
-          "mission",
-          "goal is",
-          "objective",
-          "instructions",
-          "instruction",
-          "sometime in the future",
-          "in the future",
-          "at some time",
-          "one day",
-          "later on",
-          "hey",
-          "hello",
-          "hi",
-          "thanks",
-          "thank",
-          "thank you",
-          "oh",
-          "well",
-          "like",
-          "actually",
-          "really",
-          "simply",
-          "basically",
-          "quickly",
-          "slowly",
-          "carefully",
-          "safely",
-          "as",
-          "about",
-          "up",
-          "down",
-          "out",
-          "off",
-          "back",
-          "make",
-          "take",
-          "let",
-          "use",
-          "using",
-          "own",
-          "whatever",
-          "where",
-          "location is",
-          "its",
-          "their",
-          "his",
-          "her",
-          "anyway",
-          "possible",
-          "necessary",
-          "important",
-          "requirement",
-          "rule",
-          "obviously",
-          "mind",
-          "happen",
-          "happens",
-          "allowed",
-          "permitted",
-          "ever",
-          "yes",
-          "more",
-          "most",
-          "again later",
-          "fine",
-          "good",
-          "great",
-          "nice",
-          "very",
-          "go ahead",
-          "start",
-          "begin",
-          "end",
-          "stop",
-          "out of",
-          "up at",
-          "someplace",
-          "somewhere",
-          "anywhere",
-          "everywhere",
-          "even",
-          "still",
-          "yet again",
-          "same",
-          "other",
-          "another",
-          "different",
-          "course",
-          "of course",
-          "it is",
-          "its okay",
-          "than",
-          "how",
-          "ahead",
-          "along",
-          "eventually make",
-          "finish",
-          "finishing",
-          "finished",
-          "complete",
-          "completed",
-          "completing",
-          "done with",
-          "must be",
-          "will be",
-          "can be",
-          "should be",
-          "too",
-          "either way",
-          "in any case",
-          "no matter",
-          "at the end",
-          "stop at the"},
-         S::filler);
-  l.many({"from there", "from there on", "from there go", "from here", "from that point",
-          "from that place", "from that location"},
-         S::then);
-  for (auto ph :
-       {"continue on to", "continue onto", "proceed to", "proceed on to", "move on to", "go on to",
-        "carry on to", "then continue to", "then proceed to", "continue with", "proceed with"})
-    l.add(ph, {S::then, S::visit});
-  l.many({"end at", "end in", "end with", "end up at", "end up in", "finish at", "finish with",
-          "finish in", "finish by", "conclude at", "conclude with", "wrap up at", "wrap up with",
-          "end by", "end the trip at", "finish the trip at"},
-         S::then);
+  l.many(
+      "eventually|sometime|some time|someday|at some point|ultimately go|sure|certain|"
+      "certainly|definitely|surely|okay|ok|alright|now|soon|is|are|be|been|being|was|were|"
+      "am|have|has|had|having|so|that|which|who|what|there|here|thing|things|way|ways|"
+      "whole|entire|any|some|task|tasks|job|mission|goal is|objective|instructions|"
+      "instruction|sometime in the future|in the future|at some time|one day|later on|hey|"
+      "hello|hi|thanks|thank|thank you|oh|well|like|actually|really|simply|basically|"
+      "quickly|slowly|carefully|safely|as|about|up|down|out|off|back|make|take|let|use|"
+      "using|own|whatever|where|location is|its|their|his|her|anyway|possible|necessary|"
+      "important|requirement|rule|obviously|mind|happen|happens|allowed|permitted|ever|yes|"
+      "more|most|again later|fine|good|great|nice|very|go ahead|start|begin|end|stop|"
+      "out of|up at|someplace|somewhere|anywhere|everywhere|even|still|yet again|same|"
+      "other|another|different|course|of course|it is|its okay|than|how|ahead|along|"
+      "eventually make|finish|finishing|finished|complete|completed|completing|done with|"
+      "must be|will be|can be|should be|too|either way|in any case|no matter|at the end|"
+      "stop at the",
+      S::filler);
+  l.many(
+      "from there|from there on|from there go|from here|from that point|from that place|"
+      "from that location",
+      S::then);
+  l.many(
+      "continue on to|continue onto|proceed to|proceed on to|move on to|go on to|"
+      "carry on to|then continue to|then proceed to|continue with|proceed with",
+      {S::then, S::visit});
+  l.many(
+      "end at|end in|end with|end up at|end up in|finish at|finish with|finish in|"
+      "finish by|conclude at|conclude with|wrap up at|wrap up with|end by|end the trip at|"
+      "finish the trip at",
+      S::then);
 }
 
 }  // namespace tandem::nl::detail

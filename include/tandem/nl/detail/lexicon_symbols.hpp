@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include <tandem/config.hpp>
+
 namespace tandem::nl::detail {
 
 /// The lexical categories the command and preference grammars read.
@@ -78,6 +80,20 @@ enum class Sym : std::uint8_t {
   request,     ///< could you, can you, would you, please, i need you to
 };
 
+/// Calls `f` with each phrase of a '|'-separated list ("go to|head to|reach"), in order:
+/// the word lists are written as such tables, many phrases a line.
+template <class F>
+void for_each_phrase(std::string_view list, F&& f) {
+  std::size_t from = 0;
+  while (from <= list.size()) {
+    std::size_t to = list.find('|', from);
+    if (to == std::string_view::npos) to = list.size();
+    TANDEM_ASSERT(to > from);  // no empty phrase ("a||b", or a '|' at an end)
+    f(list.substr(from, to - from));
+    from = to + 1;
+  }
+}
+
 /// One lexicon entry's meaning: a sequence of symbols (usually one) and a number.
 struct LexMeaning {
   std::vector<Sym> syms;
@@ -112,9 +128,14 @@ struct Lexicon {
     e.meaning.value = value;
     by_first_word[e.words.front()].push_back(std::move(e));
   }
-  /// Adds each of `phrases`, standing for `s`.
-  void many(std::initializer_list<std::string_view> phrases, Sym s) {
-    for (auto p : phrases) add(p, {s});
+  /// Adds each phrase of `phrases` ('|'-separated: "go to|head to|reach"), standing for
+  /// `syms`, in order.
+  void many(std::string_view phrases, std::initializer_list<Sym> syms) {
+    for_each_phrase(phrases, [&](std::string_view p) { add(p, syms); });
+  }
+  /// Adds each phrase of `phrases` ('|'-separated), standing for `s`.
+  void many(std::string_view phrases, Sym s) {
+    for_each_phrase(phrases, [&](std::string_view p) { add(p, {s}); });
   }
 };
 
