@@ -43,6 +43,7 @@
 #include <tandem/plan.hpp>
 
 #include "grid_world/trace_checker.hpp"
+#include "support/run_monitor.hpp"
 #include "tandem_grid/grid.hpp"
 #include "tandem_grid/render.hpp"
 #include "tandem_grid/scenario.hpp"
@@ -174,14 +175,6 @@ plan::Plan<Cell> plan_with(const plan::Planner<GridWorld>& planner, const From& 
   return {};
 }
 
-/// Did the trace's letters ever leave the task no way to be satisfied (automata::Monitor)?
-bool violates(const automata::Dfa& dfa, const SimulationResult& r) {
-  automata::Monitor m(dfa);
-  for (const auto& st : r.steps)
-    if (m.step(dfa.letter(st.props)) == automata::Verdict::violated) return true;
-  return false;
-}
-
 struct Run {
   bool planned = false, satisfied = false, violated = false, checked = true;
   double planned_makespan = 0, executed = 0, plan_ms = 0;
@@ -217,7 +210,7 @@ Run run_one(const Scenario& s, Strategy strategy, std::uint64_t seed, const Budg
   };
   const SimulationResult r = simulate(world, dfa, p, o);
   out.satisfied = r.satisfied;
-  out.violated = violates(dfa, r);
+  out.violated = testing::violates(dfa, r);
   out.executed = static_cast<double>(r.makespan);
   out.replans = r.replans;
   out.failure = r.failure;

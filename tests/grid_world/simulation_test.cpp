@@ -22,6 +22,7 @@
 #include <tandem/plan.hpp>
 
 #include "grid_world/trace_checker.hpp"
+#include "support/run_monitor.hpp"
 #include "tandem_grid/render.hpp"
 #include "tandem_grid/scenario.hpp"
 #include "tandem_grid/simulate.hpp"
@@ -115,14 +116,6 @@ plan::Plan<Cell> plan_with(const plan::Planner<GridWorld>& planner, const automa
   return {};
 }
 
-/// Did the trace's letters ever leave the task no way to be satisfied (automata::Monitor)?
-bool violates(const automata::Dfa& dfa, const SimulationResult& r) {
-  automata::Monitor m(dfa);
-  for (const auto& st : r.steps)
-    if (m.step(dfa.letter(st.props)) == automata::Verdict::violated) return true;
-  return false;
-}
-
 /// Runs `text` with a planner, disturbances and a greedy replanner; checks the outcome.
 struct Checked {
   bool planned = false;
@@ -153,7 +146,7 @@ Checked run_checked(const std::string& text, Strategy strategy, std::uint64_t se
   o.replan = [&](const plan::Situation<Cell>& si) { return planner.plan(si, plan::Greedy{}); };
   const SimulationResult r = simulate(world, dfa, p, o);
   c.satisfied = r.satisfied;
-  c.violated = violates(dfa, r);
+  c.violated = testing::violates(dfa, r);
   c.failure = r.failure;
   c.planned_makespan = p.makespan;
   c.makespan = static_cast<double>(r.makespan);
@@ -631,7 +624,7 @@ TEST_CASE("Simulation: a new command mid-run is conjoined and the team replans f
     for (const auto& x : r.steps[t].props) d_seen = d_seen || x == "d";
   CHECK(d_seen);
   const auto whole = automata::to_dfa(ltl::parse("F(a & F b) & F d"));
-  CHECK_FALSE(violates(whole, r));
+  CHECK_FALSE(testing::violates(whole, r));
 }
 
 TEST_CASE("Simulation: motion that cannot exist stops the run at once, naming who blocks whom",
@@ -651,7 +644,7 @@ TEST_CASE("Simulation: motion that cannot exist stops the run at once, naming wh
   const SimulationResult r = simulate(world, dfa, p);
   INFO(r.failure);
   CHECK_FALSE(r.satisfied);
-  CHECK_FALSE(violates(dfa, r));
+  CHECK_FALSE(testing::violates(dfa, r));
   CHECK_THAT(r.failure, Catch::Contains("cannot move on") &&
                             Catch::Contains("no solution exists") && Catch::Contains("r1") &&
                             Catch::Contains("human"));
