@@ -43,6 +43,7 @@
 #include <tandem/plan.hpp>
 
 #include "grid_world/trace_checker.hpp"
+#include "support/grid_regions.hpp"
 #include "support/run_monitor.hpp"
 #include "tandem_grid/grid.hpp"
 #include "tandem_grid/render.hpp"
@@ -100,16 +101,9 @@ std::unique_ptr<Scenario> make_scenario(const Grid& g, const Pattern& pat, std::
   auto place = [&](const std::string& name, int side) {
     for (int tries = 0; tries < 100000; ++tries) {
       const Cell c = g.cell(static_cast<std::size_t>(rng() % g.size()));
-      const Rect r{c.x, c.y, std::min(g.width() - 1, c.x + side - 1),
-                   std::min(g.height() - 1, c.y + side - 1)};
-      bool ok = comp[g.index(c)] != 0;
-      for (int y = r.y0 - 1; y <= r.y1 + 1 && ok; ++y)
-        for (int x = r.x0 - 1; x <= r.x1 + 1 && ok; ++x)
-          if (g.in_bounds(Cell{x, y})) ok = taken[g.index(Cell{x, y})] == 0;
-      if (!ok) continue;
-      for (int y = r.y0 - 1; y <= r.y1 + 1; ++y)
-        for (int x = r.x0 - 1; x <= r.x1 + 1; ++x)
-          if (g.in_bounds(Cell{x, y})) taken[g.index(Cell{x, y})] = 1;
+      const Rect r = testing::square_from(g, c, side);
+      if (comp[g.index(c)] == 0 || !testing::clear_around(g, r, taken)) continue;
+      testing::mark_around(g, r, taken);
       s->regions.push_back({name, {r}});
       return;
     }

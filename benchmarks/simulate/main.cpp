@@ -23,6 +23,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <random>
 #include <string>
 #include <sys/resource.h>
@@ -32,6 +33,7 @@
 #include <tandem/ltl/parse.hpp>
 #include <tandem/plan/planner.hpp>
 
+#include "support/grid_regions.hpp"
 #include "tandem_grid/grid.hpp"
 #include "tandem_grid/scenario.hpp"
 #include "tandem_grid/simulate.hpp"
@@ -59,21 +61,12 @@ Scenario make_scenario(const Grid& g, std::size_t robots, std::uint64_t seed) {
   s.grid = g;
   std::vector<std::uint8_t> taken(g.size(), 0);
   for (int k = 0; k < 8; ++k) {
-    while (true) {
-      const Cell c = g.cell(static_cast<std::size_t>(rng() % g.size()));
-      if (comp[g.index(c)] == 0) continue;
-      Rect r{std::max(0, c.x - 1), std::max(0, c.y - 1), std::min(g.width() - 1, c.x + 1),
-             std::min(g.height() - 1, c.y + 1)};
-      bool clash = false;
-      for (int y = r.y0; y <= r.y1; ++y)
-        for (int x = r.x0; x <= r.x1; ++x) clash = clash || taken[g.index(Cell{x, y})] != 0;
-      if (clash) continue;
-      for (int y = r.y0 - 1; y <= r.y1 + 1; ++y)
-        for (int x = r.x0 - 1; x <= r.x1 + 1; ++x)
-          if (g.in_bounds(Cell{x, y})) taken[g.index(Cell{x, y})] = 1;
-      s.regions.push_back({"a" + std::to_string(k), {r}});
-      break;
+    const std::optional<Rect> r = testing::random_region(g, comp, taken, rng);
+    if (!r) {
+      std::fprintf(stderr, "bench_simulate: no room for region a%d\n", k);
+      std::exit(2);
     }
+    s.regions.push_back({"a" + std::to_string(k), {*r}});
   }
   while (s.robots.size() < robots) {
     const Cell c = g.cell(static_cast<std::size_t>(rng() % g.size()));

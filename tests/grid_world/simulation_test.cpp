@@ -22,6 +22,7 @@
 #include <tandem/plan.hpp>
 
 #include "grid_world/trace_checker.hpp"
+#include "support/grid_regions.hpp"
 #include "support/run_monitor.hpp"
 #include "tandem_grid/render.hpp"
 #include "tandem_grid/scenario.hpp"
@@ -174,28 +175,6 @@ void check_every_strategy(const std::string& text) {
   }
 }
 
-/// A 3x3 (clipped) rectangle around a random free cell of the largest component, not
-/// overlapping `taken`.
-Rect random_region(const Grid& g, const std::vector<std::uint8_t>& component,
-                   std::vector<std::uint8_t>& taken, std::mt19937_64& rng) {
-  for (int tries = 0; tries < 10000; ++tries) {
-    const Cell c = g.cell(rng() % g.size());
-    if (component[g.index(c)] == 0) continue;
-    Rect r{std::max(0, c.x - 1), std::max(0, c.y - 1), std::min(g.width() - 1, c.x + 1),
-           std::min(g.height() - 1, c.y + 1)};
-    bool clash = false;
-    for (int y = r.y0; y <= r.y1; ++y)
-      for (int x = r.x0; x <= r.x1; ++x) clash = clash || taken[g.index(Cell{x, y})] != 0;
-    if (clash) continue;
-    for (int y = r.y0 - 1; y <= r.y1 + 1; ++y)
-      for (int x = r.x0 - 1; x <= r.x1 + 1; ++x)
-        if (g.in_bounds(Cell{x, y})) taken[g.index(Cell{x, y})] = 1;
-    return r;
-  }
-  FAIL("no room for a region");
-  return {};
-}
-
 }  // namespace
 
 TEST_CASE("Simulation: the paper's cleanup scenario runs collision-free and satisfies the task",
@@ -246,8 +225,11 @@ TEST_CASE("Simulation: seeded random maps and task patterns give valid, satisfyi
       const auto comp = largest_free_component(g);
       std::vector<std::uint8_t> taken(g.size(), 0);
       std::map<std::string, Rect> regions;
-      for (const char* r : {"a", "b", "c", "d", "desk_a", "shelf", "kitchen", "ws1", "ws2"})
-        regions[r] = random_region(g, comp, taken, rng);
+      for (const char* r : {"a", "b", "c", "d", "desk_a", "shelf", "kitchen", "ws1", "ws2"}) {
+        const std::optional<Rect> at = testing::random_region(g, comp, taken, rng);
+        REQUIRE(at);  // room for every region
+        regions[r] = *at;
+      }
       const std::map<std::string, std::pair<std::string, int>> tasks = {{"book", {"shelf", 2}},
                                                                         {"juice", {"kitchen", 3}},
                                                                         {"w1", {"ws1", 2}},
@@ -367,16 +349,9 @@ Layout random_layout(const Grid& g, const std::vector<std::string>& names, std::
     for (int tries = 0; tries < 20000; ++tries) {
       const Cell c = g.cell(rng() % g.size());
       const int side = 1 + static_cast<int>(rng() % 2);
-      Rect r{c.x, c.y, std::min(g.width() - 1, c.x + side - 1),
-             std::min(g.height() - 1, c.y + side - 1)};
-      bool ok = comp[g.index(c)] != 0;
-      for (int y = r.y0 - 1; y <= r.y1 + 1 && ok; ++y)
-        for (int x = r.x0 - 1; x <= r.x1 + 1 && ok; ++x)
-          if (g.in_bounds(Cell{x, y})) ok = taken[g.index(Cell{x, y})] == 0;
-      if (!ok) continue;
-      for (int y = r.y0 - 1; y <= r.y1 + 1; ++y)
-        for (int x = r.x0 - 1; x <= r.x1 + 1; ++x)
-          if (g.in_bounds(Cell{x, y})) taken[g.index(Cell{x, y})] = 1;
+      const Rect r = testing::square_from(g, c, side);
+      if (comp[g.index(c)] == 0 || !testing::clear_around(g, r, taken)) continue;
+      testing::mark_around(g, r, taken);
       out.regions[name] = r;
       break;
     }
