@@ -68,6 +68,20 @@ std::string scenario_text(const Grid& g, const std::map<std::string, Rect>& regi
   return boost::json::serialize(o);
 }
 
+/// The scenario's preference, as the planner reads it (none when the scenario has none).
+plan::Preferences preferences_of(const Scenario& s) {
+  if (!s.preference_formula) return {};
+  return plan::Preferences::from_formula(*s.preference_formula);
+}
+
+/// The independent trace checker's verdict on the run `r` of `s` ("" when it obeys the rules).
+std::string check_run(const Scenario& s, const SimulationResult& r) {
+  std::map<std::string, testing::TaskInfo> tasks;
+  for (const TaskSpec& t : s.tasks) tasks[t.name] = {t.region, t.duration};
+  return testing::check_trace(trace_json(s, r, ltl::to_string(*s.task_formula)),
+                              s.human ? s.human->name : "", tasks);
+}
+
 struct Outcome {
   bool planned = false;
   std::string plan_failure;
@@ -79,8 +93,7 @@ Outcome run_scenario(const std::string& text) {
   const Scenario s = parse_scenario(text);
   const GridWorld world(s);
   const automata::Dfa dfa = automata::to_dfa(*s.task_formula);
-  plan::Preferences prefs;
-  if (s.preference_formula) prefs = plan::Preferences::from_formula(*s.preference_formula);
+  const plan::Preferences prefs = preferences_of(s);
   plan::Planner planner(world);
   const plan::Plan<Cell> p = planner.plan(dfa, prefs, plan::Greedy{});
   Outcome out;
@@ -88,10 +101,7 @@ Outcome run_scenario(const std::string& text) {
   out.plan_failure = p.failure;
   if (!p) return out;
   out.run = simulate(world, dfa, p);
-  std::map<std::string, testing::TaskInfo> tasks;
-  for (const TaskSpec& t : s.tasks) tasks[t.name] = {t.region, t.duration};
-  const boost::json::value trace = trace_json(s, out.run, ltl::to_string(*s.task_formula));
-  out.check = testing::check_trace(trace, s.human ? s.human->name : "", tasks);
+  out.check = check_run(s, out.run);
   return out;
 }
 
@@ -132,8 +142,7 @@ Checked run_checked(const std::string& text, Strategy strategy, std::uint64_t se
   const Scenario s = parse_scenario(text);
   const GridWorld world(s);
   const automata::Dfa dfa = automata::to_dfa(*s.task_formula);
-  plan::Preferences prefs;
-  if (s.preference_formula) prefs = plan::Preferences::from_formula(*s.preference_formula);
+  const plan::Preferences prefs = preferences_of(s);
   plan::Planner planner(world);
   const auto p = plan_with(planner, dfa, prefs, strategy, seed);
   Checked c;
@@ -152,12 +161,7 @@ Checked run_checked(const std::string& text, Strategy strategy, std::uint64_t se
   c.planned_makespan = p.makespan;
   c.makespan = static_cast<double>(r.makespan);
   c.replans = r.replans;
-  if (r.satisfied) {
-    std::map<std::string, testing::TaskInfo> tasks;
-    for (const TaskSpec& t : s.tasks) tasks[t.name] = {t.region, t.duration};
-    c.check = testing::check_trace(trace_json(s, r, ltl::to_string(*s.task_formula)),
-                                   s.human ? s.human->name : "", tasks);
-  }
+  if (r.satisfied) c.check = check_run(s, r);
   return c;
 }
 
