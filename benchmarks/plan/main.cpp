@@ -45,6 +45,7 @@
 #include "grid_world/trace_checker.hpp"
 #include "support/grid_regions.hpp"
 #include "support/run_monitor.hpp"
+#include "support/timing.hpp"
 #include "tandem_grid/grid.hpp"
 #include "tandem_grid/render.hpp"
 #include "tandem_grid/scenario.hpp"
@@ -55,16 +56,6 @@ using namespace tandem;
 using namespace tandem::grid;
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
-
-double cpu_ms_since(std::clock_t c0) {
-  return 1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-}
 
 struct Pattern {
   const char* name;
@@ -185,9 +176,9 @@ Run run_one(const Scenario& s, Strategy strategy, std::uint64_t seed, const Budg
   const automata::Dfa dfa = automata::to_dfa(*s.task_formula);
   const plan::Planner planner(world);
   Run out;
-  const auto t0 = Clock::now();
+  const auto t0 = bench::Clock::now();
   const plan::Plan<Cell> p = plan_with(planner, dfa, strategy, seed, b);
-  out.plan_ms = ms_since(t0);
+  out.plan_ms = bench::ms_since(t0);
   out.planned = p.found;
   if (!p) {
     out.failure = p.failure;
@@ -256,7 +247,7 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--optimal-seconds")
       budgets.optimal_seconds = std::atof(argv[i + 1]);
   constexpr std::size_t random_seeds = 3;
-  const auto began = Clock::now();
+  const auto began = bench::Clock::now();
 
   // Claim 1.
   std::printf(
@@ -384,11 +375,11 @@ int main(int argc, char** argv) {
         worst_gap, worst_name.c_str(), sum_pgap / c, worst_pgap, sum_ggap / c,
         100.0 * (all_r - all_d) / all_r, proven_all, optimal_all, sum_drift / c, sum_d_planned / c);
   }
-  std::printf("(claim 1: %.0f s)\n\n", ms_since(began) / 1000.0);
+  std::printf("(claim 1: %.0f s)\n\n", bench::ms_since(began) / 1000.0);
   std::fflush(stdout);
 
   // Claim 2.
-  const auto began2 = Clock::now();
+  const auto began2 = bench::Clock::now();
   std::printf(
       "Claim 2: planning time of the default (plan::Anytime{}: budget %.0f ms wall, %zu plans; "
       "greedy's\nfirst plan is always completed) and of greedy, on 100x100 grids (15 %% "
@@ -430,19 +421,19 @@ int main(int argc, char** argv) {
       states = dfa.num_states();
       const GridWorld world(*s);
       const plan::Planner planner(world);
-      auto t0 = Clock::now();
+      auto t0 = bench::Clock::now();
       auto c0 = std::clock();
       const auto p = planner.plan(dfa, plan::Anytime{});
-      cold += ms_since(t0);
-      cold_cpu += cpu_ms_since(c0);
-      t0 = Clock::now();
+      cold += bench::ms_since(t0);
+      cold_cpu += bench::cpu_ms_since(c0);
+      t0 = bench::Clock::now();
       c0 = std::clock();
       const auto p2 = planner.plan(dfa, plan::Anytime{});
-      warm += ms_since(t0);
-      warm_cpu += cpu_ms_since(c0);
-      t0 = Clock::now();
+      warm += bench::ms_since(t0);
+      warm_cpu += bench::cpu_ms_since(c0);
+      t0 = bench::Clock::now();
       const auto pg = planner.plan(dfa, plan::Greedy{});
-      gwarm += ms_since(t0);
+      gwarm += bench::ms_since(t0);
       if (!p || !p2 || !pg) std::printf("  (no plan: %s)\n", p.failure.c_str());
       gm += pg.makespan;
       dm += p2.makespan;
@@ -453,10 +444,10 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   std::printf("(claim 2: %.0f s; goal: the default under 50 ms at 50 robots and 20 tasks)\n\n",
-              ms_since(began2) / 1000.0);
+              bench::ms_since(began2) / 1000.0);
 
   // Claim 3.
-  const auto began3 = Clock::now();
+  const auto began3 = bench::Clock::now();
   const plan::Disturbances model = plan::Disturbances::parse_delays("0.05:5");
   std::printf(
       "Claim 3: violations under delays: the %zu instances of claim 1, every planner, delays "
@@ -485,10 +476,10 @@ int main(int argc, char** argv) {
   }
   for (const auto& s : stops) std::printf("  stopped: %s\n", s.c_str());
   std::printf("violations: %zu of %zu runs (goal 0); %.0f s\n\n", total.violations, total.runs,
-              ms_since(began3) / 1000.0);
+              bench::ms_since(began3) / 1000.0);
 
   // Claim 4.
-  const auto began4 = Clock::now();
+  const auto began4 = bench::Clock::now();
   std::printf(
       "Claim 4: soak, %zu seeded scenarios (20-40 cells square, 6-14 %% obstacles, 1-5 robots, a "
       "human in a third),\neight task shapes, every planner in turn; disturbances drawn per run: "
@@ -539,7 +530,7 @@ int main(int argc, char** argv) {
   std::printf("%6zu %9zu %9zu %8zu %10zu %10zu %8zu\n", soak.runs, soak.unplanned, soak.satisfied,
               soak.stopped, soak.violations, soak.bad_traces, soak.replans);
   for (const auto& s : soak_stops) std::printf("  %s\n", s.c_str());
-  std::printf("(claim 4: %.0f s; all: %.0f s)\n", ms_since(began4) / 1000.0,
-              ms_since(began) / 1000.0);
+  std::printf("(claim 4: %.0f s; all: %.0f s)\n", bench::ms_since(began4) / 1000.0,
+              bench::ms_since(began) / 1000.0);
   return total.violations + soak.violations == 0 ? 0 : 1;
 }

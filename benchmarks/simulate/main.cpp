@@ -34,6 +34,7 @@
 #include <tandem/plan/planner.hpp>
 
 #include "support/grid_regions.hpp"
+#include "support/timing.hpp"
 #include "tandem_grid/grid.hpp"
 #include "tandem_grid/scenario.hpp"
 #include "tandem_grid/simulate.hpp"
@@ -43,12 +44,6 @@ using namespace tandem;
 using namespace tandem::grid;
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
 
 /// A scenario on `g`: 8 regions and `robots` robots at seeded random free cells of the
 /// largest component.
@@ -107,7 +102,7 @@ double peak_mib() {
 /// Issue 14's memory row: an open `side` x `side` map, a visit of two far places with two
 /// robots, planned and simulated.
 void memory_row(int side, bool closed) {
-  const auto t0 = Clock::now();
+  const auto t0 = bench::Clock::now();
   Scenario s;
   s.source = "bench";
   s.map = "generated";
@@ -129,7 +124,7 @@ void memory_row(int side, bool closed) {
   const automata::Dfa dfa = automata::to_dfa(*s.task_formula);
   plan::Planner planner(world);
   const plan::Plan<Cell> p = planner.plan(dfa, plan::Greedy{});
-  const double pm = ms_since(t0);
+  const double pm = bench::ms_since(t0);
   const double plan_peak = peak_mib();
   SimulationResult r;
   if (p) r = simulate(world, dfa, p);
@@ -139,8 +134,8 @@ void memory_row(int side, bool closed) {
   std::printf("%-24s %6d %8s %10zu %10.1f %10.1f %10.1f %10.1f   (obstacle bits: %.1f MiB)\n",
               (std::to_string(side) + "x" + std::to_string(side) + (closed ? " closed c" : " open"))
                   .c_str(),
-              2, ok ? "1/1" : "0/1", ok ? r.makespan : std::size_t{0}, pm, ms_since(t0), plan_peak,
-              peak_mib(), static_cast<double>(s.grid.memory_bytes()) / 1048576.0);
+              2, ok ? "1/1" : "0/1", ok ? r.makespan : std::size_t{0}, pm, bench::ms_since(t0),
+              plan_peak, peak_mib(), static_cast<double>(s.grid.memory_bytes()) / 1048576.0);
   if (!ok) std::printf("  failed: %s\n", p ? r.failure.c_str() : p.failure.c_str());
   std::printf("\n");
   std::fflush(stdout);
@@ -195,22 +190,22 @@ int main(int argc, char** argv) {
       std::size_t ok = 0;
       double makespan = 0, soc = 0, plan_ms = 0, motion_ms = 0, total_ms = 0, max_ms = 0;
       for (std::size_t k = 0; k < kind.grids.size(); ++k) {
-        const auto t0 = Clock::now();
+        const auto t0 = bench::Clock::now();
         const Scenario s = make_scenario(kind.grids[k], robots, 1000 * (k + 1) + robots);
         const GridWorld world(s);
         const automata::Dfa dfa = automata::to_dfa(*s.task_formula);
         plan::Planner planner(world);
-        const auto t1 = Clock::now();
+        const auto t1 = bench::Clock::now();
         const plan::Plan<Cell> p = planner.plan(dfa, plan::Greedy{});
-        const double pm = ms_since(t1);
+        const double pm = bench::ms_since(t1);
         SimulationResult r;
         double mm = 0;
         if (p) {
-          const auto t2 = Clock::now();
+          const auto t2 = bench::Clock::now();
           r = simulate(world, dfa, p);
-          mm = ms_since(t2);
+          mm = bench::ms_since(t2);
         }
-        const double all = ms_since(t0);
+        const double all = bench::ms_since(t0);
         if (p && r.satisfied && valid(s.grid, r)) {
           ++ok;
           makespan += static_cast<double>(r.makespan);
