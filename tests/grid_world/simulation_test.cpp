@@ -22,6 +22,8 @@
 #include <tandem/plan.hpp>
 
 #include "grid_world/trace_checker.hpp"
+#include "support/grid_regions.hpp"
+#include "support/run_monitor.hpp"
 #include "tandem_grid/render.hpp"
 #include "tandem_grid/scenario.hpp"
 #include "tandem_grid/simulate.hpp"
@@ -68,6 +70,20 @@ std::string scenario_text(const Grid& g, const std::map<std::string, Rect>& regi
   return boost::json::serialize(o);
 }
 
+/// The scenario's preference, as the planner reads it (none when the scenario has none).
+plan::Preferences preferences_of(const Scenario& s) {
+  if (!s.preference_formula) return {};
+  return plan::Preferences::from_formula(*s.preference_formula);
+}
+
+/// The independent trace checker's verdict on the run `r` of `s` ("" when it obeys the rules).
+std::string check_run(const Scenario& s, const SimulationResult& r) {
+  std::map<std::string, testing::TaskInfo> tasks;
+  for (const TaskSpec& t : s.tasks) tasks[t.name] = {t.region, t.duration};
+  return testing::check_trace(trace_json(s, r, ltl::to_string(*s.task_formula)),
+                              s.human ? s.human->name : "", tasks);
+}
+
 struct Outcome {
   bool planned = false;
   std::string plan_failure;
@@ -79,8 +95,7 @@ Outcome run_scenario(const std::string& text) {
   const Scenario s = parse_scenario(text);
   const GridWorld world(s);
   const automata::Dfa dfa = automata::to_dfa(*s.task_formula);
-  plan::Preferences prefs;
-  if (s.preference_formula) prefs = plan::Preferences::from_formula(*s.preference_formula);
+  const plan::Preferences prefs = preferences_of(s);
   plan::Planner planner(world);
   const plan::Plan<Cell> p = planner.plan(dfa, prefs, plan::Greedy{});
   Outcome out;
@@ -88,10 +103,7 @@ Outcome run_scenario(const std::string& text) {
   out.plan_failure = p.failure;
   if (!p) return out;
   out.run = simulate(world, dfa, p);
-  std::map<std::string, testing::TaskInfo> tasks;
-  for (const TaskSpec& t : s.tasks) tasks[t.name] = {t.region, t.duration};
-  const boost::json::value trace = trace_json(s, out.run, ltl::to_string(*s.task_formula));
-  out.check = testing::check_trace(trace, s.human ? s.human->name : "", tasks);
+  out.check = check_run(s, out.run);
   return out;
 }
 
@@ -117,14 +129,6 @@ plan::Plan<Cell> plan_with(const plan::Planner<GridWorld>& planner, const automa
   return {};
 }
 
-/// Did the trace's letters ever leave the task no way to be satisfied (automata::Monitor)?
-bool violates(const automata::Dfa& dfa, const SimulationResult& r) {
-  automata::Monitor m(dfa);
-  for (const auto& st : r.steps)
-    if (m.step(dfa.letter(st.props)) == automata::Verdict::violated) return true;
-  return false;
-}
-
 /// Runs `text` with a planner, disturbances and a greedy replanner; checks the outcome.
 struct Checked {
   bool planned = false;
@@ -140,8 +144,7 @@ Checked run_checked(const std::string& text, Strategy strategy, std::uint64_t se
   const Scenario s = parse_scenario(text);
   const GridWorld world(s);
   const automata::Dfa dfa = automata::to_dfa(*s.task_formula);
-  plan::Preferences prefs;
-  if (s.preference_formula) prefs = plan::Preferences::from_formula(*s.preference_formula);
+  const plan::Preferences prefs = preferences_of(s);
   plan::Planner planner(world);
   const auto p = plan_with(planner, dfa, prefs, strategy, seed);
   Checked c;
@@ -155,17 +158,12 @@ Checked run_checked(const std::string& text, Strategy strategy, std::uint64_t se
   o.replan = [&](const plan::Situation<Cell>& si) { return planner.plan(si, plan::Greedy{}); };
   const SimulationResult r = simulate(world, dfa, p, o);
   c.satisfied = r.satisfied;
-  c.violated = violates(dfa, r);
+  c.violated = testing::violates(dfa, r);
   c.failure = r.failure;
   c.planned_makespan = p.makespan;
   c.makespan = static_cast<double>(r.makespan);
   c.replans = r.replans;
-  if (r.satisfied) {
-    std::map<std::string, testing::TaskInfo> tasks;
-    for (const TaskSpec& t : s.tasks) tasks[t.name] = {t.region, t.duration};
-    c.check = testing::check_trace(trace_json(s, r, ltl::to_string(*s.task_formula)),
-                                   s.human ? s.human->name : "", tasks);
-  }
+  if (r.satisfied) c.check = check_run(s, r);
   return c;
 }
 
@@ -181,28 +179,6 @@ void check_every_strategy(const std::string& text) {
     CHECK(c.check == "");
     CHECK(c.makespan <= c.planned_makespan + 4);
   }
-}
-
-/// A 3x3 (clipped) rectangle around a random free cell of the largest component, not
-/// overlapping `taken`.
-Rect random_region(const Grid& g, const std::vector<std::uint8_t>& component,
-                   std::vector<std::uint8_t>& taken, std::mt19937_64& rng) {
-  for (int tries = 0; tries < 10000; ++tries) {
-    const Cell c = g.cell(rng() % g.size());
-    if (component[g.index(c)] == 0) continue;
-    Rect r{std::max(0, c.x - 1), std::max(0, c.y - 1), std::min(g.width() - 1, c.x + 1),
-           std::min(g.height() - 1, c.y + 1)};
-    bool clash = false;
-    for (int y = r.y0; y <= r.y1; ++y)
-      for (int x = r.x0; x <= r.x1; ++x) clash = clash || taken[g.index(Cell{x, y})] != 0;
-    if (clash) continue;
-    for (int y = r.y0 - 1; y <= r.y1 + 1; ++y)
-      for (int x = r.x0 - 1; x <= r.x1 + 1; ++x)
-        if (g.in_bounds(Cell{x, y})) taken[g.index(Cell{x, y})] = 1;
-    return r;
-  }
-  FAIL("no room for a region");
-  return {};
 }
 
 }  // namespace
@@ -255,8 +231,11 @@ TEST_CASE("Simulation: seeded random maps and task patterns give valid, satisfyi
       const auto comp = largest_free_component(g);
       std::vector<std::uint8_t> taken(g.size(), 0);
       std::map<std::string, Rect> regions;
-      for (const char* r : {"a", "b", "c", "d", "desk_a", "shelf", "kitchen", "ws1", "ws2"})
-        regions[r] = random_region(g, comp, taken, rng);
+      for (const char* r : {"a", "b", "c", "d", "desk_a", "shelf", "kitchen", "ws1", "ws2"}) {
+        const std::optional<Rect> at = testing::random_region(g, comp, taken, rng);
+        REQUIRE(at);  // room for every region
+        regions[r] = *at;
+      }
       const std::map<std::string, std::pair<std::string, int>> tasks = {{"book", {"shelf", 2}},
                                                                         {"juice", {"kitchen", 3}},
                                                                         {"w1", {"ws1", 2}},
@@ -376,16 +355,9 @@ Layout random_layout(const Grid& g, const std::vector<std::string>& names, std::
     for (int tries = 0; tries < 20000; ++tries) {
       const Cell c = g.cell(rng() % g.size());
       const int side = 1 + static_cast<int>(rng() % 2);
-      Rect r{c.x, c.y, std::min(g.width() - 1, c.x + side - 1),
-             std::min(g.height() - 1, c.y + side - 1)};
-      bool ok = comp[g.index(c)] != 0;
-      for (int y = r.y0 - 1; y <= r.y1 + 1 && ok; ++y)
-        for (int x = r.x0 - 1; x <= r.x1 + 1 && ok; ++x)
-          if (g.in_bounds(Cell{x, y})) ok = taken[g.index(Cell{x, y})] == 0;
-      if (!ok) continue;
-      for (int y = r.y0 - 1; y <= r.y1 + 1; ++y)
-        for (int x = r.x0 - 1; x <= r.x1 + 1; ++x)
-          if (g.in_bounds(Cell{x, y})) taken[g.index(Cell{x, y})] = 1;
+      const Rect r = testing::square_from(g, c, side);
+      if (comp[g.index(c)] == 0 || !testing::clear_around(g, r, taken)) continue;
+      testing::mark_around(g, r, taken);
       out.regions[name] = r;
       break;
     }
@@ -633,7 +605,7 @@ TEST_CASE("Simulation: a new command mid-run is conjoined and the team replans f
     for (const auto& x : r.steps[t].props) d_seen = d_seen || x == "d";
   CHECK(d_seen);
   const auto whole = automata::to_dfa(ltl::parse("F(a & F b) & F d"));
-  CHECK_FALSE(violates(whole, r));
+  CHECK_FALSE(testing::violates(whole, r));
 }
 
 TEST_CASE("Simulation: motion that cannot exist stops the run at once, naming who blocks whom",
@@ -653,7 +625,7 @@ TEST_CASE("Simulation: motion that cannot exist stops the run at once, naming wh
   const SimulationResult r = simulate(world, dfa, p);
   INFO(r.failure);
   CHECK_FALSE(r.satisfied);
-  CHECK_FALSE(violates(dfa, r));
+  CHECK_FALSE(testing::violates(dfa, r));
   CHECK_THAT(r.failure, Catch::Contains("cannot move on") &&
                             Catch::Contains("no solution exists") && Catch::Contains("r1") &&
                             Catch::Contains("human"));
