@@ -209,6 +209,15 @@ const std::vector<Row> rule_rows = {
     {"help: I need help with T", "I need help with the laundry", "laundry"},
     {"help: I need help with T (the tasks just named)", "the laundry, I need help", "laundry"},
     {"help: you help me with T", "could you help me with the dishes", "dishes"},
+    {"item: <verb> <task>", "please water my plants", "water_plants"},
+    {"hand over: do T (an imperative)", "take care of the laundry for me", "laundry"},
+    {"item: rooms <numbers> (the verb of a task said beside)",
+     "let's split the mopping: rooms 1 and 3 are mine, rooms 2 and 4 are yours",
+     "!mop_room1 & mop_room2 & !mop_room3 & mop_room4"},
+    {"topic: split the <verb>ing",
+     "split the vacuuming with me: I'll do the first two rooms, you do the last two",
+     "!vacuum_room1 & !vacuum_room2 & vacuum_room3 & vacuum_room4"},
+    {"claim: leave T to me", "leave the dishes for me", "!dishes"},
 };
 
 /// A rule's name without the elliptic variant's suffix.
@@ -225,8 +234,28 @@ bool uses(const tandem::nl::grammar::PreferenceReading& r, const std::string& ru
   return false;
 }
 
-/// The sentences of preference_constructions.tsv the grammar reads right (of 124).
-constexpr int constructions_right = 123;
+/// A sentence of a scored set, read over a vocabulary: right, wrong (worse than a refusal)
+/// or refused, and what was read.
+enum class Verdict { right, wrong, refused };
+struct Scored {
+  Verdict verdict;
+  std::string got;
+};
+
+Scored score(const std::string& text, const Vocabulary& v, const std::string& gold) {
+  try {
+    const Formula x = preference(text, v);
+    return {same(x, f(gold)) ? Verdict::right : Verdict::wrong, tandem::ltl::to_string(x)};
+  } catch (const TranslationError& e) {
+    return {Verdict::refused, std::string("(refused) ") + e.what()};
+  }
+}
+
+/// The sentences of preference_constructions.tsv the grammar reads right (of 244).
+constexpr int constructions_right = 236;
+
+/// The sentences of review2_preferences_dev.tsv the grammar reads right (of 75).
+constexpr int review2_right = 75;
 
 }  // namespace
 
@@ -261,6 +290,32 @@ TEST_CASE("Preference grammar: polarity follows who does the task, never the wor
   CHECK(preference("Mopping room 4 is not my job, so you robots need to do it.") == f("mop_room4"));
   CHECK(preference("I don't want to do the laundry") == f("laundry"));
   CHECK(preference("I want to do the laundry") == f("!laundry"));
+}
+
+TEST_CASE("Preference grammar: the second review's constructions", "[nl][pref]") {
+  // "the bins" of a world with a place named bins: in a preference, the task of the trash
+  // (a preference says who does a task, never a place).
+  const Vocabulary with_bins(std::vector<std::string>{"bins", "trash", "dishes"});
+  CHECK(preference("I'll do the bins.", with_bins) == f("!trash"));
+  CHECK(preference("Robots, please handle the bins.", with_bins) == f("trash"));
+  // "for me", "with me": the person a favour is for is no subject.
+  CHECK(preference("Mop rooms 1, 2 and 3 for me, except room 2, I'll do that one.") ==
+        f("mop_room1 & !mop_room2 & mop_room3"));
+  // An imperative has no subject before it: "i do all of them" is the person's.
+  CHECK(preference("Take care of all the vacuuming except room 1, which I'll do.") ==
+        f("!vacuum_room1 & vacuum_room2 & vacuum_room3 & vacuum_room4"));
+  // After "but", some of the list before turned round are its exception; all of it, or a
+  // task not in it, is still given both ways.
+  CHECK(preference("You handle the trash, the laundry and the dishes, but leave the dishes to "
+                   "me.") == f("trash & laundry & !dishes"));
+  CHECK_THROWS_WITH(preference("You handle the trash and the dishes, but leave the trash and "
+                               "the dishes to me."),
+                    Catch::Contains("both"));
+  CHECK_THROWS_WITH(preference("I'll do the dishes, but you do the dishes"),
+                    Catch::Contains("both"));
+  // "the first two", "the last two" of the tasks a split names.
+  CHECK(preference("Let's share the mopping: I'll take the first one, you do the last three.") ==
+        f("!mop_room1 & mop_room2 & mop_room3 & mop_room4"));
 }
 
 TEST_CASE("Preference grammar: exceptions over a list and quantifiers over the vocabulary",
@@ -326,11 +381,11 @@ TEST_CASE("Preference grammar: bad input is refused with the word and its column
   // A task named and nothing said of who does it.
   CHECK_THROWS_WITH(preference("the dishes"),
                     Catch::Contains("who") && Catch::Contains("column 1"));
-  // A place where a task should be: "the bins" of a world with a place named bins is not the
-  // task of taking the trash out (the independent review's "I'll do the bins" gave !bins).
-  CHECK_THROWS_WITH(preference("I'll do the bins.",
-                               Vocabulary(std::vector<std::string>{"bins", "trash", "dishes"})),
-                    Catch::Contains("'bins' is a place, not a task"));
+  // A place where a task should be: "the kitchen" of a world whose kitchen has no task of
+  // its own is where the person is, not what they do (never `!kitchen`).
+  CHECK_THROWS_WITH(preference("I'll do the kitchen.",
+                               Vocabulary(std::vector<std::string>{"kitchen", "trash", "dishes"})),
+                    Catch::Contains("task"));
   CHECK_THROWS_AS(preference("G !dishes"), TranslationError);
   CHECK_THROWS_AS(preference(""), TranslationError);
   CHECK_THROWS_AS(preference(std::string(3000, 'a')), TranslationError);
@@ -357,7 +412,8 @@ TEST_CASE("Preference grammar: the constructions set, scored by meaning",
           "[nl][pref][constructions]") {
   // tests/nl/data/preference_constructions.tsv: sentences written for this test, per
   // construction (claiming, handing over, asking for help, refusing, exceptions over a list,
-  // split halves, polarity by who does the task); a refusal counts as wrong.
+  // split halves, polarity by who does the task, "let me", negation, lists, chatty framing,
+  // typos); a wrong answer fails, a refusal counts against the floor.
   namespace household = tandem::testing::detail::household;
   const std::string dir = TANDEM_TEST_DATA;
   const auto worlds = tandem::testing::read_household_worlds(dir + "/household_worlds.tsv");
@@ -368,7 +424,7 @@ TEST_CASE("Preference grammar: the constructions set, scored by meaning",
   for (const char* w : {"H", "F", "G"})
     vocab.emplace(w, Vocabulary::from_names(tandem::testing::world_names(*worlds, w)));
   std::map<std::string, std::pair<int, int>> by;  // construction: right, rows
-  int right = 0, rows = 0;
+  int right = 0, wrong = 0, rows = 0;
   for (const auto& [number, line] : *lines) {
     const auto cols = household::split(line, '\t');
     INFO("preference_constructions.tsv:" << number << ": " << line);
@@ -376,20 +432,13 @@ TEST_CASE("Preference grammar: the constructions set, scored by meaning",
     REQUIRE(vocab.count(cols[1]) == 1);
     ++rows;
     ++by[cols[0]].second;
-    std::string got;
-    bool ok = false;
-    try {
-      const Formula x = preference(cols[2], vocab.at(cols[1]));
-      got = tandem::ltl::to_string(x);
-      ok = same(x, f(cols[3]));
-    } catch (const TranslationError& e) {
-      got = std::string("(refused) ") + e.what();
-    }
-    if (ok) {
+    const Scored r = score(cols[2], vocab.at(cols[1]), cols[3]);
+    if (r.verdict == Verdict::right) {
       ++right;
       ++by[cols[0]].first;
     } else {
-      WARN("wrong: " << cols[2] << "\n  got  " << got << "\n  want " << cols[3]);
+      wrong += r.verdict == Verdict::wrong ? 1 : 0;
+      WARN("not right: " << cols[2] << "\n  got  " << r.got << "\n  want " << cols[3]);
     }
   }
   std::string summary;
@@ -397,8 +446,43 @@ TEST_CASE("Preference grammar: the constructions set, scored by meaning",
     summary += c + " " + std::to_string(n.first) + "/" + std::to_string(n.second) + ", ";
   WARN("constructions set: " << summary << "all " << right << "/" << rows);
   CHECK(rows >= 60);
-  // What the grammar reads today (a regression fails here).
+  // No wrong answer, and what the grammar reads today (a regression fails here).
+  CHECK(wrong == 0);
   CHECK(right >= constructions_right);
+}
+
+TEST_CASE("Preference grammar: the second review's preferences, scored by meaning",
+          "[nl][pref][review2]") {
+  // tests/nl/data/review2_preferences_dev.tsv: an independent writer's 75 preferences over
+  // the demo world (world H), development data since the review. A wrong answer is worse
+  // than a refusal: none is allowed; the refusals count against the floor.
+  namespace household = tandem::testing::detail::household;
+  const std::string dir = TANDEM_TEST_DATA;
+  const auto worlds = tandem::testing::read_household_worlds(dir + "/household_worlds.tsv");
+  REQUIRE(worlds);
+  const auto lines = household::data_lines(dir + "/review2_preferences_dev.tsv");
+  REQUIRE(lines);
+  const Vocabulary vocab = Vocabulary::from_names(tandem::testing::world_names(*worlds, "H"));
+  int right = 0, wrong = 0, refused = 0;
+  for (const auto& [number, line] : *lines) {
+    const auto cols = household::split(line, '\t');
+    INFO("review2_preferences_dev.tsv:" << number << ": " << line);
+    REQUIRE(cols.size() == 2);
+    const Scored r = score(cols[0], vocab, cols[1]);
+    right += r.verdict == Verdict::right ? 1 : 0;
+    refused += r.verdict == Verdict::refused ? 1 : 0;
+    if (r.verdict == Verdict::wrong) {
+      ++wrong;
+      FAIL_CHECK("wrong: got " << r.got << ", want " << cols[1]);
+    } else if (r.verdict == Verdict::refused) {
+      WARN(r.got);
+    }
+  }
+  WARN("review2 preferences: " << right << " right, " << wrong << " wrong, " << refused
+                               << " refused of " << lines->size());
+  CHECK(lines->size() == 75);
+  CHECK(wrong == 0);
+  CHECK(right >= review2_right);
 }
 
 TEST_CASE("Preference grammar: the lexer keeps every word of the preference lexicon as it is",

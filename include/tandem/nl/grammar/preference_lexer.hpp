@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include <tandem/nl/detail/household_lexicon.hpp>
 #include <tandem/nl/detail/offline_text.hpp>
 #include <tandem/nl/grammar/chart.hpp>
 #include <tandem/nl/grammar/preference_lexicon.hpp>
@@ -34,6 +35,7 @@ struct TaskItem {
   bool quantified = false;          ///< named: every one of `names` ("all the mopping")
   std::vector<std::string> places;  ///< place: the places
   int count = -1;                   ///< reference: "those two": 2
+  bool first = false;               ///< reference: "the first two": from the first named
   bool verbal = false;              ///< said as a verb phrase ("mop room 2")
   bool negated = false;             ///< reference: "neither": the clause turned round
   std::vector<std::string> verbs;   ///< reference: its verb ("mop it": the mopping of its place)
@@ -44,6 +46,8 @@ struct TaskItem {
 struct Clause {
   std::optional<bool> robot;
   bool elliptic = false;  ///< the tasks are the ones just named
+  bool contrast = false;  ///< after "but": may take tasks of the list before as an exception
+  bool relative = false;  ///< after "which": about the tasks just named
   bool likewise = false;  ///< the clause before again at the places of `tasks` (one place item)
   std::vector<TaskItem> tasks;
   std::vector<TaskItem> except;
@@ -59,6 +63,8 @@ struct PValue {
   std::vector<int> numbers;
   std::string text;  ///< a terminal's lemma or name
   int count = -1;
+  bool first = false;     ///< a reference's count is of the first tasks named
+  bool contrast = false;  ///< a boundary of clauses that contrasts them ("but")
   bool verbal = false;
   std::size_t word = 0;
   std::optional<std::pair<std::string, std::size_t>> error;  ///< a refusal and its word
@@ -87,6 +93,19 @@ inline bool verb_first(std::string_view w) {
       "do",   "take", "wash", "clean", "empty", "fold", "make", "give", "bring", "feed",   "water",
       "iron", "mow",  "cut",  "rake",  "sweep", "hose", "deal", "put",  "load",  "unload", "tidy"};
   return std::find(std::begin(verbs), std::end(verbs), w) != std::end(verbs);
+}
+
+/// The task of `vocabulary` whose thing `noun` names ("bins" of taking the trash out), or
+/// empty. The vocabulary gives a phrase that a place's name spells to the place ("the bins"
+/// is the place `bins`); a preference says who does a task, never a place, so there the
+/// phrase is the task too.
+inline std::string task_of_thing_noun(std::string_view noun, const Vocabulary& vocabulary) {
+  for (const auto& thing : detail::household::task_things)
+    for (auto n : detail::vocabulary::alternatives(thing.nouns))
+      if (n == noun)
+        for (const auto& e : vocabulary.entries())
+          if (e.kind == EntryKind::task && e.place.empty() && e.thing == thing.lemma) return e.name;
+  return {};
 }
 
 inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
@@ -120,10 +139,15 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
           names.push_back(value.text);
         break;
       }
-      case Term::place:
+      case Term::place: {
         lx.place[edge.from] = true;
         add(edge.from, edge.to, PTerm::place, v);
+        const std::string task = task_of_thing_noun(lx.words[edge.to - 1].text, vocabulary);
+        if (task.empty()) break;
+        auto& names = task_spans[{edge.from, edge.to}];
+        if (std::find(names.begin(), names.end(), task) == names.end()) names.push_back(task);
         break;
+      }
       case Term::task_verb:
         lx.task_verb[edge.from] = true;
         v.verbal = lx.words[edge.from].text.size() < 4 ||
@@ -223,6 +247,8 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
       PValue v;
       v.text = std::string(w->phrase);
       v.count = w->count;
+      v.first = w->first;
+      v.contrast = w->contrast;
       add(i, i + ws.size(), w->term, std::move(v));
       for (std::size_t k = i; k < i + ws.size(); ++k) {
         lx.unknown[k] = false;
@@ -244,14 +270,22 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
           in_filler[k] = true;
         }
   }
+  // The person named as the one a favour is for ("mop room 1 for me") is no subject: the
+  // "me" of a "for me" is read as part of it only.
+  std::vector<bool> in_for_me(n, false);
+  for (const auto& e : lx.edges)
+    if (e.term == static_cast<int>(PTerm::for_me))
+      for (std::size_t k = e.from; k < e.to; ++k) in_for_me[k] = true;
   {
     std::vector<LexEdge> edges;
     std::vector<PValue> values;
     for (std::size_t e = 0; e < lx.edges.size(); ++e) {
-      bool inside = true;
-      for (std::size_t k = lx.edges[e].from; k < lx.edges[e].to; ++k)
+      bool inside = true, for_me = true;
+      for (std::size_t k = lx.edges[e].from; k < lx.edges[e].to; ++k) {
         inside = inside && in_filler[k];
-      if (inside) continue;
+        for_me = for_me && in_for_me[k];
+      }
+      if (inside || (for_me && lx.edges[e].term == static_cast<int>(PTerm::me))) continue;
       edges.push_back(lx.edges[e]);
       values.push_back(std::move(lx.values[e]));
     }

@@ -38,7 +38,7 @@ enum class PTerm : std::uint8_t {
   you,         ///< you, the robots, a robot, one of you, any of you
   nobody,      ///< no robot, none of you, neither of you
   mine,        ///< mine, my job, my own task, on me
-  for_me,      ///< for me (a favour asked: "could you do it for me")
+  for_me,      ///< for me, with me (a favour asked: "could you do it for me"; no subject)
   yours,       ///< yours, your job, for you, down to you, falls to you, the robots' job
   be,          ///< is, are, am, will be
   do_,         ///< do, handle, take care of, deal with, take, take on, claim, focus on
@@ -72,6 +72,7 @@ enum class PTerm : std::uint8_t {
   let_you,     ///< let you, allow you, let the robots (the person lets the robots do a task)
   likewise,    ///< likewise, the same for, same goes for (a clause again at other places)
   no_way,      ///< no way, no chance, not a chance (a refusal put first: "no way am I ...")
+  split,       ///< split, share, divide up (the tasks of a verb, divided by the clauses after)
   count_,      ///< number of terms
 };
 
@@ -79,7 +80,9 @@ enum class PTerm : std::uint8_t {
 struct PreferenceWord {
   std::string_view phrase;  ///< lower-case words, separated by one space
   PTerm term;
-  int count = -1;  ///< a reference's number ("those two": 2), or -1
+  int count = -1;         ///< a reference's number ("those two": 2), or -1
+  bool first = false;     ///< a reference to the first `count` tasks named ("the first two")
+  bool contrast = false;  ///< a boundary that turns what follows against what came before
 };
 
 // clang-format off
@@ -99,9 +102,10 @@ inline constexpr PreferenceWord preference_words[] = {
     {"on me", PTerm::mine}, {"my department", PTerm::mine}, {"ours", PTerm::mine},
     {"our job", PTerm::mine}, {"all mine", PTerm::mine}, {"mine to do", PTerm::mine},
     {"my job to do", PTerm::mine}, {"my own thing", PTerm::mine},
-    {"for me", PTerm::for_me}, {"for us", PTerm::for_me},
+    {"for me", PTerm::for_me}, {"for us", PTerm::for_me}, {"with me", PTerm::for_me},
+    {"with us", PTerm::for_me},
     // The robots.
-    {"you", PTerm::you}, {"u", PTerm::you}, {"ya", PTerm::you}, {"you robots", PTerm::you},
+    {"you", PTerm::you}, {"u", PTerm::you}, {"ur", PTerm::you}, {"ya", PTerm::you}, {"you robots", PTerm::you},
     {"u robots", PTerm::you}, {"robots", PTerm::you}, {"robot", PTerm::you},
     {"the robots", PTerm::you}, {"the robot", PTerm::you}, {"a robot", PTerm::you},
     {"one of you", PTerm::you}, {"one of u", PTerm::you}, {"one of you robots", PTerm::you},
@@ -294,6 +298,9 @@ inline constexpr PreferenceWord preference_words[] = {
     {"all three", PTerm::reference, 3}, {"all three of them", PTerm::reference, 3},
     {"those four", PTerm::reference, 4}, {"all four", PTerm::reference, 4},
     {"all four of them", PTerm::reference, 4},
+    {"the last two", PTerm::reference, 2}, {"the last three", PTerm::reference, 3},
+    {"the last one", PTerm::reference, 1}, {"the first two", PTerm::reference, 2, true},
+    {"the first three", PTerm::reference, 3, true}, {"the first one", PTerm::reference, 1, true},
     {"everything", PTerm::everything}, {"all", PTerm::everything},
     {"the lot", PTerm::everything}, {"all the tasks", PTerm::everything},
     {"every task", PTerm::everything}, {"all tasks", PTerm::everything},
@@ -317,20 +324,24 @@ inline constexpr PreferenceWord preference_words[] = {
     {"besides", PTerm::except}, {"excluding", PTerm::except}, {"save for", PTerm::except},
     {"with the exception of", PTerm::except}, {"not including", PTerm::except},
     {"but", PTerm::except}, {"except that", PTerm::except},
-    {"but", PTerm::conj}, {"so", PTerm::conj}, {"because", PTerm::conj}, {"as", PTerm::conj},
-    {"though", PTerm::conj}, {"although", PTerm::conj}, {"while", PTerm::conj},
+    {"but", PTerm::conj, -1, false, true}, {"so", PTerm::conj}, {"because", PTerm::conj}, {"as", PTerm::conj},
+    {"though", PTerm::conj, -1, false, true}, {"although", PTerm::conj, -1, false, true}, {"while", PTerm::conj},
     {"whereas", PTerm::conj}, {"since", PTerm::conj}, {"and so", PTerm::conj},
-    {"then", PTerm::conj}, {"however", PTerm::conj}, {"meanwhile", PTerm::conj},
+    {"then", PTerm::conj}, {"however", PTerm::conj, -1, false, true}, {"meanwhile", PTerm::conj},
     {"cause", PTerm::conj}, {"cos", PTerm::conj}, {"coz", PTerm::conj},
     {"and then", PTerm::conj}, {"but also", PTerm::conj}, {"so that", PTerm::conj},
     {"also", PTerm::conj}, {"and also", PTerm::conj}, {"anyway", PTerm::conj},
-    {"but instead", PTerm::conj}, {"instead", PTerm::conj},
+    {"but instead", PTerm::conj, -1, false, true}, {"instead", PTerm::conj, -1, false, true},
     {"likewise", PTerm::likewise}, {"likewise for", PTerm::likewise},
     {"and likewise", PTerm::likewise}, {"and likewise for", PTerm::likewise},
     {"same for", PTerm::likewise}, {"the same for", PTerm::likewise},
     {"and the same for", PTerm::likewise}, {"same with", PTerm::likewise},
     {"the same with", PTerm::likewise}, {"same goes for", PTerm::likewise},
     {"the same goes for", PTerm::likewise}, {"ditto for", PTerm::likewise},
+    {"split", PTerm::split}, {"split up", PTerm::split}, {"share", PTerm::split},
+    {"share out", PTerm::split}, {"divide", PTerm::split}, {"divide up", PTerm::split},
+    {"we split", PTerm::split}, {"we share", PTerm::split}, {"we can split", PTerm::split},
+    {"we will split", PTerm::split}, {"lets split", PTerm::split}, {"lets share", PTerm::split},
     {"no way", PTerm::no_way}, {"no chance", PTerm::no_way}, {"not a chance", PTerm::no_way},
     {"not a hope", PTerm::no_way}, {"no way on earth", PTerm::no_way},
 };

@@ -27,6 +27,57 @@ inline std::string task_at(const Vocabulary& vocabulary, const std::string& verb
   return {};
 }
 
+/// The tasks of the vocabulary done with `verb` ("mop": every mopping), in its order.
+inline std::vector<std::string> tasks_of_verb(const Vocabulary& vocabulary,
+                                              const std::string& verb) {
+  std::vector<std::string> out;
+  for (const auto& e : vocabulary.entries())
+    if (e.kind == EntryKind::task && e.verb == verb) out.push_back(e.name);
+  return out;
+}
+
+/// The places of a plural place noun and its numbers ("rooms 1 and 2": room1, room2).
+inline std::vector<std::string> rooms_of(const PValue& noun, const PValue& numbers) {
+  std::vector<int> ns = numbers.numbers;
+  if (ns.empty()) ns.push_back(numbers.count);
+  std::vector<std::string> out;
+  for (int k : ns) out.push_back(noun.text + std::to_string(k));
+  return out;
+}
+
+/// An item of `kind` said at `word` (the fields its rule sets are filled in after).
+inline TaskItem item_of(TaskItem::Kind kind, std::size_t word) {
+  TaskItem i;
+  i.kind = kind;
+  i.word = word;
+  return i;
+}
+
+/// The places a value names: its list ("rooms 1 and 2"), or the one place it is.
+inline std::vector<std::string> places_of(const PValue& v) {
+  return v.places.empty() ? std::vector<std::string>{v.text} : v.places;
+}
+
+/// Whether the parse `t` reads a word as `term`.
+inline bool has_term(const ParseTree& t, const PLexed& lx, PTerm term) {
+  if (t.rule < 0) return lx.edges[static_cast<std::size_t>(t.edge)].term == static_cast<int>(term);
+  return std::any_of(t.kids.begin(), t.kids.end(),
+                     [&](const ParseTree& k) { return has_term(k, lx, term); });
+}
+
+/// Whether the word before `word`, past filler, ends a word of the person or the robots.
+inline bool follows_person(const PLexed& lx, std::size_t word) {
+  std::size_t end = word;
+  while (end > 0 && lx.skip[end - 1] <= pskip_filler && lx.skip[end - 1] != pskip_punctuation)
+    --end;
+  for (const auto& e : lx.edges)
+    if (e.to == end &&
+        (e.term == static_cast<int>(PTerm::me) || e.term == static_cast<int>(PTerm::you) ||
+         e.term == static_cast<int>(PTerm::nobody)))
+      return true;
+  return false;
+}
+
 inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& vocabulary) {
   if (t.rule < 0) return lx.values[static_cast<std::size_t>(t.edge)];
   std::vector<PValue> kids;
@@ -59,7 +110,15 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
     case PAction::text_first:
       out.clauses = kids.front().clauses;
       return out;
+    case PAction::pass_last:
+      return kids.back();
     case PAction::text_next:
+      // "..., but leave the dishes to me": the clause after a contrast may except tasks of
+      // the list before it (preference_reader.hpp's resolve).
+      if (kids.size() == 3 && !kids.back().clauses.empty()) {
+        kids.back().clauses.front().contrast = kids[1].contrast;
+        kids.back().clauses.front().relative = has_term(t.kids[1], lx, PTerm::which);
+      }
       out.clauses = kids.front().clauses;
       out.clauses.insert(out.clauses.end(), kids.back().clauses.begin(), kids.back().clauses.end());
       return out;
@@ -74,43 +133,28 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       return out;
     case PAction::item_task:
       return kids.front();
-    case PAction::item_ref: {
-      TaskItem i;
-      i.kind = TaskItem::Kind::reference;
-      i.count = kids.front().count;
-      i.word = t.from;
-      out.items.push_back(i);
+    case PAction::item_ref:
+    case PAction::item_neither:
+      // "those two": a count; "neither": the clause turned round.
+      out.items.push_back(item_of(TaskItem::Kind::reference, t.from));
+      out.items.back().count = rule.action == PAction::item_ref ? kids.front().count : -1;
+      out.items.back().first = rule.action == PAction::item_ref && kids.front().first;
+      out.items.back().negated = rule.action == PAction::item_neither;
       return out;
-    }
-    case PAction::item_neither: {
-      TaskItem i;
-      i.kind = TaskItem::Kind::reference;
-      i.negated = true;
-      i.word = t.from;
-      out.items.push_back(i);
-      return out;
-    }
     case PAction::item_all:
-    case PAction::item_rest: {
-      TaskItem i;
-      i.kind = rule.action == PAction::item_all ? TaskItem::Kind::all : TaskItem::Kind::rest;
-      i.word = t.from;
-      out.items.push_back(i);
+    case PAction::item_rest:
+      out.items.push_back(item_of(
+          rule.action == PAction::item_all ? TaskItem::Kind::all : TaskItem::Kind::rest, t.from));
       return out;
-    }
     case PAction::item_quant: {
       TaskItem i;
       i.word = t.from;
       i.quantified = true;
       const PValue& what = kids.back();
-      if (!what.items.empty()) {
-        i.names = what.items.front().names;
-      } else {
-        for (const auto& e : vocabulary.entries())
-          if (e.kind == EntryKind::task && e.verb == what.text) i.names.push_back(e.name);
-        if (i.names.empty())
-          return fail("no task of the vocabulary is " + what.text + "ing", t.kids.back().from);
-      }
+      i.names =
+          what.items.empty() ? tasks_of_verb(vocabulary, what.text) : what.items.front().names;
+      if (i.names.empty())
+        return fail("no task of the vocabulary is " + what.text + "ing", t.kids.back().from);
       out.items.push_back(i);
       return out;
     }
@@ -139,24 +183,17 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       return out;
     }
     case PAction::item_verb_ref: {
-      TaskItem i;
-      i.kind = TaskItem::Kind::reference;
+      TaskItem i = item_of(TaskItem::Kind::reference, t.kids.back().from);
       i.count = kids.back().count;
       i.verbs.push_back(kids.front().text);
       i.verbal = kids.front().verbal;
-      i.word = t.kids.back().from;
-      out.items.push_back(i);
+      out.items.push_back(std::move(i));
       return out;
     }
-    case PAction::item_place: {
-      TaskItem i;
-      i.kind = TaskItem::Kind::place;
-      i.places = kids.front().places;
-      if (i.places.empty()) i.places.push_back(kids.front().text);
-      i.word = t.from;
-      out.items.push_back(i);
+    case PAction::item_place:
+      out.items.push_back(item_of(TaskItem::Kind::place, t.from));
+      out.items.back().places = places_of(kids.front());
       return out;
-    }
     case PAction::places_more:
       out.places = kids.front().places;
       out.place_words = kids.front().place_words;
@@ -167,16 +204,10 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       out.places.push_back(kids.back().text);
       out.place_words.push_back(kids.back().word);
       return out;
-    case PAction::places_rooms: {
-      const PValue& nums = kids.back();
-      std::vector<int> ns = nums.numbers;
-      if (ns.empty()) ns.push_back(nums.count);
-      for (int k : ns) {
-        out.places.push_back(kids.front().text + std::to_string(k));
-        out.place_words.push_back(t.kids.back().from);
-      }
+    case PAction::places_rooms:
+      out.places = rooms_of(kids.front(), kids.back());
+      out.place_words.assign(out.places.size(), t.kids.back().from);
       return out;
-    }
     case PAction::numbers_more:
       out.numbers = kids.front().numbers;
       if (out.numbers.empty()) out.numbers.push_back(kids.front().count);
@@ -217,8 +248,7 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       std::vector<std::string> verbs, places, names;
       for (std::size_t k = 0; k < kids.size(); ++k) {
         if (t.kids[k].rule >= 0) {
-          places = kids[k].places;
-          if (places.empty()) places.push_back(kids[k].text);
+          places = places_of(kids[k]);
           continue;
         }
         switch (static_cast<PTerm>(lx.edges[static_cast<std::size_t>(t.kids[k].edge)].term)) {
@@ -269,23 +299,36 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       Clause c;
       c.likewise = true;
       c.word = t.from;
-      TaskItem i;
-      i.kind = TaskItem::Kind::place;
-      i.places = kids.back().places;
-      if (i.places.empty()) i.places.push_back(kids.back().text);
-      i.word = t.kids.back().from;
-      c.tasks.push_back(std::move(i));
+      c.tasks.push_back(item_of(TaskItem::Kind::place, t.kids.back().from));
+      c.tasks.back().places = places_of(kids.back());
       out.clauses.push_back(std::move(c));
       return out;
     }
-    case PAction::item_gap: {
-      TaskItem i;
-      i.kind = TaskItem::Kind::place;
-      i.places = kids.back().places;
-      if (i.places.empty()) i.places.push_back(kids.back().text);
-      i.word = t.kids.back().from;
-      i.verbal = true;  // "you do room 3": done as the task beside it is
-      out.items.push_back(std::move(i));
+    case PAction::item_gap:
+    case PAction::item_places:
+      out.items.push_back(item_of(TaskItem::Kind::place, t.kids.back().from));
+      out.items.back().places = rule.action == PAction::item_gap
+                                    ? places_of(kids.back())
+                                    : rooms_of(kids.front(), kids.back());
+      // A place said for a task is one where the vocabulary has a task ("the garden" of no
+      // task is where the person is, not what they do).
+      for (const auto& p : out.items.back().places)
+        if (std::none_of(vocabulary.entries().begin(), vocabulary.entries().end(),
+                         [&p](const auto& e) { return e.kind == EntryKind::task && e.place == p; }))
+          return fail("no task of the vocabulary is done at " + p, t.kids.back().from);
+      // "you do room 3": done as the task beside it is
+      out.items.back().verbal = rule.action == PAction::item_gap;
+      return out;
+    case PAction::clause_split: {
+      // "let's split the mopping": every task of the verb, divided by the clauses after.
+      Clause c;
+      c.word = t.from;
+      c.tasks.push_back(item_of(TaskItem::Kind::named, t.kids.back().from));
+      c.tasks.back().quantified = true;
+      c.tasks.back().names = tasks_of_verb(vocabulary, kids.back().text);
+      if (c.tasks.back().names.empty())
+        return fail("no task of the vocabulary is " + kids.back().text + "ing", t.kids.back().from);
+      out.clauses.push_back(std::move(c));
       return out;
     }
     case PAction::clause_topic: {
@@ -298,6 +341,9 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       return out;
     }
     case PAction::clause_who: {
+      // An imperative has no subject: "I do all of them" is no "I" and then "do all of them".
+      if (rule.imperative && follows_person(lx, t.from))
+        return fail("an imperative after a subject", t.from);
       Clause c;
       c.robot = rule.robot;
       c.elliptic = rule.elliptic;

@@ -29,6 +29,7 @@
 #include <tandem/ltl/formula.hpp>
 #include <tandem/nl/detail/offline_text.hpp>
 #include <tandem/nl/grammar/chart.hpp>
+#include <tandem/nl/grammar/parse_walk.hpp>
 #include <tandem/nl/grammar/preference_lexer.hpp>
 #include <tandem/nl/grammar/preference_lexicon.hpp>
 #include <tandem/nl/grammar/preference_meaning.hpp>
@@ -79,6 +80,7 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
   std::vector<std::string> last_group, flat;
   struct Topic {
     std::vector<std::string> names;
+    std::vector<std::string> except;  ///< its exceptions ("vacuum A, B and C, apart from A")
     bool verbal;
     std::size_t word;
   };
@@ -108,6 +110,8 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
     return before.empty() ? after : before;
   };
   std::vector<std::pair<std::string, bool>> previous;  // the verdicts of the clause before
+  bool in_topic = false;     // the clause being read says nothing of who does its tasks
+  bool after_topic = false;  // the clause before was a topic
   auto names_of = [&](const std::vector<TaskItem>& items, bool in_except,
                       const std::vector<std::string>& main) {
     std::vector<std::string> out;
@@ -125,10 +129,15 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
           for (const auto& n : i.names) push(n);
           break;
         case TaskItem::Kind::reference: {
-          if (last_group.empty() && flat.empty())
+          if (last_group.empty() && flat.empty()) {
+            // "it's been a long day": a topic's "it" with nothing before says nothing.
+            if (in_topic) break;
             refuse("this refers to no task named before it", i.word);
+          }
           std::vector<std::string> referred;
-          if (i.count > 0 && static_cast<std::size_t>(i.count) <= flat.size())
+          if (i.count > 0 && static_cast<std::size_t>(i.count) <= flat.size() && i.first)
+            referred.assign(flat.begin(), flat.begin() + i.count);
+          else if (i.count > 0 && static_cast<std::size_t>(i.count) <= flat.size())
             referred.assign(flat.end() - i.count, flat.end());
           else
             referred = last_group;
@@ -180,6 +189,13 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
     return out;
   };
   auto assign = [&](const std::string& task, bool robot, std::size_t word) {
+    // A preference says who does a task: a literal over a place or an object ("I'll do the
+    // kitchen" read as `!kitchen`) is a wrong reading, refused rather than planned.
+    if (const VocabularyEntry* e = vocabulary.find(task);
+        e != nullptr && e->kind != EntryKind::task)
+      refuse("'" + task + "' is " + (e->kind == EntryKind::place ? "a place" : "an object") +
+                 ", not a task: a preference says who does a task",
+             word);
     for (const auto& [t, r] : verdicts)
       if (t == task) {
         if (r != robot) refuse(task + " is given both to the person and to the robots", word);
@@ -188,6 +204,8 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
     verdicts.emplace_back(task, robot);
   };
   for (const auto& c : clauses) {
+    const bool topic_before = after_topic;
+    after_topic = false;
     if (c.likewise) {
       // "you vacuum room 1; likewise room 2": each verdict of the clause before, its task's
       // verb at each new place.
@@ -207,27 +225,48 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
       previous = std::move(again);
       continue;
     }
-    std::vector<std::string> main;
-    if (c.elliptic) {
+    std::vector<std::string> main, except;
+    in_topic = !c.robot;
+    if (c.elliptic && c.robot && !c.relative && topic_before && !topics.back().verbal &&
+        !topics.back().except.empty()) {
+      // "All the mopping except rooms 1 and 2 is yours": the topic said just before, with its
+      // exceptions, is what the clause is about.
+      main = topics.back().names;
+      except = topics.back().except;
+      main.insert(main.end(), except.begin(), except.end());
+      topics.pop_back();
+    } else if (c.elliptic) {
       // "I am exhausted" before any task is named says nothing of a task.
       if (last_group.empty()) continue;
       main = last_group;
     } else {
       main = names_of(c.tasks, false, {});
     }
-    const std::vector<std::string> except = names_of(c.except, true, main);
+    if (except.empty()) except = names_of(c.except, true, main);
+    after_topic = !c.robot;
     std::vector<std::string> kept;
     for (const auto& m : main)
       if (std::find(except.begin(), except.end(), m) == except.end()) kept.push_back(m);
     if (!c.robot) {
       bool verbal = !c.tasks.empty();
       for (const auto& i : c.tasks) verbal = verbal && i.verbal;
-      topics.push_back({kept, verbal, c.word});
+      topics.push_back({kept, except, verbal, c.word});
     } else {
       // "neither of those is for you": the clause turned round.
       const bool turned =
           std::any_of(c.tasks.begin(), c.tasks.end(), [](const TaskItem& i) { return i.negated; });
       const bool robot = turned ? !*c.robot : *c.robot;
+      // "You handle the trash, the laundry and the dishes, but leave the dishes to me": after
+      // a contrast, some of the list of the clause before, turned round, are its exception.
+      const bool exception = c.contrast && except.empty() && !kept.empty() &&
+                             kept.size() < previous.size() &&
+                             std::all_of(kept.begin(), kept.end(), [&](const std::string& m) {
+                               return std::find(previous.begin(), previous.end(),
+                                                std::make_pair(m, !robot)) != previous.end();
+                             });
+      if (exception)
+        for (auto& [task, r] : verdicts)
+          if (std::find(kept.begin(), kept.end(), task) != kept.end()) r = robot;
       for (const auto& m : kept) assign(m, robot, c.word);
       for (const auto& x : except) assign(x, !robot, c.word);
       previous.clear();
@@ -245,39 +284,27 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
   // A bare imperative ("mop room 2", "water them") says who does its tasks, wherever they
   // were named first; a task only ever named as a topic is refused.
   std::stable_partition(topics.begin(), topics.end(), [](const Topic& x) { return x.verbal; });
-  for (const auto& topic : topics)
-    for (const auto& n : topic.names) {
+  // (A bare imperative's exceptions are the person's: "vacuum A, B and C for me, apart from
+  // A".)
+  auto settle = [&](const Topic& topic, const std::vector<std::string>& names, bool robot) {
+    for (const auto& n : names) {
       const bool decided = std::any_of(verdicts.begin(), verdicts.end(),
                                        [&n](const auto& v) { return v.first == n; });
       if (decided) continue;
       if (!topic.verbal) refuse("nothing says who does " + n, topic.word);
-      assign(n, true, topic.word);  // a bare imperative: "mop room 2"
+      assign(n, robot, topic.word);  // a bare imperative: "mop room 2"
     }
+  };
+  for (const auto& topic : topics) settle(topic, topic.names, true);
+  for (const auto& topic : topics) settle(topic, topic.except, false);
   return verdicts;
-}
-
-inline void derivation(const ParseTree& t, const PLexed& lx, std::vector<RuleUse>& out) {
-  if (t.rule < 0) return;
-  RuleUse u;
-  u.rule = preference_rules()[static_cast<std::size_t>(t.rule)].name;
-  u.first_word = t.from;
-  u.last_word = t.to == 0 ? 0 : t.to - 1;
-  u.column = t.from < lx.words.size() ? lx.words[t.from].column : 0;
-  u.words = reader_detail::span_words(lx.words, t.from, t.to);
-  out.push_back(std::move(u));
-  for (const auto& k : t.kids) derivation(k, lx, out);
-}
-
-inline void skipped(const ParseTree& t, std::vector<std::size_t>& out) {
-  out.insert(out.end(), t.skipped.begin(), t.skipped.end());
-  for (const auto& k : t.kids) skipped(k, out);
 }
 
 /// Why a parse leaves out what it may not (a task verb, a place in a list, a negation), or
 /// nothing.
 inline std::optional<std::string> unread(const ParseTree& tree, const PLexed& lx) {
   std::vector<std::size_t> skips;
-  skipped(tree, skips);
+  skipped_walk(tree, skips);
   std::sort(skips.begin(), skips.end());
   // A verb of the vocabulary's tasks left unread: the task it names is not one ("vacuum the
   // lounge"); refuse at the first unknown word after it, or at the verb.
@@ -311,7 +338,7 @@ inline PreferenceReading reading_of(const ParseTree& tree, const PLexed& lx,
     throw TranslationError(text, v.error->first + " (" + where(lx, v.error->second) + ")");
   if (const auto why = unread(tree, lx)) throw TranslationError(text, *why);
   std::vector<std::size_t> skips;
-  skipped(tree, skips);
+  skipped_walk(tree, skips);
   std::sort(skips.begin(), skips.end());
   const auto verdicts = resolve(v.clauses, lx, vocabulary, text);
   if (verdicts.empty()) {
@@ -333,7 +360,9 @@ inline PreferenceReading reading_of(const ParseTree& tree, const PLexed& lx,
   }
   r.formula = ltl::conjunction(literals);
   r.cost = tree.cost;
-  derivation(tree, lx, r.derivation);
+  derivation_walk(
+      tree, lx.words, [](std::size_t k) { return std::string_view(preference_rules()[k].name); },
+      r.derivation);
   for (std::size_t s : skips) r.skipped.push_back(lx.words[s].text);
   return r;
 }

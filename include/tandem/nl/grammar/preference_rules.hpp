@@ -58,6 +58,7 @@ enum class PAction : std::uint8_t {
   text_first,        ///< text -> clause
   text_next,         ///< text -> text [sep] clause
   pass,              ///< a unit rule: the child's value
+  pass_last,         ///< the last child's value (", but": the conjunction)
   tasks_more,        ///< tasks -> tasks (and|,) item
   item_task,         ///< item -> task
   item_ref,          ///< item -> reference
@@ -82,6 +83,8 @@ enum class PAction : std::uint8_t {
   vocative,          ///< clause -> you , clause | clause , you ("robots, the watering is yours")
   clause_likewise,   ///< clause -> likewise places ("likewise room 2": the clause before, there)
   item_gap,          ///< item -> do places (the verb of a task said beside: "you do room 3")
+  item_places,       ///< item -> place_plural numbers (the same: "rooms 1 and 3 are mine")
+  clause_split,      ///< clause -> split task_verb ("let's split the mopping": a topic)
 };
 
 /// One rule of the preference grammar.
@@ -91,8 +94,9 @@ struct PreferenceRule {
   std::vector<int> rhs;
   double weight = 0;
   PAction action = PAction::pass;
-  bool robot = false;     ///< clause_who: the robots do the tasks
-  bool elliptic = false;  ///< clause_who: the tasks are the ones just named
+  bool robot = false;       ///< clause_who: the robots do the tasks
+  bool elliptic = false;    ///< clause_who: the tasks are the ones just named
+  bool imperative = false;  ///< clause_who: said without a subject ("take care of T")
 };
 
 namespace preference_detail {
@@ -150,6 +154,7 @@ struct Pattern {
   std::string_view words;
   bool robot;
   double weight = 0.5;
+  bool imperative = false;  ///< no subject: the clause may not follow a person's word
 };
 
 // clang-format off
@@ -163,6 +168,7 @@ inline constexpr Pattern patterns[] = {
     {"claim: T is mine", "T be? mine", false},
     {"claim: T, I do", "T me do?", false},
     {"claim: leave T to me", "you? leave T? to_me", false},
+    {"claim: leave T to me", "you? leave T for_me", false},
     {"claim: let me do T", "request? let_me do? T", false},
     {"claim: I have T covered", "me have T covered", false},
     {"claim: T is done", "T be done", false},
@@ -188,6 +194,7 @@ inline constexpr Pattern patterns[] = {
     // The person hands them over or asks.
     {"hand over: you do T", "you request? do? T for_me?", true},
     {"hand over: please do T", "request you? do? T for_me?", true},
+    {"hand over: do T (an imperative)", "do T for_me?", true, 0.5, true},
     {"hand over: T is yours", "T be? yours", true},
     {"hand over: T, you do", "T you request? do", true},
     {"hand over: I would like you to do T", "me like you do? T", true},
@@ -250,7 +257,7 @@ inline std::vector<PreferenceRule> build_rules() {
       PAction::text_next);
   for (PTerm s : {PTerm::comma, PTerm::stop, PTerm::conj, PTerm::and_, PTerm::which})
     add("sep", PNt::sep, {t(s)}, 0, PAction::pass);
-  add("sep: and so", PNt::sep, {t(PTerm::comma), t(PTerm::conj)}, 0, PAction::pass);
+  add("sep: and so", PNt::sep, {t(PTerm::comma), t(PTerm::conj)}, 0, PAction::pass_last);
   add("sep: , and", PNt::sep, {t(PTerm::comma), t(PTerm::and_)}, 0, PAction::pass);
   add("sep: , which", PNt::sep, {t(PTerm::comma), t(PTerm::which)}, 0, PAction::pass);
   // Tasks.
@@ -291,6 +298,8 @@ inline std::vector<PreferenceRule> build_rules() {
   // A task with its verb or its place said beside its phrase, or places before a verb.
   add("item: <task> <verb>", PNt::item, {t(PTerm::task), t(PTerm::task_verb)}, 0.1,
       PAction::item_compound);
+  add("item: <verb> <task>", PNt::item, {t(PTerm::task_verb), t(PTerm::task)}, 0.1,
+      PAction::item_compound);
   add("item: <place> <task>", PNt::item, {t(PTerm::place), t(PTerm::task)}, 0.1,
       PAction::item_compound);
   add("item: <verb> <place> <task>", PNt::item,
@@ -318,6 +327,8 @@ inline std::vector<PreferenceRule> build_rules() {
   add("topic: of tasks", PNt::clause, {t(PTerm::of), nt(PNt::tasks)}, 0.5, PAction::clause_topic);
   add("topic: there are tasks", PNt::clause, {t(PTerm::there_is), nt(PNt::tasks)}, 0.5,
       PAction::clause_topic);
+  add("topic: split the <verb>ing", PNt::clause, {t(PTerm::split), t(PTerm::task_verb)}, 0.3,
+      PAction::clause_split);
   add("except: all but tasks", PNt::clause, {nt(PNt::clause), t(PTerm::except), nt(PNt::excepted)},
       0.2, PAction::clause_except);
   add("except: all, but tasks", PNt::clause,
@@ -331,6 +342,8 @@ inline std::vector<PreferenceRule> build_rules() {
       PAction::clause_likewise);
   add("item: do <places> (the verb said beside)", PNt::item, {t(PTerm::do_), nt(PNt::places)}, 0.2,
       PAction::item_gap);
+  add("item: rooms <numbers> (the verb of a task said beside)", PNt::item,
+      {t(PTerm::place_plural), nt(PNt::numbers)}, 0.4, PAction::item_places);
   for (const auto& p : patterns) {
     // Expand the optional words: every subset of them.
     std::vector<std::pair<int, bool>> words;  // symbol, optional
@@ -361,6 +374,7 @@ inline std::vector<PreferenceRule> build_rules() {
       r.weight = p.weight;
       r.action = PAction::clause_who;
       r.robot = p.robot;
+      r.imperative = p.imperative;
       const bool has_tasks = std::find(rhs.begin(), rhs.end(), nt(PNt::tasks)) != rhs.end();
       r.elliptic = !has_tasks;
       if (r.elliptic && !says_who(rhs)) continue;
