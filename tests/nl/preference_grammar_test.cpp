@@ -252,7 +252,7 @@ Scored score(const std::string& text, const Vocabulary& v, const std::string& go
 }
 
 /// The sentences of preference_constructions.tsv the grammar reads right (of 244).
-constexpr int constructions_right = 236;
+constexpr int constructions_right = 237;
 
 /// The sentences of review2_preferences_dev.tsv the grammar reads right (of 75).
 constexpr int review2_right = 75;
@@ -313,6 +313,11 @@ TEST_CASE("Preference grammar: the second review's constructions", "[nl][pref]")
                     Catch::Contains("both"));
   CHECK_THROWS_WITH(preference("I'll do the dishes, but you do the dishes"),
                     Catch::Contains("both"));
+  // The object of a verb no lexicon knows is no subject; a topic's "it" with nothing before
+  // it is no reference.
+  CHECK(preference("My back is killing me, so the laundry is yours.") == f("laundry"));
+  CHECK(preference("It's been a long day, so could you do the dishes?") == f("dishes"));
+  CHECK_THROWS_WITH(preference("I'll do it"), Catch::Contains("no task"));
   // "the first two", "the last two" of the tasks a split names.
   CHECK(preference("Let's share the mopping: I'll take the first one, you do the last three.") ==
         f("!mop_room1 & mop_room2 & mop_room3 & mop_room4"));

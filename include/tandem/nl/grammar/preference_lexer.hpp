@@ -65,6 +65,7 @@ struct PValue {
   int count = -1;
   bool first = false;     ///< a reference's count is of the first tasks named
   bool contrast = false;  ///< a boundary of clauses that contrasts them ("but")
+  bool object = false;    ///< the object form of a person ("me")
   bool verbal = false;
   std::size_t word = 0;
   std::optional<std::pair<std::string, std::size_t>> error;  ///< a refusal and its word
@@ -249,6 +250,7 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
       v.count = w->count;
       v.first = w->first;
       v.contrast = w->contrast;
+      v.object = w->object;
       add(i, i + ws.size(), w->term, std::move(v));
       for (std::size_t k = i; k < i + ws.size(); ++k) {
         lx.unknown[k] = false;
@@ -271,11 +273,15 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
         }
   }
   // The person named as the one a favour is for ("mop room 1 for me") is no subject: the
-  // "me" of a "for me" is read as part of it only.
-  std::vector<bool> in_for_me(n, false);
-  for (const auto& e : lx.edges)
-    if (e.term == static_cast<int>(PTerm::for_me))
-      for (std::size_t k = e.from; k < e.to; ++k) in_for_me[k] = true;
+  // "me" of a "for me" is read as part of it only; nor is the object of a verb no lexicon
+  // knows ("my back is killing me").
+  std::vector<bool> not_subject(n, false);
+  for (std::size_t e = 0; e < lx.edges.size(); ++e) {
+    const LexEdge& x = lx.edges[e];
+    const bool object = lx.values[e].object && x.from > 0 && lx.unknown[x.from - 1];
+    if (x.term == static_cast<int>(PTerm::for_me) || object)
+      for (std::size_t k = x.from; k < x.to; ++k) not_subject[k] = true;
+  }
   {
     std::vector<LexEdge> edges;
     std::vector<PValue> values;
@@ -283,7 +289,7 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
       bool inside = true, for_me = true;
       for (std::size_t k = lx.edges[e].from; k < lx.edges[e].to; ++k) {
         inside = inside && in_filler[k];
-        for_me = for_me && in_for_me[k];
+        for_me = for_me && not_subject[k];
       }
       if (inside || (for_me && lx.edges[e].term == static_cast<int>(PTerm::me))) continue;
       edges.push_back(lx.edges[e]);

@@ -83,6 +83,7 @@ struct PreferenceWord {
   int count = -1;         ///< a reference's number ("those two": 2), or -1
   bool first = false;     ///< a reference to the first `count` tasks named ("the first two")
   bool contrast = false;  ///< a boundary that turns what follows against what came before
+  bool object = false;    ///< the object form of a person ("me"): no subject after a verb
 };
 
 // clang-format off
@@ -92,7 +93,7 @@ struct PreferenceWord {
 inline constexpr PreferenceWord preference_words[] = {
     // The person.
     {"i", PTerm::me}, {"we", PTerm::me}, {"ill", PTerm::me}, {"im", PTerm::me},
-    {"id", PTerm::me}, {"i myself", PTerm::me}, {"me", PTerm::me},
+    {"id", PTerm::me}, {"i myself", PTerm::me}, {"me", PTerm::me, -1, false, false, true},
     {"myself", PTerm::myself}, {"personally", PTerm::myself}, {"on my own", PTerm::myself},
     {"by myself", PTerm::myself}, {"ourselves", PTerm::myself}, {"for myself", PTerm::myself},
     {"all by myself", PTerm::myself}, {"on our own", PTerm::myself},

@@ -15,6 +15,9 @@
 /// | "I'm handing T over to you", "I'm putting you in charge of T"  | yes                |
 /// | "I'll let you do T", "T I leave to you"                        | yes                |
 /// | "I won't let you do T", "don't let the robots do T"            | no                 |
+/// | "take care of T for me", "water my plants" (an imperative)     | yes                |
+/// | "let's split the mopping: rooms 1 and 3 are mine, ..."         | as each part says  |
+/// | "you do A, B and C, but leave C to me" (C the exception)       | A, B yes; C no     |
 ///
 /// Polarity comes from who does the task, never from one word: "me" in "don't let me vacuum"
 /// is the person kept from it. The tasks T of a clause are a list of the vocabulary's tasks
