@@ -17,6 +17,7 @@
 #include <map>
 #include <queue>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <unordered_map>
@@ -452,4 +453,61 @@ TEST_CASE("Chart: every development sentence parses as with the reference chart,
   CHECK(household.compared * 10 >= household.sentences * 9);
   CHECK(navigation.compared * 4 >= navigation.sentences * 3);
   CHECK(preferences.compared * 4 >= preferences.sentences * 3);
+}
+
+namespace {
+
+/// The places `text` names over `vocabulary`, as the lexer reads them (its place edges:
+/// "the kitchen" and "kitchen" are two).
+std::set<std::string> places_named(const std::string& text,
+                                   const tandem::nl::Vocabulary& vocabulary) {
+  using tandem::nl::grammar::Term;
+  const auto lx = tandem::nl::grammar::lex_command(text, vocabulary);
+  std::set<std::string> out;
+  for (std::size_t e = 0; e < lx.edges.size(); ++e)
+    if (lx.edges[e].term == static_cast<int>(Term::place)) out.insert(lx.values[e].text);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("Vocabulary index: a few vocabularies cached per thread, a changed one never stale",
+          "[nl][grammar][vocabulary]") {
+  using tandem::nl::Vocabulary;
+  using tandem::nl::grammar::reader_detail::vocabulary_index_cache;
+  using tandem::nl::grammar::reader_detail::VocabularyIndexCache;
+  using Names = std::set<std::string>;
+  const std::size_t built = vocabulary_index_cache().builds;
+  Vocabulary home = Vocabulary::from_names({"kitchen", "room1", "vacuum_room1"});
+  const Vocabulary office = Vocabulary::from_names({"garage", "desk_a", "book"});
+  // Two worlds in turn: each index is built once.
+  for (int round = 0; round < 3; ++round) {
+    CHECK(places_named("go to the kitchen", home) == Names{"kitchen"});
+    CHECK(places_named("go to the kitchen", office).empty());
+    CHECK(places_named("go to the garage", office) == Names{"garage"});
+  }
+  CHECK(vocabulary_index_cache().builds == built + 2);
+  // A changed vocabulary is read with its new words at once, and a copy shares its index.
+  home.add_phrases("kitchen", {"the galley"});
+  CHECK(places_named("go to the galley", home) == Names{"kitchen"});
+  const Vocabulary copy = home;
+  CHECK(places_named("go to the galley", copy) == Names{"kitchen"});
+  CHECK(vocabulary_index_cache().builds == built + 3);
+  // A vocabulary moved from keeps its revision but not its entries: it names no place (an
+  // index kept by revision alone would still read the kitchen in it).
+  const Vocabulary moved = std::move(home);
+  CHECK(places_named("go to the galley", moved) == Names{"kitchen"});
+  CHECK(places_named("go to the kitchen", home).empty());  // NOLINT(bugprone-use-after-move)
+  // More worlds than the cache holds: the least recently read is built again, and right.
+  std::vector<Vocabulary> worlds;
+  for (std::size_t i = 0; i <= VocabularyIndexCache::capacity; ++i)
+    worlds.push_back(Vocabulary::from_names({"room" + std::to_string(i + 1)}));
+  const std::size_t before = vocabulary_index_cache().builds;
+  for (int round = 0; round < 2; ++round)
+    for (std::size_t i = 0; i < worlds.size(); ++i) {
+      INFO("world " << i << ", round " << round);
+      CHECK(places_named("go to room " + std::to_string(i + 1), worlds[i]) ==
+            Names{"room" + std::to_string(i + 1)});
+    }
+  CHECK(vocabulary_index_cache().builds == before + 2 * worlds.size());
 }

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// \file The lexical indexes of the command reader (reader.hpp): the lexicon's own phrases,
-/// built once, and a vocabulary's phrases with every word they use, cached per thread by the
-/// vocabulary's revision.
+/// built once, and a vocabulary's phrases with every word they use, cached per thread for the
+/// last few vocabularies read, by revision and content (`vocabulary_index`).
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <set>
 #include <string>
 #include <string_view>
@@ -73,7 +76,7 @@ inline const PhraseIndex& lexicon_index() {
 }
 
 /// The vocabulary's phrases as lexical items, its place nouns ("room", "rooms" for
-/// room1..room4) and every word they use: built once per vocabulary revision and thread.
+/// room1..room4) and every word they use.
 struct VocabularyIndex {
   PhraseIndex phrases;
   std::set<std::string> known;
@@ -162,16 +165,67 @@ inline VocabularyIndex build_vocabulary_index(const Vocabulary& vocabulary) {
   return vx;
 }
 
-/// The index of `vocabulary`, cached per thread by the vocabulary's revision (a revision
-/// names one content: every change of a vocabulary gives it a new one).
-inline const VocabularyIndex& vocabulary_index(const Vocabulary& vocabulary) {
-  thread_local std::uint64_t revision = static_cast<std::uint64_t>(-1);
-  thread_local VocabularyIndex index;
-  if (revision != vocabulary.revision()) {
-    index = build_vocabulary_index(vocabulary);
-    revision = vocabulary.revision();
+/// What a cached index is kept for: the vocabulary's revision (a number that names one
+/// content: every change gives a new one, a copy keeps it, so a copy shares the index) and a
+/// fingerprint of the content itself (the entries' names, kinds and phrase counts), which a
+/// vocabulary moved from (its revision kept, its entries gone) or one of another counter of
+/// revisions (a second copy of the library in a process) does not share.
+struct VocabularyKey {
+  std::uint64_t revision = 0;
+  std::uint64_t fingerprint = 0;
+  bool operator==(const VocabularyKey&) const = default;
+};
+
+inline VocabularyKey vocabulary_key(const Vocabulary& vocabulary) noexcept {
+  std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+  auto mix = [&h](std::uint64_t x) { h ^= x + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2); };
+  mix(vocabulary.size());
+  for (const auto& e : vocabulary.entries()) {
+    mix(std::hash<std::string>{}(e.name));
+    mix(static_cast<std::uint64_t>(e.kind));
+    mix(e.phrases.size());
   }
-  return index;
+  return {vocabulary.revision(), h};
+}
+
+/// The indexes of the last few vocabularies a thread read, the least recently read one
+/// replaced by a new one (a run that alternates worlds builds each world's index once).
+struct VocabularyIndexCache {
+  static constexpr std::size_t capacity = 8;
+  struct Slot {
+    VocabularyKey key;
+    std::uint64_t used = 0;  ///< when it was last read (0: empty)
+    std::unique_ptr<const VocabularyIndex> index;
+  };
+  std::array<Slot, capacity> slots;
+  std::uint64_t clock = 0;
+  std::size_t builds = 0;  ///< indexes built by this thread (for tests)
+};
+
+inline VocabularyIndexCache& vocabulary_index_cache() {
+  thread_local VocabularyIndexCache cache;
+  return cache;
+}
+
+/// The index of `vocabulary`, from this thread's cache (`VocabularyIndexCache`), built when
+/// the cache has none for its key. The reference stays valid until this thread has read
+/// `VocabularyIndexCache::capacity` other vocabularies.
+inline const VocabularyIndex& vocabulary_index(const Vocabulary& vocabulary) {
+  VocabularyIndexCache& cache = vocabulary_index_cache();
+  const VocabularyKey key = vocabulary_key(vocabulary);
+  VocabularyIndexCache::Slot* oldest = &cache.slots.front();
+  for (auto& slot : cache.slots) {
+    if (slot.used != 0 && slot.key == key) {
+      slot.used = ++cache.clock;
+      return *slot.index;
+    }
+    if (slot.used < oldest->used) oldest = &slot;
+  }
+  oldest->index = std::make_unique<const VocabularyIndex>(build_vocabulary_index(vocabulary));
+  oldest->key = key;
+  oldest->used = ++cache.clock;
+  ++cache.builds;
+  return *oldest->index;
 }
 
 }  // namespace tandem::nl::grammar::reader_detail
