@@ -36,6 +36,8 @@
 #include "support/household_set.hpp"
 #include "support/sanitizer.hpp"
 
+namespace chart_test {
+
 namespace {
 
 using tandem::nl::grammar::ChartRule;
@@ -511,3 +513,4 @@ TEST_CASE("Vocabulary index: a few vocabularies cached per thread, a changed one
     }
   CHECK(vocabulary_index_cache().builds == before + 2 * worlds.size());
 }
+}  // namespace chart_test
