@@ -20,9 +20,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,6 +34,7 @@
 #include <tandem/nl/vocabulary.hpp>
 
 #include "support/household_set.hpp"
+#include "support/paraphrase_set.hpp"
 
 namespace {
 
@@ -198,17 +197,9 @@ int main(int argc, char** argv) {
     if (only == "all" || only == "navigation") {
       const Vocabulary letters = Vocabulary::from_names({"a", "b", "c", "d", "h"});
       std::vector<Sentence> nav;
-      std::ifstream in(dir + "/paraphrases_dev.tsv");
-      if (!in) throw tandem::testing::HouseholdSetError(dir + "/paraphrases_dev.tsv is missing");
-      std::string line;
-      while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#') continue;
-        std::stringstream ss(line);
-        std::string pattern, sentence;
-        std::getline(ss, pattern, '\t');
-        std::getline(ss, sentence, '\t');
-        nav.push_back({sentence, &letters, TextKind::command});
-      }
+      const auto rows = tandem::testing::read_paraphrase_set(dir + "/paraphrases_dev.tsv");
+      if (!rows) throw tandem::testing::HouseholdSetError(dir + "/paraphrases_dev.tsv is missing");
+      for (const auto& r : *rows) nav.push_back({r.text, &letters, TextKind::command});
       report("navigation paraphrases (paraphrases_dev.tsv, vocabulary a b c d h)", nav, passes,
              slowest);
     }

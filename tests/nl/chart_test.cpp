@@ -12,13 +12,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <queue>
 #include <random>
 #include <set>
-#include <sstream>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -34,6 +32,7 @@
 #include <tandem/nl/vocabulary.hpp>
 
 #include "support/household_set.hpp"
+#include "support/paraphrase_set.hpp"
 #include "support/sanitizer.hpp"
 
 namespace chart_test {
@@ -62,31 +61,34 @@ std::uint64_t key(int rule, int dot, std::size_t origin) {
          static_cast<std::uint64_t>(origin);
 }
 
-void build(const std::vector<Deriv>& ds, int id, const std::vector<LexEdge>& edges,
-           ParseTree& out) {
-  const Deriv& top = ds[static_cast<std::size_t>(id)];
+/// The tree of derivation `id`, from its steps in the order they were taken (first step
+/// first): each read an edge, a completed child or a skipped word.
+ParseTree build(const std::vector<Deriv>& ds, int id, const std::vector<LexEdge>& edges) {
+  std::vector<const Deriv*> steps;
+  for (int d = id; d >= 0; d = ds[static_cast<std::size_t>(d)].prev)
+    steps.push_back(&ds[static_cast<std::size_t>(d)]);
+  const Deriv& top = *steps.front();
+  ParseTree out;
   out.rule = top.rule;
   out.cost = top.cost;
-  out.to = top.pos;
   out.from = top.origin;
-  for (int d = id; d >= 0; d = ds[static_cast<std::size_t>(d)].prev) {
-    const Deriv& x = ds[static_cast<std::size_t>(d)];
-    if (x.skip) {
-      out.skipped.push_back(x.pos - 1);
-    } else if (x.child >= 0) {
-      out.kids.emplace_back();
-      build(ds, x.child, edges, out.kids.back());
-    } else if (x.edge >= 0) {
-      ParseTree leaf;
-      leaf.edge = x.edge;
-      leaf.from = edges[static_cast<std::size_t>(x.edge)].from;
-      leaf.to = edges[static_cast<std::size_t>(x.edge)].to;
-      leaf.cost = edges[static_cast<std::size_t>(x.edge)].cost;
-      out.kids.push_back(std::move(leaf));
-    }
+  out.to = top.pos;
+  for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
+    const Deriv& step = **it;
+    if (step.skip)
+      out.skipped.push_back(step.pos - 1);
+    else if (step.child >= 0)
+      out.kids.push_back(build(ds, step.child, edges));
+    else if (step.edge >= 0)
+      out.kids.push_back({-1,
+                          step.edge,
+                          edges[static_cast<std::size_t>(step.edge)].from,
+                          edges[static_cast<std::size_t>(step.edge)].to,
+                          edges[static_cast<std::size_t>(step.edge)].cost,
+                          {},
+                          {}});
   }
-  std::reverse(out.kids.begin(), out.kids.end());
-  std::reverse(out.skipped.begin(), out.skipped.end());
+  return out;
 }
 
 struct TooBig {};
@@ -94,7 +96,7 @@ struct TooBig {};
 std::vector<ParseTree> parse(const std::vector<ChartRule>& rules, int terminals, int root,
                              const std::vector<LexEdge>& edges,
                              const std::vector<double>& skip_cost, std::size_t max_parses,
-                             std::size_t budget) {
+                             std::size_t budget, std::size_t* kept = nullptr) {
   const std::size_t n = skip_cost.size();
   std::vector<Deriv> ds;
   std::vector<std::vector<std::size_t>> edges_at(n + 1);
@@ -226,12 +228,10 @@ std::vector<ParseTree> parse(const std::vector<ChartRule>& rules, int terminals,
       }
     }
   }
+  if (kept != nullptr) *kept = ds.size();
   std::vector<ParseTree> out;
-  for (int id : roots) {
-    if (out.size() == max_parses) break;
-    out.emplace_back();
-    build(ds, id, edges, out.back());
-  }
+  for (std::size_t i = 0; i < roots.size() && i < max_parses; ++i)
+    out.push_back(build(ds, roots[i], edges));
   return out;
 }
 
@@ -306,17 +306,11 @@ const DevSentences& dev_sentences() {
     }
     // The navigation paraphrases (pattern, sentence, formula) over the letters a, b, c, d, h.
     const Vocabulary letters = Vocabulary::from_names({"a", "b", "c", "d", "h"});
-    std::ifstream in(dir + "/paraphrases_dev.tsv");
-    if (!in) throw tandem::testing::HouseholdSetError("paraphrases_dev.tsv is missing");
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line.empty() || line[0] == '#') continue;
-      std::stringstream ss(line);
-      std::string pattern, sentence;
-      std::getline(ss, pattern, '\t');
-      std::getline(ss, sentence, '\t');
-      auto lx = tandem::nl::grammar::lex_command(sentence, letters);
-      s.navigation_commands.push_back({sentence, std::move(lx.edges), std::move(lx.skip)});
+    const auto rows = tandem::testing::read_paraphrase_set(dir + "/paraphrases_dev.tsv");
+    if (!rows) throw tandem::testing::HouseholdSetError("paraphrases_dev.tsv is missing");
+    for (const auto& r : *rows) {
+      auto lx = tandem::nl::grammar::lex_command(r.text, letters);
+      s.navigation_commands.push_back({r.text, std::move(lx.edges), std::move(lx.skip)});
     }
     return s;
   }();
@@ -326,6 +320,7 @@ const DevSentences& dev_sentences() {
 /// What one set of sentences cost the chart.
 struct Tally {
   std::size_t sentences = 0, compared = 0, over_budget = 0, most = 0, total = 0, rounds = 0;
+  std::size_t reference_most = 0;  ///< the most derivations the reference kept for one compared
 };
 
 /// Parses `inputs` with the chart in `budget` and, where the reference finishes within
@@ -356,10 +351,12 @@ Tally compare(const std::vector<Input>& inputs, const std::vector<ChartRule>& ru
     tally.total += stats.derivations;
     tally.rounds += stats.rounds;
     try {
-      const auto want =
-          reference::parse(rules, terminals, root, in.edges, in.skip, parses, reference_budget);
+      std::size_t kept = 0;
+      const auto want = reference::parse(rules, terminals, root, in.edges, in.skip, parses,
+                                         reference_budget, &kept);
       CHECK(show(got) == show(want));
       ++tally.compared;
+      tally.reference_most = std::max(tally.reference_most, kept);
     } catch (const reference::TooBig&) {
     }
   }
@@ -372,8 +369,9 @@ std::string report(const char* what, const Tally& t) {
          " over budget, derivations kept at most " + std::to_string(t.most) + ", mean " +
          std::to_string(t.total / std::max<std::size_t>(1, t.sentences - t.over_budget)) +
          ", charts per sentence " +
-         std::to_string(static_cast<double>(t.rounds) /
-                        static_cast<double>(std::max<std::size_t>(1, t.sentences - t.over_budget)));
+         std::to_string(static_cast<double>(t.rounds) / static_cast<double>(std::max<std::size_t>(
+                                                            1, t.sentences - t.over_budget))) +
+         "; the reference kept at most " + std::to_string(t.reference_most) + " for a compared one";
 }
 
 }  // namespace
@@ -427,17 +425,25 @@ TEST_CASE("Chart: every development sentence parses as with the reference chart,
           "[nl][grammar][chart]") {
   using namespace tandem::nl::grammar;
   const auto& dev = dev_sentences();
-  const std::size_t reference_budget = 100000;
-  auto commands = [&](const std::vector<Input>& in) {
+  // The reference keeps every derivation it makes, so what a sentence needs of it grows with
+  // the grammar, and so does its time (about 1.5 us a derivation here). Measured on
+  // 2026-12-25 with a budget of 3,000,000: the household development commands need at most
+  // 615,789 (44 of 444 over 100,000), the household preferences 2,272,494 (then 1,037,238;
+  // 53 of 226 over 100,000), the navigation paraphrases over 3,000,000 (208 of 938 over
+  // 100,000, 24 over 1,000,000). A million compares every household command with room for
+  // the grammar to grow (1.6 times), and all preferences but those two; the navigation
+  // paraphrases keep 100,000, which compares 730 of 938 in seconds.
+  const std::size_t household_reference = 1000000, navigation_reference = 100000;
+  auto commands = [&](const std::vector<Input>& in, std::size_t reference_budget) {
     return compare(in, command_chart_rules(), static_cast<int>(Term::count_),
                    static_cast<int>(Nt::text), command_parses, default_chart_budget,
                    reference_budget);
   };
-  const Tally household = commands(dev.household_commands);
-  const Tally navigation = commands(dev.navigation_commands);
-  const Tally preferences = compare(dev.preferences, preference_chart_rules(),
-                                    static_cast<int>(PTerm::count_), static_cast<int>(PNt::text),
-                                    preference_parses, preference_chart_budget, reference_budget);
+  const Tally household = commands(dev.household_commands, household_reference);
+  const Tally navigation = commands(dev.navigation_commands, navigation_reference);
+  const Tally preferences = compare(
+      dev.preferences, preference_chart_rules(), static_cast<int>(PTerm::count_),
+      static_cast<int>(PNt::text), preference_parses, preference_chart_budget, household_reference);
   WARN(report("household commands", household));
   WARN(report("navigation commands", navigation));
   WARN(report("household preferences", preferences));
@@ -449,12 +455,14 @@ TEST_CASE("Chart: every development sentence parses as with the reference chart,
   CHECK(preferences.over_budget == 0);
   CHECK(preferences.most * 2 <= preference_chart_budget);
   CHECK(navigation.over_budget * 50 <= navigation.sentences);
-  // Most sentences are compared with the reference (a share of all of them: under the
-  // sanitizers, where every 8th is parsed, the share of a sample is not checked).
+  // Nearly every household sentence is compared with the reference (at most 1 % of the
+  // commands and 3 % of the preferences may outgrow its budget as the grammar grows), most
+  // navigation paraphrases (a share of all of them: under the sanitizers, where every 8th is
+  // parsed, the share of a sample is not checked).
   if (tandem::testing::sanitized) return;
-  CHECK(household.compared * 10 >= household.sentences * 9);
+  CHECK(household.compared * 100 >= household.sentences * 99);
   CHECK(navigation.compared * 4 >= navigation.sentences * 3);
-  CHECK(preferences.compared * 4 >= preferences.sentences * 3);
+  CHECK(preferences.compared * 100 >= preferences.sentences * 97);
 }
 
 namespace {
@@ -513,4 +521,5 @@ TEST_CASE("Vocabulary index: a few vocabularies cached per thread, a changed one
     }
   CHECK(vocabulary_index_cache().builds == before + 2 * worlds.size());
 }
+
 }  // namespace chart_test

@@ -49,7 +49,6 @@
 #include <iterator>
 #include <limits>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -125,7 +124,6 @@ class Chart {
         best_(workspace.best),
         slot_of_(workspace.slot_of),
         agenda_(workspace.agenda),
-        waiting_(workspace.waiting),
         scanning_(workspace.scanning),
         before_(workspace.before),
         after_(workspace.after),
@@ -173,20 +171,22 @@ class Chart {
     }
     // The words from k to where the symbol can begin are skipped (a rule's next child
     // begins where an edge it can begin with does, or anywhere for the root and its like).
-    const std::size_t stride = n_ + 1;
-    gap_.assign(tables_.symbols * stride, inf);
+    // Stored by position, then symbol: the symbols a completion's waiters need at one
+    // position lie together.
+    const std::size_t symbols = tables_.symbols;
+    gap_.assign(symbols * (n_ + 1), inf);
     for (std::int32_t x : tables_.begin_anywhere)
       for (std::size_t k = 0; k <= n_; ++k)
-        gap_[static_cast<std::size_t>(x) * stride + k] = after_[k];
+        gap_[k * symbols + static_cast<std::size_t>(x)] = after_[k];
     for (std::size_t k = 0; k < n_; ++k)
       for (std::size_t t = 0; t < terms; ++t)
         if (edge_first_[k * terms + t] != edge_first_[k * terms + t + 1])
           for (std::int32_t x : tables_.begun_by[t])
-            gap_[static_cast<std::size_t>(x) * stride + k] = after_[k];
-    for (std::size_t x = 0; x < tables_.symbols; ++x)
-      for (std::size_t k = n_; k-- > 0;) {
-        double& g = gap_[x * stride + k];
-        g = std::min(g, skip_[k] + gap_[x * stride + k + 1]);
+            gap_[k * symbols + static_cast<std::size_t>(x)] = after_[k];
+    for (std::size_t k = n_; k-- > 0;)
+      for (std::size_t x = 0; x < symbols; ++x) {
+        double& g = gap_[k * symbols + x];
+        g = std::min(g, skip_[k] + gap_[(k + 1) * symbols + x]);
       }
     return after_[0] + tables_.root_least;
   }
@@ -227,7 +227,6 @@ class Chart {
   std::vector<double>& best_;
   SlotIndex& slot_of_;
   std::vector<std::vector<Entry>>& agenda_;
-  std::vector<std::unordered_map<int, std::vector<Waiter>>>& waiting_;
   std::vector<std::vector<std::int32_t>>& scanning_;
   std::vector<double>& before_;
   std::vector<double>& after_;
@@ -247,9 +246,9 @@ inline void Chart::push(Deriv d) {
   } else {
     const std::vector<int>& rhs = rules_[static_cast<std::size_t>(d.rule)].rhs;
     const auto dot = static_cast<std::size_t>(d.dot);
-    const double tail = dot == rhs.size()
-                            ? after_[d.pos]
-                            : gap_[static_cast<std::size_t>(rhs[dot]) * (n_ + 1) + d.pos];
+    const double tail = dot == rhs.size() ? after_[d.pos]
+                                          : gap_[static_cast<std::size_t>(d.pos) * tables_.symbols +
+                                                 static_cast<std::size_t>(rhs[dot])];
     bound = before_[d.origin] + d.cost + tables_.rest_of(d.rule, d.dot) + tail;
   }
   if (bound > limit_) {
@@ -344,7 +343,8 @@ inline void Chart::guide_from(const std::vector<std::int32_t>& roots) {
       }
     }
   }
-  workspace_.guide_of = slot_of_;
+  // The items of this round become the guide's; the next round starts a new index.
+  std::swap(workspace_.guide_of, slot_of_);
 }
 
 inline std::vector<std::int32_t> Chart::run(double limit, std::size_t max_parses, bool record,
@@ -371,15 +371,14 @@ inline std::vector<std::int32_t> Chart::run(double limit, std::size_t max_parses
       const bool is_root = rule.lhs == root_;
       if (complete) {
         if (is_root && d.origin == 0 && k == n_) roots.push_back(id);
-        if (auto it = waiting_[d.origin].find(rule.lhs); it != waiting_[d.origin].end()) {
+        if (const std::vector<Waiter>* waiters =
+                workspace_.waiters_at(d.origin, static_cast<std::size_t>(rule.lhs - terminals_))) {
           // The bound `push` checks first, from the waiter alone (most steps fail it); a
           // guided bound is never below it.
-          const double* tail_of = gap_.data() + k;
-          const std::size_t stride = n_ + 1;
-          for (const Waiter& w : it->second) {
+          const double* tail_of = gap_.data() + k * tables_.symbols;
+          for (const Waiter& w : *waiters) {
             const double cost = w.cost + d.cost;
-            const double tail =
-                w.next < 0 ? after_[k] : tail_of[static_cast<std::size_t>(w.next) * stride];
+            const double tail = w.next < 0 ? after_[k] : tail_of[static_cast<std::size_t>(w.next)];
             if (w.before + cost + w.rest + tail > limit_) {
               ++pruned_;
               continue;
@@ -391,7 +390,6 @@ inline std::vector<std::int32_t> Chart::run(double limit, std::size_t max_parses
             next.prev = w.id;
             next.child = id;
             next.edge = -1;
-            next.skip = false;
             push(next);
           }
         }
@@ -399,8 +397,9 @@ inline std::vector<std::int32_t> Chart::run(double limit, std::size_t max_parses
         const int sym = rule.rhs[static_cast<std::size_t>(d.dot)];
         if (sym >= terminals_) {
           const auto after = static_cast<std::size_t>(d.dot) + 1;
-          waiting_[k][sym].push_back({before_[d.origin], d.cost, tables_.rest_of(d.rule, d.dot + 1),
-                                      after < rule.rhs.size() ? rule.rhs[after] : -1, id});
+          workspace_.waiters_for(k, static_cast<std::size_t>(sym - terminals_))
+              .push_back({before_[d.origin], d.cost, tables_.rest_of(d.rule, d.dot + 1),
+                          after < rule.rhs.size() ? rule.rhs[after] : -1, id});
         } else
           scanning_[k].push_back(id);
       }
@@ -409,8 +408,8 @@ inline std::vector<std::int32_t> Chart::run(double limit, std::size_t max_parses
         next.cost += skip_[k];
         next.pos = static_cast<std::uint32_t>(k + 1);
         next.prev = id;
-        next.child = next.edge = -1;
-        next.skip = true;
+        next.child = -1;
+        next.edge = skip_step;
         push(next);
       }
     }
@@ -428,7 +427,6 @@ inline std::vector<std::int32_t> Chart::run(double limit, std::size_t max_parses
         next.prev = id;
         next.child = -1;
         next.edge = static_cast<std::int32_t>(e);
-        next.skip = false;
         push(next);
       }
     }
@@ -445,7 +443,7 @@ inline void build(const std::vector<Deriv>& ds, std::int32_t id, const std::vect
   out.from = top.origin;
   for (std::int32_t d = id; d >= 0; d = ds[static_cast<std::size_t>(d)].prev) {
     const Deriv& x = ds[static_cast<std::size_t>(d)];
-    if (x.skip) {
+    if (x.edge == skip_step) {
       out.skipped.push_back(x.pos - 1);
     } else if (x.child >= 0) {
       out.kids.emplace_back();

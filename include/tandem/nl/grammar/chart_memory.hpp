@@ -7,13 +7,16 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include <tandem/nl/grammar/chart_rules.hpp>
 
 namespace tandem::nl::grammar::chart_detail {
 
+/// `Deriv::edge` of a derivation whose last step skipped a word.
+inline constexpr std::int32_t skip_step = -2;
+
+/// A derivation (40 bytes: the chart keeps many, and new memory is dear to touch).
 struct Deriv {
   double cost = 0;
   std::int32_t rule = 0;
@@ -21,9 +24,8 @@ struct Deriv {
   std::uint32_t origin = 0, pos = 0;
   std::int32_t prev = -1;   ///< the derivation before the last step
   std::int32_t child = -1;  ///< the completed child of the last step
-  std::int32_t edge = -1;   ///< the edge of the last step
+  std::int32_t edge = -1;   ///< the edge of the last step, or `skip_step`
   std::uint32_t slot = 0;   ///< its item at its position (set when it is kept)
-  bool skip = false;
 };
 
 /// One item (rule, dot, origin) at one position: how many of its derivations were finalised,
@@ -177,8 +179,11 @@ struct Workspace {
   std::vector<double> best;  // max_parses costs per slot
   SlotIndex slot_of;
   std::vector<std::vector<Entry>> agenda;
-  // Per position: waiting items per nonterminal, scanners.
-  std::vector<std::unordered_map<int, std::vector<Waiter>>> waiting;
+  // Per position and nonterminal: its list of waiting items in `waiters` (or -1); the
+  // lists, `waiters_used` of them in use (the rest keep their memory); per position: scanners.
+  std::vector<std::int32_t> waiting;
+  std::vector<std::vector<Waiter>> waiters;
+  std::size_t waiters_used = 0;
   std::vector<std::vector<std::int32_t>> scanning;
   std::vector<double> before, after;  // per position: the least cost of the words before, after
   std::vector<double> gap;  // per symbol and position: the least cost of the words from there
@@ -203,15 +208,36 @@ struct Workspace {
     best.clear();
     slot_of.clear();
     if (agenda.size() < positions) agenda.resize(positions);
-    if (waiting.size() < positions) waiting.resize(positions);
     if (scanning.size() < positions) scanning.resize(positions);
     for (std::size_t k = 0; k < positions; ++k) {
       agenda[k].clear();
-      waiting[k].clear();
       scanning[k].clear();
     }
+    waiting.assign(positions * nonterminals(), -1);
+    for (std::size_t i = 0; i < waiters_used; ++i) waiters[i].clear();
+    waiters_used = 0;
     mark.assign(tables.rules.size(), 0);
     steps.clear();
+  }
+
+  std::size_t nonterminals() const {
+    return tables.symbols - static_cast<std::size_t>(tables.terminals);
+  }
+
+  /// The list of items waiting for nonterminal `x` at position `k`, made empty if it has none.
+  std::vector<Waiter>& waiters_for(std::size_t k, std::size_t x) {
+    std::int32_t& list = waiting[k * nonterminals() + x];
+    if (list < 0) {
+      if (waiters_used == waiters.size()) waiters.emplace_back();
+      list = static_cast<std::int32_t>(waiters_used++);
+    }
+    return waiters[static_cast<std::size_t>(list)];
+  }
+
+  /// The items waiting for nonterminal `x` at position `k`, or null.
+  const std::vector<Waiter>* waiters_at(std::size_t k, std::size_t x) const {
+    const std::int32_t list = waiting[k * nonterminals() + x];
+    return list < 0 ? nullptr : &waiters[static_cast<std::size_t>(list)];
   }
 };
 
