@@ -118,6 +118,9 @@ const std::vector<Row> rule_rows = {
     {"passive-pronoun", "go to room 2; once it is vacuumed, mop it",
      "F room2 & F(vacuum_room2 & F mop_room2)"},
     {"go", "visit the hall", "F hall"},
+    {"go-quantifier", "visit every room except room 2", "F room1 & F room3 & F room4"},
+    {"verb-numbers", "mop 3 and 4", "F mop_room3 & F mop_room4"},
+    {"places-and-number", "vacuum room 1 and 2", "F vacuum_room1 & F vacuum_room2"},
     {"go-to", "go over to the hall", "F hall"},
     {"go-there", "vacuum room 1, then go there", "F(vacuum_room1 & F room1)"},
     {"enter", "enter the hall", "F hall"},
@@ -239,6 +242,10 @@ const std::vector<Row> rule_rows = {
     {"count-or-more", "take out the trash two or more times",
      "F(trash & (trash U (!trash & F trash)))"},
     {"repeat", "vacuum room 1 repeatedly", "G F vacuum_room1"},
+    {"for-each", "for each room, vacuum it and then mop it",
+     "F(vacuum_room1 & F mop_room1) & F(vacuum_room2 & F mop_room2) & "
+     "F(vacuum_room3 & F mop_room3) & F(vacuum_room4 & F mop_room4)"},
+    {"in-each", "in every room except room 1, mop it", "F mop_room2 & F mop_room3 & F mop_room4"},
     // Deliveries said without their verb, of the objects, or to a place named before.
     {"deliver-elided", "book to desk a", "F(book & F desk_a)"},
     {"deliver-elided-there", "take the juice to desk a, and the cup to the same place",
@@ -272,6 +279,8 @@ const std::vector<Row> rule_rows = {
      "F room3 & F vacuum_room3 & F mop_room3"},
     {"give-place", "give room four a hoover", "F vacuum_room4"},
     {"give-pronoun", "go to room 2 and give it a good mop", "F room2 & F mop_room2"},
+    {"give-quantifier", "can you give all the rooms a mop?",
+     "F mop_room1 & F mop_room2 & F mop_room3 & F mop_room4"},
     // "First" beside other clauses: before each of them; "and only then": not before.
     {"first-comma", "vacuum room 2 and mop room 1, but first, do the dishes",
      "(!vacuum_room2 U dishes) & (!mop_room1 U dishes) & F vacuum_room2 & F mop_room1 & F dishes"},
@@ -499,8 +508,39 @@ TEST_CASE("Grammar: the own household development commands", "[nl][grammar][hous
     }
   }
   INFO(right << " of " << rows << " right, " << refused << " refused");
-  CHECK(rows >= 374);
+  CHECK(rows >= 467);
   CHECK(right * 10 >= rows * 9);
+}
+
+/// The second outside review's commands (tests/nl/data/household_commands_review2.tsv, world
+/// H): every row not disputed is right or refused, never wrong, and at least 145 of its 146
+/// are right (130 before this session's fixes, with 10 wrong).
+TEST_CASE("Grammar: the second review's household commands", "[nl][grammar][household]") {
+  std::ifstream in(std::string(TANDEM_TEST_DATA) + "/household_commands_review2.tsv");
+  REQUIRE(in);
+  std::size_t rows = 0, right = 0, refused = 0;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    auto c = columns(line);
+    c.resize(8);
+    if (c[6] != "ok") continue;
+    INFO(c[0] << ": " << c[3]);
+    REQUIRE(c[1] == "H");
+    ++rows;
+    try {
+      const Formula got = command(c[3]);
+      const bool ok = same(got, f(c[4])) || (!c[5].empty() && same(got, f(c[5])));
+      INFO("got " << tandem::ltl::to_string(got) << ", want " << c[4]);
+      CHECK(ok);  // right, or refused: never a wrong answer
+      right += ok ? 1U : 0U;
+    } catch (const TranslationError&) {
+      ++refused;
+    }
+  }
+  INFO(right << " of " << rows << " right, " << refused << " refused");
+  CHECK(rows == 146);
+  CHECK(right >= 145);
 }
 
 TEST_CASE("Grammar: the household commands of issue 12", "[nl][grammar][household]") {
@@ -605,7 +645,7 @@ TEST_CASE("Grammar: wrong answers of issue 12 are right or clear refusals",
              f("F(desk_a & F(desk_b & F desk_a))")));
   // A misspelt verb before a place of tasks is refused, not read as a visit of the place.
   CHECK_THROWS_WITH(command("swep room 2"),
-                    Catch::Contains("misspelt") && Catch::Contains("column 1"));
+                    Catch::Contains("\"swep\" (column 1)") && Catch::Contains("\"sweep\""));
   // "and" and "or" mixed in one list.
   CHECK_THROWS_WITH(command("go to room 1 and room 2 or room 3"),
                     Catch::Contains("\"or\"") && Catch::Contains("column 25"));
@@ -641,6 +681,51 @@ TEST_CASE("Grammar: wrong answers of issue 12 are right or clear refusals",
   // An emphasis read in part is refused: "after" of "before, during or after" orders nothing.
   CHECK_THROWS(
       command("Mop room 4, and don't go into room 3 at any time, before, during or after"));
+  // Review 2 (an outside writer's sentences): a route, a keep-out while a task is done, a
+  // step after everything said before, a repeated goal after a list.
+  CHECK(same(command("Get to the bins without passing through the hall."), f("!hall U bins")));
+  CHECK(same(command("Do the dishes without going into room 3."), f("F dishes & G !room3")));
+  CHECK(same(command("Keep out of the hall while you do the laundry."), f("!hall U laundry")));
+  CHECK(same(command("Could you vacuum room 3 and, while you're at it, do the laundry too?"),
+             f("F vacuum_room3 & F laundry")));
+  CHECK(same(command("Vacuum room 1, take the cup to the kitchen, and come back to the hall "
+                     "once that's all done."),
+             f("F(vacuum_room1 & F hall) & F(cup & F(kitchen & F hall))")));
+  CHECK(same(command("Vacuum room 2, mop it, and then vacuum it once more."),
+             f("F(vacuum_room2 & F(mop_room2 & F vacuum_room2))")));
+  CHECK(same(command("Pls do dishes + trash"), f("F dishes & F trash")));
+  CHECK(same(command("I'd be grateful if you could go to room 4 and to the kitchen."),
+             f("F room4 & F kitchen")));
+  CHECK(same(command("Water the plants, mop room 2 and vacuum room 2 - no particular order."),
+             f("F water_plants & F mop_room2 & F vacuum_room2")));
+  // A goal said "again" after a list is done again after it; a place reached by "end up in"
+  // is a visit; tasks said as done ("the dishes done") are the tasks.
+  CHECK(same(command("do the dishes, take out the trash, then do the dishes again"),
+             f("F(dishes & F(trash & F dishes))")));
+  CHECK(same(command("go to all four rooms, then the kitchen"),
+             f("F(room1 & F kitchen) & F(room2 & F kitchen) & F(room3 & F kitchen) & "
+               "F(room4 & F kitchen)")));
+  CHECK(same(command("if you end up in the hall, water the plants afterwards"),
+             f("G(hall -> F water_plants)")));
+  CHECK(same(command("I'd like the dishes done and room 1 mopped"), f("F dishes & F mop_room1")));
+  CHECK(same(command("I need two things: the rubbish taken out and the laundry done"),
+             f("F trash & F laundry")));
+  // A goal said again right after itself is done twice (two separate times, as a count).
+  CHECK(same(command("vacuum room 1 and then vacuum it again"),
+             f("F(vacuum_room1 & (vacuum_room1 U (!vacuum_room1 & F vacuum_room1)))")));
+  // "for each room" binds the pronoun of its clause; a clause with none is not read so.
+  CHECK_THROWS_WITH(command("For each room, do the dishes."), Catch::Contains("binds no pronoun"));
+  // A misspelling one edit from several words is refused, naming the word and them.
+  CHECK_THROWS_WITH(command("take out the wast"), Catch::Contains("\"wast\" (column 14)") &&
+                                                      Catch::Contains("\"waste\"") &&
+                                                      Catch::Contains("\"wash\""));
+  CHECK(same(command("do the dishs and then the laundy"), f("F(dishes & F laundry)")));
+  // Chatty framing around a request carries no condition and no task.
+  CHECK(same(command("It would make my day if the washing-up got done, thank you so much."),
+             f("F dishes")));
+  // Bare numbers name the places with the verb's task, or are refused naming the number.
+  CHECK_THROWS_WITH(command("mop 7"), Catch::Contains("\"7\" (column 5)"));
+  CHECK_THROWS_WITH(command("mop room 3 and 7"), Catch::Contains("room 7"));
   // A list continued by a word that names nothing: refused, not shortened.
   CHECK_THROWS_WITH(command("take the book and the post to desk a"), Catch::Contains("\"post\""));
 }

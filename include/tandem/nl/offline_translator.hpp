@@ -151,8 +151,8 @@ inline void OfflineTranslator::check_text(std::string_view text) {
 /// room 1, then room 2, then room 1"): the grammar's reading of it is the older reader's
 /// meaning where that reader is right, and keeps a return the older reader drops.
 inline bool OfflineTranslator::filler_only(const grammar::Reading& r) {
-  for (const auto& s : r.skipped)
-    if (!grammar::reader_detail::is_filler(s) && s != "," && s != "but") return false;
+  for (const auto& s : r.unread)
+    if (s != "," && s != "but") return false;
   return true;
 }
 
@@ -162,12 +162,20 @@ inline bool OfflineTranslator::plain_route(const grammar::Reading& r) {
   // older reader, which keeps the order of mention there: "visit a, b, then c").
   const grammar::Meaning& m = r.meaning;
   if (m.goal() != nullptr) return true;
+  // A quantifier over places ("visit all four rooms, then the kitchen"): the older reader
+  // has none and keeps the kitchen alone.
+  for (const auto& u : r.derivation)
+    if (u.rule == "go-quantifier" || u.rule == "go-to-quantifier") return true;
+  // A visit said again ("go to the kitchen, then to the kitchen again"): the older reader
+  // reads "again" as for ever.
+  if (r.said_again) return true;
   // A visit while keeping out of places on the way ("go to the kitchen, but on the way do not
   // enter room 1"): the older reader keeps them out for ever.
   bool on_the_way = false;
   for (const auto& u : r.derivation)
     on_the_way = on_the_way || u.rule == "on-the-way" || u.rule == "keep-out-on-the-way" ||
-                 u.rule == "on-the-way-first" || u.rule == "avoid-on-the-way";
+                 u.rule == "on-the-way-first" || u.rule == "avoid-on-the-way" ||
+                 u.rule == "avoiding";  // "without passing through K" on the way to a place
   if (on_the_way && m.is(grammar::Shape::all)) {
     std::size_t avoids = 0;
     bool plain = true;

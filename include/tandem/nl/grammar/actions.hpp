@@ -286,6 +286,89 @@ inline Value numbered(std::vector<Value>& k, const ActionContext& cx) {
   return listed(of(Meaning(Shape::all, std::move(places)), k[0].word));
 }
 
+/// The place of `noun` and `number` ("room" 3: room3), when the vocabulary has it.
+inline const VocabularyEntry* numbered_place(const ActionContext& cx, const std::string& noun,
+                                             int number) {
+  const VocabularyEntry* e = cx.vocabulary.find(noun + std::to_string(number));
+  return e != nullptr && e->kind == EntryKind::place ? e : nullptr;
+}
+
+/// The noun of a numbered place's name ("room3": "room"), or empty.
+inline std::string place_noun_of(const std::string& name) {
+  const std::size_t end = name.find_last_not_of("0123456789");
+  if (end == std::string::npos || end + 1 == name.size()) return {};
+  return name.substr(0, end + 1);
+}
+
+/// "room 3 and 4": the number after a list of numbered places is a place of the same noun.
+inline Value place_and_number(std::vector<Value>& k, const ActionContext& cx) {
+  if (k[2].word != k[1].word + 1)
+    throw Refusal{"the number is not said right after \"and\"", k[2].word};
+  std::string noun;
+  for_each_goal(k[0].meaning, [&noun](const Goal& g) {
+    if (g.ref == Reference::name) noun = place_noun_of(g.name);
+  });
+  if (noun.empty())
+    throw Refusal{"\"" + k[2].text + "\" names no place after the ones before it", k[2].word};
+  if (numbered_place(cx, noun, k[2].number) == nullptr)
+    throw Refusal{
+        "\"" + noun + " " + std::to_string(k[2].number) + "\" is no place of the vocabulary",
+        k[2].word};
+  Goal g;
+  g.name = noun + std::to_string(k[2].number);
+  g.word = k[2].word;
+  std::vector<Meaning> parts;
+  if (k[0].meaning.is(Shape::all))
+    parts = std::move(k[0].meaning.compound()->parts);
+  else
+    parts.push_back(std::move(k[0].meaning));
+  parts.emplace_back(std::move(g));
+  return listed(of(Meaning(Shape::all, std::move(parts)), k[0].word));
+}
+
+/// A task verb and bare numbers ("mop 3 and 4"): the verb's task at the place of each number,
+/// when exactly one numbered place with a task of the verb has it; refused otherwise.
+inline Value verb_numbers(std::vector<Value>& k, const ActionContext& cx) {
+  // The numbers right after the verb ("hoover it one more time" names no room one).
+  if (k[1].word != k[0].word + 1)
+    throw Refusal{"the number is not said right after the verb", k[1].word};
+  const std::string& verb = k[0].text;
+  std::vector<Meaning> tasks;
+  for (const auto& [number, word] : k[1].numbers) {
+    std::vector<std::string> found;
+    for (const auto& e : cx.vocabulary.entries()) {
+      if (e.kind != EntryKind::place) continue;
+      const std::string noun = place_noun_of(e.name);
+      if (noun.empty() || e.name != noun + std::to_string(number) ||
+          tasks_of(cx.vocabulary, verb, e.name).empty())
+        continue;
+      found.push_back(e.name);
+    }
+    if (found.size() != 1)
+      throw Refusal{
+          found.empty()
+              ? "no place numbered " + std::to_string(number) + " has a task \"" + verb + "\""
+              : "the number " + std::to_string(number) + " names more than one place (" + found[0] +
+                    ", " + found[1] + ")",
+          word};
+    Goal place;
+    place.name = found.front();
+    place.word = word;
+    place.list = k[1].word;
+    tasks.push_back(task_at(verb, place, cx));
+  }
+  if (tasks.size() == 1) return of(std::move(tasks.front()), k[0].word);
+  return of(Meaning(Shape::all, std::move(tasks)), k[0].word);
+}
+
+/// "for each room, vacuum it and then mop it": the clause for every place of the quantifier,
+/// its pronouns bound by it (the quantifier itself names no goal: `Goal::binder`).
+inline Value for_each(std::vector<Value>& k, const ActionContext&) {
+  std::vector<Meaning> ms = meanings(k);
+  ms.front().goal()->binder = true;
+  return of(Meaning(Shape::all, std::move(ms)), k.front().word);
+}
+
 /// A number, or numbers joined: the list of them.
 inline Value numbers(std::vector<Value>& k, const ActionContext&) {
   Value v;
@@ -386,8 +469,18 @@ inline Value released(std::vector<Value>& k, const ActionContext&) {
   return v;
 }
 
-/// A clause, done while keeping out of places: `G !k`.
-inline Value avoiding(std::vector<Value>& k, const ActionContext&) {
+/// A clause, done while keeping out of places: `G !k`. Said of the route ("get to the bins
+/// without passing through the hall": a "without" phrase after a clause whose last goal is
+/// a place), the places are kept out of on the way there: `!k U last`, as `on_the_way`.
+inline Value avoiding(std::vector<Value>& k, const ActionContext& cx) {
+  if (k.size() == 3 && k[1].text.rfind("without", 0) == 0 && k[0].has_meaning) {
+    const Goal* last = nullptr;
+    for_each_goal(k[0].meaning, [&last](const Goal& g) {
+      if (last == nullptr || g.word >= last->word) last = &g;
+    });
+    const VocabularyEntry* e = last == nullptr ? nullptr : cx.vocabulary.find(last->name);
+    if (e != nullptr && e->kind == EntryKind::place) return on_the_way(k, cx);
+  }
   std::vector<Meaning> ms = meanings(k);
   Meaning avoid(Shape::avoid, {std::move(ms[1])});
   return of(Meaning(Shape::all, {std::move(ms[0]), std::move(avoid)}), k.front().word);
@@ -622,6 +715,8 @@ inline Value count(std::vector<Value>& k, const ActionContext&) {
   if (const Compound* c = m.compound())
     for (const auto& p : c->parts) goals = goals && p.goal() != nullptr;
   if (!goals) throw Refusal{"a count of more than one task at a time is not read", k[1].word};
+  // Once is the goal itself ("vacuum it once more": a goal said again, `mark_again`).
+  if (k[1].number == 1) return std::move(k[0]);
   Meaning out(Shape::count, {std::move(m)});
   out.compound()->count = k[1].number;
   return of(std::move(out), k[0].word);

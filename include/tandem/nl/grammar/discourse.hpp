@@ -10,9 +10,13 @@
 /// 2. `expand_quantifiers`: "all four rooms" is every place of the noun (the number must
 ///    agree), less the exceptions; a pronoun bound by a quantifier ("vacuum each room, then
 ///    mop it") distributes the clause that holds both over the places.
-/// 3. `order_returns`: a return to a place ("..., and then come back to the kitchen") says
-///    the place was left for what comes between: in a sequence, an earlier set of steps that
-///    names the place ("visit the kitchen, go to the hall") does that place first.
+///    `drop_binders` then takes out the quantifier of "for each room, mop it", which only
+///    binds the pronouns.
+/// 3. `order_returns`: a return to a place ("..., and then come back to the kitchen") or a
+///    goal said again ("..., then do the dishes again") says the place was left, or the goal
+///    done, before what comes between: in a sequence, an earlier set of steps that names it
+///    ("visit the kitchen, go to the hall") does it first. `twice_in_a_row` then reads a
+///    goal said again right after itself as done twice.
 /// 4. `repeat_likewise`: "likewise for room 4" repeats the clause before it with room 4 in
 ///    place of its place.
 /// 5. `set_aside_own_part`: the person's own part ("I will clean them myself") leaves the
@@ -428,6 +432,52 @@ inline void order_returns(Meaning& m, const Vocabulary& v) {
   }
 }
 
+/// Pass 2b: the quantifier of "for each room, ..." names no goal once expanded: its goals are
+/// taken out; a clause of it that is left with nothing (it bound no pronoun: "for each room,
+/// do the dishes") is refused.
+inline void drop_binders(Meaning& m) {
+  Compound* c = m.compound();
+  if (c == nullptr) return;
+  std::size_t word = 0;
+  bool dropped = false;
+  std::vector<Meaning> kept;
+  for (auto& p : c->parts) {
+    if (const Goal* g = p.goal(); g != nullptr && g->binder) {
+      word = g->word;
+      dropped = true;
+      continue;
+    }
+    drop_binders(p);
+    kept.push_back(std::move(p));
+  }
+  if (dropped && kept.empty())
+    throw Refusal{"the quantifier binds no pronoun of the clause after it", word};
+  c->parts = std::move(kept);
+}
+
+/// Pass 3b: a goal said again right after itself ("vacuum room 1, then vacuum it again"): done twice,
+/// two separate times (as a count says it), not once read twice.
+inline void twice_in_a_row(Meaning& m) {
+  Compound* c = m.compound();
+  if (c == nullptr) return;
+  for (auto& p : c->parts) twice_in_a_row(p);
+  if (c->shape != Shape::sequence) return;
+  for (std::size_t i = 1; i < c->parts.size(); ++i) {
+    const Goal* r = c->parts[i].goal();
+    const Goal* before = c->parts[i - 1].goal();
+    if (r == nullptr || before == nullptr || !r->again || r->name != before->name) continue;
+    Meaning twice(Shape::count, {std::move(c->parts[i - 1])});
+    twice.compound()->count = 2;
+    c->parts[i - 1] = std::move(twice);
+    c->parts.erase(c->parts.begin() + static_cast<std::ptrdiff_t>(i));
+    --i;
+  }
+  if (c->parts.size() == 1) {
+    Meaning only = std::move(c->parts.front());
+    m = std::move(only);
+  }
+}
+
 /// Pass 4 (see the file comment).
 inline void repeat_likewise(Meaning& m, const Vocabulary& v) {
   using namespace discourse_detail;
@@ -626,7 +676,9 @@ inline void order_first(Meaning& m, const Vocabulary& v) {
 inline std::vector<std::string> resolve_discourse(Meaning& m, const Vocabulary& v) {
   resolve_mentions(m, v);
   expand_quantifiers(m, v);
+  drop_binders(m);
   order_returns(m, v);
+  twice_in_a_row(m);
   repeat_likewise(m, v);
   std::vector<std::string> own = set_aside_own_part(m);
   order_last(m);

@@ -60,6 +60,10 @@ struct Goal {
   std::vector<std::string> except;  ///< quantifier: the places left out
   std::size_t word = 0;             ///< where it was said (word index), for references
   bool returns = false;             ///< a return to a place said before ("come back to room 1")
+  /// "for each room, vacuum it": the quantifier binds the pronouns of its clause and names no
+  /// goal itself (taken out by the discourse pass `drop_binders` once expanded).
+  bool binder = false;
+  bool again = false;  ///< said "again" ("vacuum it again"): also `returns`
   /// A task named by its place alone ("do the driveway"): the task said elsewhere in the
   /// command at this place (a reference, resolved by `resolve_mentions`).
   std::string at;

@@ -49,6 +49,10 @@ struct Reading {
   Meaning meaning;                   ///< after the discourse passes
   std::vector<RuleUse> derivation;   ///< the rules, outermost first
   std::vector<std::string> skipped;  ///< words read as filler
+  /// The skipped words that are no filler, neither as a word ("please") nor as part of a
+  /// phrase that carries nothing ("I'd be grateful if you could").
+  std::vector<std::string> unread;
+  bool said_again = false;  ///< a goal said "again" (`mark_again`)
   double cost = 0;
   bool names_task_or_object = false;  ///< a goal is a task or an object of the vocabulary
   /// The person's own part, set aside ("I will clean them myself": the tasks of the places
@@ -69,6 +73,9 @@ struct Lexed {
   std::vector<Value> values;  ///< one per edge: the terminal's semantic value
   std::vector<double> skip;   ///< per word: the cost of skipping it
   std::vector<bool> unknown;  ///< per word: no lexicon nor vocabulary knows it
+  /// Misspelt words one edit from two words or more the vocabulary uses ("mpo": "mop" and
+  /// "map"): the word and those words, left as written (a refusal names them).
+  std::vector<std::pair<std::size_t, std::vector<std::string>>> ambiguous;
 };
 
 /// A refusal about the sentence itself ("and" and "or" mixed, a wrong number of rooms): no
@@ -296,7 +303,11 @@ inline const VocabularyIndex& vocabulary_index(const Vocabulary& vocabulary) {
 inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
   using reader_detail::PhraseIndex;
   Lexed lx;
-  lx.words = detail::split_words(text);
+  // "dishes + trash": a plus sign is "and" (the word splitter drops it; "&", of the same
+  // width, keeps the columns).
+  std::string joined(text);
+  std::replace(joined.begin(), joined.end(), '+', '&');
+  lx.words = detail::split_words(joined);
   for (auto& w : lx.words)
     for (const auto& t : typos)
       if (w.text == t.typo) w.text = std::string(t.word);
@@ -325,17 +336,20 @@ inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
       if (w.text.size() < 4 || known.count(w.text) != 0 || reader_detail::is_filler(w.text) ||
           reader_detail::is_real_word(w.text) || reader_detail::never_corrected(w.text))
         continue;
-      const std::string* best = nullptr;
-      bool ambiguous = false;
       // A singular of a word it knows is a word ("chicken" is not "chickens").
       if (known.count(detail::plural(w.text)) != 0) continue;
+      std::vector<std::string> near;
       for (const auto& k : known)
-        if (k.size() >= 4 && detail::one_edit_apart(w.text, k)) {
-          ambiguous = best != nullptr;
-          best = &k;
-          if (ambiguous) break;
-        }
-      if (best != nullptr && !ambiguous) w.text = *best;
+        if (k.size() >= 4 && detail::one_edit_apart(w.text, k)) near.push_back(k);
+      // A noun and its plural are one word ("dishs": "dish" and "dishes"): the plural.
+      if (near.size() == 2 && detail::plural(near[0]) == near[1]) near.erase(near.begin());
+      if (near.size() == 2 && detail::plural(near[1]) == near[0]) near.pop_back();
+      if (near.size() == 1) {
+        w.text = near.front();
+      } else if (near.size() > 1) {
+        const auto at = static_cast<std::size_t>(&w - lx.words.data());
+        lx.ambiguous.emplace_back(at, std::move(near));
+      }
     }
   }
   const auto& words = lx.words;
@@ -413,6 +427,20 @@ inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
                        : skip_known;
     }
   }
+  // A task said as done ("the dishes done", "the rubbish taken out"): the task, its edge
+  // widened over the participle (an edge, not a rule: "done" is common).
+  {
+    const std::size_t edges = lx.edges.size();
+    for (std::size_t e = 0; e < edges; ++e) {
+      if (lx.edges[e].term != static_cast<int>(Term::task)) continue;
+      const std::size_t at = lx.edges[e].to;
+      if (at >= n) continue;
+      const std::string& w = words[at].text;
+      if (w != "done" && w != "taken" && w != "finished" && w != "sorted") continue;
+      Value v = lx.values[e];
+      edge(lx.edges[e].from, at + 1, Term::task, std::move(v));
+    }
+  }
   // "if" opening a phrase that carries nothing ("if you could pick it up") is no condition,
   // and a negation inside one ("if you don't mind", "no problem") negates nothing.
   {
@@ -429,7 +457,17 @@ inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
     };
     std::size_t kept = 0;
     for (std::size_t e = 0; e < lx.edges.size(); ++e) {
-      if (lx.edges[e].term == static_cast<int>(Term::if_) && filler_at[lx.edges[e].from]) continue;
+      if (lx.edges[e].term == static_cast<int>(Term::if_) &&
+          (filler_at[lx.edges[e].from] || inside_filler(lx.edges[e])))
+        continue;
+      // "I" opening a phrase that carries nothing ("I would like the dishes done", "I need
+      // two things"): no part of the person's own (a longer own phrase, "I would like to",
+      // stays).
+      if (lx.edges[e].term == static_cast<int>(Term::self_) &&
+          std::any_of(filler_spans.begin(), filler_spans.end(), [&](const auto& f) {
+            return f.first == lx.edges[e].from && f.second > lx.edges[e].to;
+          }))
+        continue;
       if ((lx.edges[e].term == static_cast<int>(Term::never) ||
            lx.edges[e].term == static_cast<int>(Term::not_)) &&
           inside_filler(lx.edges[e]))
@@ -617,10 +655,14 @@ inline bool in_skipped_phrase(const Lexed& lx, std::size_t word, const std::vect
   return false;
 }
 
-/// Whether `word` is in a phrase that carries nothing (`Term::filler`) skipped whole.
-inline bool in_skipped_filler(const Lexed& lx, std::size_t word, const std::vector<bool>& skipped) {
+/// Whether `word` is in a phrase that carries nothing (`Term::filler`, of `least` words or
+/// more) skipped whole.
+inline bool in_skipped_filler(const Lexed& lx, std::size_t word, const std::vector<bool>& skipped,
+                              std::size_t least = 1) {
   for (const LexEdge& x : lx.edges) {
-    if (x.term != static_cast<int>(Term::filler) || x.from > word || word >= x.to) continue;
+    if (x.term != static_cast<int>(Term::filler) || x.from > word || word >= x.to ||
+        x.to - x.from < least)
+      continue;
     bool all = true;
     for (std::size_t k = x.from; k < x.to; ++k) all = all && skipped[k];
     if (all) return true;
@@ -641,6 +683,24 @@ inline bool starts_place_of_tasks(const Lexed& lx, std::size_t word, const Vocab
       if (entry.kind == EntryKind::task && entry.place == lx.values[e].text) return true;
   }
   return false;
+}
+
+/// "then do the dishes again", "vacuum it once more": the goal said last before "again" is
+/// one said before, done once more (`Goal::returns`; the discourse pass `order_returns`
+/// orders what is between, as for a return to a place). Read after the parse, not by a rule:
+/// the word is common and a rule of it would widen every chart.
+/// Returns whether it marked one. ("once more": "once" may be read as a count of one.)
+inline bool mark_again(Meaning& m, const Lexed& lx, const std::vector<bool>& skipped) {
+  bool marked = false;
+  for (const LexEdge& x : lx.edges) {
+    if (x.term != static_cast<int>(Term::again) || !skipped[x.to - 1]) continue;
+    Goal* last = nullptr;
+    for_each_goal(m, [&](Goal& g) {
+      if (g.word < x.from && (last == nullptr || g.word > last->word)) last = &g;
+    });
+    if (last != nullptr) last->returns = last->again = marked = true;
+  }
+  return marked;
 }
 
 inline std::string where(const Lexed& lx, std::size_t word) {
@@ -702,12 +762,18 @@ inline CommandReadings read_command(std::string_view text, const Vocabulary& voc
       check_bare_places(t, lx, is_skipped);
       Value v = evaluate(t, lx, cx);
       if (!v.has_meaning) continue;
+      const bool again = mark_again(v.meaning, lx, is_skipped);
       Reading r;
+      r.said_again = again;
       r.persons_part = resolve_discourse(v.meaning, vocabulary);
       r.formula = to_formula(v.meaning);
       r.meaning = std::move(v.meaning);
       derivation(t, lx, r.derivation);
-      for (std::size_t s : skips) r.skipped.push_back(lx.words[s].text);
+      for (std::size_t s : skips) {
+        r.skipped.push_back(lx.words[s].text);
+        if (!is_filler(lx.words[s].text) && !in_skipped_filler(lx, s, is_skipped, 3))
+          r.unread.push_back(lx.words[s].text);
+      }
       r.cost = t.cost;
       for (const auto& name : r.persons_part) {
         const VocabularyEntry* e = vocabulary.find(name);
@@ -728,6 +794,20 @@ inline CommandReadings read_command(std::string_view text, const Vocabulary& voc
     }
   }
   if (readings.empty()) {
+    // A misspelling of two words or more: the refusal names them.
+    for (const auto& [word, near] : lx.ambiguous) {
+      std::string words;
+      for (std::size_t i = 0; i < near.size(); ++i)
+        words += std::string(i == 0                 ? ""
+                             : i + 1 == near.size() ? " or "
+                                                    : ", ") +
+                 "\"" + near[i] + "\"";
+      const std::string message =
+          where(lx, word) + " is one edit from " + words + ": which one is meant?";
+      // A refusal about the sentence itself stays one (no other reader guesses at it).
+      if (first_refusal && first_refusal->firm) throw FirmRefusal(whole, message);
+      throw TranslationError(whole, message);
+    }
     if (first_refusal && first_refusal->firm)
       throw FirmRefusal(whole, where(lx, first_refusal->word) + ": " + first_refusal->message);
     if (first_refusal)

@@ -317,6 +317,9 @@ inline const std::vector<Rule>& command_rules() {
       {"count-at-least", N::count, {T::at_least, N::count}, 0, a::count_value},
       {"count-or-more", N::count, {T::number, T::at_least, T::times}, 0, a::count_value},
       {"repeat", N::clause, {N::action, T::repeat}, 0, a::wrap<Shape::repeat>},
+      // "for each room, vacuum it, then mop it": the clauses for every place, "it" bound.
+      {"for-each", N::clause, {N::quant, T::comma, N::clauses}, 0.1, a::for_each},
+      {"in-each", N::clause, {T::to, N::quant, T::comma, N::clauses}, 0.1, a::for_each},
       {"not-until",
        N::clause,
        {T::never, N::action, T::until, N::action},
@@ -344,6 +347,8 @@ inline const std::vector<Rule>& command_rules() {
       {"verb-place", N::action, {T::task_verb, T::place}, 0.5, a::verb_places},
       {"general-verb-place", N::action, {T::general_verb, T::place}, 0.1, a::verb_places},
       {"verb-pronoun", N::action, {T::task_verb, T::pronoun}, 0.1, a::verb_reference},
+      // "mop 3 and 4": the numbers of the places that have the verb's task.
+      {"verb-numbers", N::action, {T::task_verb, N::numbers}, 0.2, a::verb_numbers},
       {"verb-quantifier", N::action, {T::task_verb, N::quant}, 0.1, a::verb_reference},
       {"passive", N::action, {T::place, T::be, T::task_verb}, 0.1, a::passive},
       {"passive-pronoun", N::action, {T::pronoun, T::be, T::task_verb}, 0.2, a::passive_reference},
@@ -402,6 +407,8 @@ inline const std::vector<Rule>& command_rules() {
        0.2,
        a::passive_reference_verbs},
       {"go", N::action, {T::go, N::places}, 0, a::pass},
+      // "go to all four rooms", "visit every room except room 2": each place of it.
+      {"go-quantifier", N::action, {T::go, N::quant}, 0.1, a::pass},
       {"go-to", N::action, {T::go, T::to, N::places}, 0, a::pass},
       {"go-there", N::action, {T::go, T::pronoun}, 0.1, a::go_reference},
       {"go-back", N::action, {T::go_back, N::places}, 0, a::go_back},
@@ -424,6 +431,11 @@ inline const std::vector<Rule>& command_rules() {
       {"deliver-it-there", N::action, {T::carry, T::pronoun, T::pronoun}, 0.2, a::deliver_there},
       // "give room 4 a hoover", "give the place a good hose down": the verb's task there.
       {"give-place", N::action, {T::give, T::place, T::task_verb}, 0.1, a::given<a::verb_places>},
+      {"give-quantifier",
+       N::action,
+       {T::give, N::quant, T::task_verb},
+       0.1,
+       a::given<a::verb_reference>},
       {"give-pronoun",
        N::action,
        {T::give, T::pronoun, T::task_verb},
@@ -452,6 +464,8 @@ inline const std::vector<Rule>& command_rules() {
       {"places-comma", N::many, {N::places, T::comma, T::place}, 0.1, a::place_list},
       {"places-comma-and", N::many, {N::places, T::comma, T::and_, T::place}, 0, a::every_place},
       {"places-or", N::many, {N::places, T::or_, T::place}, 0.1, a::either},
+      // "room 3 and 4": the number a place of the same noun.
+      {"places-and-number", N::many, {N::places, T::and_, T::number}, 0.1, a::place_and_number},
       {"numbered", N::many, {T::place_plural, N::numbers}, 0, a::numbered},
       {"number", N::numbers, {T::number}, 0, a::numbers},
       {"numbers-and", N::numbers, {N::numbers, T::and_, T::number}, 0, a::numbers},

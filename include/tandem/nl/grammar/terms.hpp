@@ -76,6 +76,7 @@ enum class Term : std::uint8_t {
   repeat,        ///< repeatedly, again and again, over and over: `G F a`
   go_back,       ///< go back to, come back to, return to: a visit to a place said before
   off_limits,    ///< said of a place: "is off limits", "is out of bounds"
+  again,         ///< again, once more: a goal said before, done once more after what is between
   count_,        ///< number of terms
 };
 
