@@ -273,24 +273,6 @@ inline void OfflineTranslator::answered_by(OfflineReading& out, std::string_view
   out.derivation.push_back(std::move(u));
 }
 
-namespace detail {
-
-/// In a vocabulary that has tasks, a preference says who does a task: a literal over a place
-/// or an object ("I'll do the bins" of a world with a place named bins read as `!bins`) is a
-/// wrong reading, and is refused rather than planned.
-inline void check_preference_names(std::string_view text, ltl::Formula f,
-                                   const Vocabulary& vocabulary) {
-  for (const std::string& name : ltl::atomic_propositions(f))
-    if (const VocabularyEntry* e = vocabulary.find(name);
-        e != nullptr && e->kind != EntryKind::task)
-      throw TranslationError(std::string(text),
-                             "'" + name + "' is " +
-                                 (e->kind == EntryKind::place ? "a place" : "an object") +
-                                 ", not a task: a preference says who does a task");
-}
-
-}  // namespace detail
-
 inline OfflineReading OfflineTranslator::read(std::string_view text, TextKind kind,
                                               const Vocabulary& vocabulary) const {
   check_text(text);
@@ -298,29 +280,18 @@ inline OfflineReading OfflineTranslator::read(std::string_view text, TextKind ki
   const std::vector<std::string> names = vocabulary.names();
   if (kind == TextKind::preference) {
     if (!vocabulary.names(EntryKind::task).empty()) {
-      // A vocabulary of tasks: the preference grammar reads who does which. Its refusal
-      // stands when the text says a task or a verb of tasks; otherwise (places as the
-      // things done: "I'll do rooms 1 and 2") the older reader reads it.
-      try {
-        grammar::PreferenceReadings r = grammar::read_preference(text, vocabulary);
-        detail::check_preference_names(text, r.best.formula, vocabulary);
-        out.formula = r.best.formula;
-        if (r.other) out.alternative = r.other->formula;
-        out.derivation = std::move(r.best.derivation);
-        out.reader = "preference grammar";
-        return out;
-      } catch (const TranslationError&) {
-        const grammar::Lexed lx = grammar::lex_command(text, vocabulary);
-        for (const auto& e : lx.edges) {
-          const auto t = static_cast<grammar::Term>(e.term);
-          if (t == grammar::Term::task || t == grammar::Term::task_verb) throw;
-        }
-      }
+      // A vocabulary of tasks: the preference grammar reads who does which, or refuses and
+      // names the word (a verdict on a place or an object is refused where names are
+      // resolved: a preference says who does a task).
+      grammar::PreferenceReadings r = grammar::read_preference(text, vocabulary);
+      out.formula = r.best.formula;
+      if (r.other) out.alternative = r.other->formula;
+      out.derivation = std::move(r.best.derivation);
+      out.reader = "preference grammar";
+      return out;
     }
     // Letters and places only (the navigation benchmarks' "a", "b"): the older reader.
     out.formula = detail::translate_preference(named_tasks(text, vocabulary), names);
-    if (!vocabulary.names(EntryKind::task).empty())
-      detail::check_preference_names(text, out.formula, vocabulary);
     answered_by(out, text, "preferences", "older-reader:preferences");
     return out;
   }

@@ -28,6 +28,7 @@
 #include <tandem/nl/grammar/discourse.hpp>
 #include <tandem/nl/grammar/lexicon.hpp>
 #include <tandem/nl/grammar/meaning.hpp>
+#include <tandem/nl/grammar/parse_walk.hpp>
 #include <tandem/nl/grammar/preference_lexicon.hpp>
 #include <tandem/nl/grammar/rules.hpp>
 #include <tandem/nl/grammar/vocabulary_index.hpp>
@@ -138,14 +139,6 @@ inline bool never_corrected(const std::string& w) {
     return out;
   }();
   return words.count(w) != 0;
-}
-
-inline std::string span_words(const std::vector<detail::Word>& words, std::size_t from,
-                              std::size_t to) {
-  std::string s;
-  for (std::size_t i = from; i < to && i < words.size(); ++i)
-    s += (i == from ? "" : " ") + words[i].text;
-  return s;
 }
 
 }  // namespace reader_detail
@@ -350,20 +343,9 @@ inline Value evaluate(const ParseTree& t, const Lexed& lx, const ActionContext& 
 }
 
 inline void derivation(const ParseTree& t, const Lexed& lx, std::vector<RuleUse>& out) {
-  if (t.rule < 0) return;
-  RuleUse u;
-  u.rule = command_rules()[static_cast<std::size_t>(t.rule)].name;
-  u.first_word = t.from;
-  u.last_word = t.to == 0 ? 0 : t.to - 1;
-  u.column = t.from < lx.words.size() ? lx.words[t.from].column : 0;
-  u.words = span_words(lx.words, t.from, t.to);
-  out.push_back(std::move(u));
-  for (const auto& k : t.kids) derivation(k, lx, out);
-}
-
-inline void skipped(const ParseTree& t, std::vector<std::size_t>& out) {
-  out.insert(out.end(), t.skipped.begin(), t.skipped.end());
-  for (const auto& k : t.kids) skipped(k, out);
+  // The rule table lives as long as the program: the names are views into it.
+  const auto name_of = [](std::size_t k) -> std::string_view { return command_rules()[k].name; };
+  derivation_walk(t, lx.words, name_of, out);
 }
 
 /// Words after which a skipped unknown word must be a name: "go to the garage".
@@ -477,12 +459,12 @@ inline std::optional<std::string> unread_marker(const Lexed& lx, std::size_t wor
       case Term::at_least:
       case Term::at_most:
       case Term::repeat:
-        if (!marker && all_skipped) marker = span_words(lx.words, x.from, x.to);
+        if (!marker && all_skipped) marker = words_between(lx.words, x.from, x.to);
         break;
       case Term::only:
         // "only" matters before a word of order ("only after", "only then", "only once").
         if (!marker && all_skipped && precedes_order(lx, x.to))
-          marker = span_words(lx.words, x.from, x.to);
+          marker = words_between(lx.words, x.from, x.to);
         break;
       default:
         break;
@@ -579,7 +561,7 @@ inline CommandReadings read_command(std::string_view text, const Vocabulary& voc
   std::optional<Refusal> first_refusal;
   for (const auto& t : trees) {
     std::vector<std::size_t> skips;
-    skipped(t, skips);
+    skipped_walk(t, skips);
     try {
       check_own_part(t);
       std::vector<bool> is_skipped(lx.words.size(), false);
