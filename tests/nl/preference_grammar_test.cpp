@@ -170,6 +170,8 @@ const std::vector<Row> rule_rows = {
     {"keep off: leave T alone", "leave the dishes alone", "!dishes"},
     {"keep off: keep away from T", "please keep away from the laundry", "!laundry"},
     {"keep off: I will not let you do T", "I will not let you do the laundry", "!laundry"},
+    {"keep off: I refuse to let you do T", "I refuse to let the robots water my plants",
+     "!water_plants"},
     {"keep off: I do not want you to do T", "I don't want you doing the laundry", "!laundry"},
     {"keep off: do not let you do T", "Please don't let the robots mop room 2", "!mop_room2"},
     {"hand over: you do T", "you take the trash out", "trash"},
@@ -290,6 +292,10 @@ TEST_CASE("Preference grammar: polarity follows who does the task, never the wor
   CHECK(preference("Mopping room 4 is not my job, so you robots need to do it.") == f("mop_room4"));
   CHECK(preference("I don't want to do the laundry") == f("laundry"));
   CHECK(preference("I want to do the laundry") == f("!laundry"));
+  // Refusing to let the robots keeps the task the person's; letting them is handing over.
+  CHECK(preference("I refuse to let the robots water my plants.") == f("!water_plants"));
+  CHECK(preference("I refuse to let you do the laundry") == f("!laundry"));
+  CHECK(preference("Letting you mop room 2 is fine by me") == f("mop_room2"));
 }
 
 TEST_CASE("Preference grammar: the second review's constructions", "[nl][pref]") {

@@ -192,6 +192,7 @@ inline constexpr Pattern patterns[] = {
     {"keep off: leave T alone", "you? leave T alone", false},
     {"keep off: keep away from T", "you? keep_away T", false},
     {"keep off: I will not let you do T", "me neg let_you do? T", false},
+    {"keep off: I refuse to let you do T", "me dislike let_you do? T", false},
     {"keep off: I do not want you to do T", "me neg like you do? T", false},
     {"keep off: do not let you do T", "request? neg let_you do? T", false},
     // The person hands them over or asks.
