@@ -77,6 +77,7 @@ enum class PTerm : std::uint8_t {
 };
 
 /// One word or phrase of the preference lexicon.
+// NOLINTNEXTLINE(clang-analyzer-optin.performance.Padding): the table's rows give phrase and term first
 struct PreferenceWord {
   std::string_view phrase;  ///< lower-case words, separated by one space
   PTerm term;

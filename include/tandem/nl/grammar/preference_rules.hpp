@@ -152,6 +152,7 @@ inline std::optional<int> pattern_symbol(std::string_view w) {
 }
 
 /// A clause pattern: words of `pattern_symbol`, a trailing '?' marks an optional one.
+// NOLINTNEXTLINE(clang-analyzer-optin.performance.Padding): rows read name, words, who, weight
 struct Pattern {
   std::string_view name;
   std::string_view words;
