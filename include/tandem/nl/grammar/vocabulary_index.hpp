@@ -52,12 +52,16 @@ struct PhraseIndex {
 inline const PhraseIndex& lexicon_index() {
   static const PhraseIndex index = [] {
     PhraseIndex ix;
-    for (const auto& f : function_words) {
-      ix.add(f.phrase, f.term, std::string(f.phrase));
-      if (f.verb)  // "takes", "took", "taken", "taking"; "picked up"
-        for (const auto& form : detail::verb_forms(f.phrase).all())
-          if (form != f.phrase) ix.add(form, f.term, std::string(f.phrase));
-    }
+    auto add_words = [&ix](const auto& words) {
+      for (const auto& f : words) {
+        ix.add(f.phrase, f.term, std::string(f.phrase));
+        if (f.verb)  // "takes", "took", "taken", "taking"; "picked up"
+          for (const auto& form : detail::verb_forms(f.phrase).all())
+            if (form != f.phrase) ix.add(form, f.term, std::string(f.phrase));
+      }
+    };
+    add_words(function_words);
+    add_words(framing_words);
     for (const auto& v : detail::household::task_verbs) {
       std::vector<std::string_view> lemmas{v.lemma};
       for (auto s : detail::vocabulary::alternatives(v.synonyms)) lemmas.push_back(s);
