@@ -188,6 +188,7 @@ TEST_CASE("Optimal: every budget bounds the search, inside an expansion too",
   {
     plan::Optimal o;
     o.max_bytes = 1 << 20;  // 1 MiB of search nodes
+    o.max_seconds = 600;    // the memory budget ends it, not the clock (slow under ASan and load)
     const auto p = planner.plan(dfa, o);
     REQUIRE(p);
     CHECK(!p.proven_optimal);
