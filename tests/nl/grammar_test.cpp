@@ -475,6 +475,41 @@ TEST_CASE("Grammar: every rule has a row, and every row reads right", "[nl][gram
 /// columns as household_commands_dev.tsv): general constructions written from their meanings.
 /// The offline translator answers every row right or refuses it, never wrong, and answers at
 /// least 90 of 100 rows right.
+/// A set of household commands scored row by row (columns: id, world, construction,
+/// sentence, gold, second reading, status): each row `keep` takes is read in the vocabulary
+/// `vocabulary_of(row)` gives, and is right or refused, never wrong.
+struct SetScore {
+  std::size_t rows = 0, right = 0, refused = 0;
+};
+template <class Keep, class VocabularyOf>
+SetScore score_command_set(const std::string& file, const Keep& keep,
+                           const VocabularyOf& vocabulary_of) {
+  std::ifstream in(std::string(TANDEM_TEST_DATA) + "/" + file);
+  REQUIRE(in);
+  SetScore score;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    auto c = columns(line);
+    c.resize(8);
+    if (!keep(c)) continue;
+    INFO(c[0] << ": " << c[3]);
+    const Vocabulary v = vocabulary_of(c);
+    ++score.rows;
+    try {
+      const Formula got = command(c[3], v);
+      const bool ok = same(got, f(c[4])) || (!c[5].empty() && same(got, f(c[5])));
+      INFO("got " << tandem::ltl::to_string(got) << ", want " << c[4]);
+      CHECK(ok);  // right, or refused: never a wrong answer
+      score.right += ok ? 1U : 0U;
+    } catch (const TranslationError&) {
+      ++score.refused;
+    }
+  }
+  INFO(score.right << " of " << score.rows << " right, " << score.refused << " refused");
+  return score;
+}
+
 TEST_CASE("Grammar: the own household development commands", "[nl][grammar][household]") {
   std::map<std::string, std::vector<std::string>> names;
   {
@@ -487,62 +522,31 @@ TEST_CASE("Grammar: the own household development commands", "[nl][grammar][hous
       if (c.size() >= 2) names[c[0]].push_back(c[1]);
     }
   }
-  std::ifstream in(std::string(TANDEM_TEST_DATA) + "/household_commands_nlcmd.tsv");
-  REQUIRE(in);
-  std::size_t rows = 0, right = 0, refused = 0;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    auto c = columns(line);
-    c.resize(8);
-    INFO(c[0] << ": " << c[3]);
-    REQUIRE(names.count(c[1]) == 1);
-    const Vocabulary v = Vocabulary::from_names(names[c[1]]);
-    ++rows;
-    try {
-      const Formula got = command(c[3], v);
-      const bool ok = same(got, f(c[4])) || (!c[5].empty() && same(got, f(c[5])));
-      INFO("got " << tandem::ltl::to_string(got) << ", want " << c[4]);
-      CHECK(ok);  // right, or refused: never a wrong answer
-      right += ok ? 1U : 0U;
-    } catch (const TranslationError&) {
-      ++refused;
-    }
-  }
-  INFO(right << " of " << rows << " right, " << refused << " refused");
-  CHECK(rows >= 467);
-  CHECK(right * 10 >= rows * 9);
+  const SetScore s = score_command_set(
+      "household_commands_nlcmd.tsv", [](const std::vector<std::string>&) { return true; },
+      [&names](const std::vector<std::string>& c) {
+        REQUIRE(names.count(c[1]) == 1);
+        return Vocabulary::from_names(names[c[1]]);
+      });
+  INFO(s.right << " of " << s.rows << " right, " << s.refused << " refused");
+  CHECK(s.rows >= 467);
+  CHECK(s.right * 10 >= s.rows * 9);
 }
 
 /// The second outside review's commands (tests/nl/data/household_commands_review2.tsv, world
 /// H): every row not disputed is right or refused, never wrong, and at least 145 of its 146
 /// are right (130 before this session's fixes, with 10 wrong).
 TEST_CASE("Grammar: the second review's household commands", "[nl][grammar][household]") {
-  std::ifstream in(std::string(TANDEM_TEST_DATA) + "/household_commands_review2.tsv");
-  REQUIRE(in);
-  std::size_t rows = 0, right = 0, refused = 0;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    auto c = columns(line);
-    c.resize(8);
-    if (c[6] != "ok") continue;
-    INFO(c[0] << ": " << c[3]);
-    REQUIRE(c[1] == "H");
-    ++rows;
-    try {
-      const Formula got = command(c[3]);
-      const bool ok = same(got, f(c[4])) || (!c[5].empty() && same(got, f(c[5])));
-      INFO("got " << tandem::ltl::to_string(got) << ", want " << c[4]);
-      CHECK(ok);  // right, or refused: never a wrong answer
-      right += ok ? 1U : 0U;
-    } catch (const TranslationError&) {
-      ++refused;
-    }
-  }
-  INFO(right << " of " << rows << " right, " << refused << " refused");
-  CHECK(rows == 146);
-  CHECK(right >= 145);
+  const SetScore s = score_command_set(
+      "household_commands_review2.tsv",
+      [](const std::vector<std::string>& c) { return c[6] == "ok"; },
+      [](const std::vector<std::string>& c) {
+        REQUIRE(c[1] == "H");
+        return household();
+      });
+  INFO(s.right << " of " << s.rows << " right, " << s.refused << " refused");
+  CHECK(s.rows == 146);
+  CHECK(s.right >= 145);
 }
 
 TEST_CASE("Grammar: the household commands of issue 12", "[nl][grammar][household]") {
