@@ -27,7 +27,6 @@
 #include <utility>
 #include <vector>
 
-#include <tandem/ltl/aps.hpp>
 #include <tandem/ltl/formula.hpp>
 #include <tandem/ltl/print.hpp>
 #include <tandem/nl/detail/offline_command.hpp>
