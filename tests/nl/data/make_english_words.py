@@ -36,27 +36,35 @@ WIDTH = 280
 
 
 def literal(ws):
-    """The words, sorted, each followed by '|', as adjacent string literals: a new line at
-    each first letter (the b words start a line) and before a line would pass WIDTH."""
-    lines, line, first = [], "", None
+    """The words, sorted, each followed by '|', as an array of string literals, one element per
+    first letter (so no literal passes the 65,536 characters that clang's -Woverlength-strings
+    and other compilers allow), each made of adjacent literals of lines up to WIDTH."""
+    groups, lines, line, first = [], [], "", None
     for w in sorted(ws):
         if line and (w[0] != first or 6 + len(line) + len(w) + 1 > WIDTH):
             lines.append(f'    "{line}"')
             line = ""
+            if w[0] != first:
+                groups.append("\n".join(lines))
+                lines = []
         first = w[0]
         line += w + "|"
     lines.append(f'    "{line}"')
-    return "\n".join(lines)
+    groups.append("\n".join(lines))
+    return len(groups), "{{\n" + ",\n".join(groups) + ",\n}}"
 
 
 def main(path):
     text = open(path).read()
     lemmas, forms = words()
     for name, ws in (("lemmas", lemmas), ("irregular", forms)):
-        head = f"inline constexpr std::string_view {name} =\n"
-        start = text.index(head) + len(head)
-        end = text.index(";", start)
-        text = text[:start] + literal(ws) + text[end:]
+        head = re.search(r"inline constexpr std::array<std::string_view, \d+> " + name + " =",
+                         text)
+        end = text.index(";", head.end())
+        count, body = literal(ws)
+        text = (text[:head.start()] +
+                f"inline constexpr std::array<std::string_view, {count}> {name} = " + body +
+                text[end:])
     open(path, "w").write(text)
     print(f"{len(lemmas)} lemmas, {len(forms)} irregular forms", file=sys.stderr)
 

@@ -32,10 +32,11 @@
 
 namespace tandem::nl::detail::english {
 
-/// Sorted, each word followed by '|'; a line per first letter, wrapped at 280 columns
-/// (generated data, kept out of clang-format).
+/// Sorted, each word followed by '|'; an element per first letter (no literal over the
+/// 65,536 characters compilers must accept), its lines wrapped at 280 columns (generated
+/// data, kept out of clang-format).
 // clang-format off
-inline constexpr std::string_view lemmas =
+inline constexpr std::array<std::string_view, 26> lemmas = {{
     "abandon|abandoned|abandonment|abasement|abashed|abbey|abbot|abbreviated|abdomen|abdominal|abed|aberrant|aberration|abet|abhor|abhorrent|abide|abiding|ability|abject|abjection|ablated|ablation|ablaze|able|ably|abnormal|abnormality|abnormally|abo|aboard|abode|abolish|"
     "abolition|abolitionist|abominable|aborigine|abortion|abound|abounding|about|above|aboveground|abreaction|abridge|abridgment|abroad|abrogate|abrupt|abruptly|abruptness|abscess|abscissa|absence|absent|absenteeism|absently|absentminded|absentmindedly|absolute|absolutely|"
     "absorb|absorbed|absorbency|absorption|absorptive|abstain|abstention|abstract|abstracted|abstraction|abstractionism|abstractive|abstruseness|absurd|absurdity|abundance|abundant|abuse|abused|abyss|academic|academically|academicianship|academy|acapulco|accede|accelerate|"
@@ -72,7 +73,7 @@ inline constexpr std::string_view lemmas =
     "attainment|attempt|attempted|attend|attendance|attendant|attention|attentive|attentively|attest|attic|attica|attire|attired|attitude|attorney|attract|attraction|attractive|attributable|attribute|attune|atypical|audacious|audacity|audible|audience|audit|audition|auditorium|"
     "aug|augment|augur|august|aunt|aurally|aureomycin|auspiciously|austere|austerity|austin|australia|authentic|authenticate|authenticity|author|authoritarian|authoritative|authoritatively|authorities|authority|authorization|authorize|authorized|authorship|auto|autofluorescence|"
     "autoloader|automate|automatic|automatically|automation|automobile|automotive|autonomic|autonomy|autopsy|autumn|auxiliary|avail|availability|available|avarice|avenge|avenging|avenue|average|aversion|avert|aviary|aviation|avocado|avoid|avoidance|avowed|await|awaited|awake|"
-    "awaken|awakened|awakening|award|awarding|aware|awareness|away|awe|awed|awestruck|awful|awfully|awfulness|awhile|awkward|awkwardly|awry|axe|axial|axially|axiom|axiomatic|axis|axle|azimuth|"
+    "awaken|awakened|awakening|award|awarding|aware|awareness|away|awe|awed|awestruck|awful|awfully|awfulness|awhile|awkward|awkwardly|awry|axe|axial|axially|axiom|axiomatic|axis|axle|azimuth|",
     "babbiting|babble|babbling|babe|babel|babelike|baby|babylonian|bachelor|back|backbend|backbone|backdrop|backer|background|backing|backlog|backstage|backstitch|backward|backwards|backwoods|backyard|bacon|bacteria|bacterial|bad|badge|badger|badly|badness|baffle|baffled|"
     "baffling|bag|baggage|baggy|bagpipe|bait|bake|baked|balance|balanced|bald|balding|bale|baleful|bali|balinese|balk|balkanize|balkiness|balking|ball|ballad|ballast|balled|ballerina|ballet|balletomane|balloon|ballooning|ballot|ballpark|ballplayer|ballroom|ballyhoo|balsam|"
     "baltimore|balustrade|balzac|bamboo|ban|banal|banana|band|bandage|bandaged|bandit|bandoleer|bandstand|bandwidth|bandy|bang|banging|banish|banister|banjo|bank|banker|bankrupt|bankruptcy|banner|bannerlike|banquet|banshee|banter|baptist|baptize|bar|barb|barbarian|barbaric|"
@@ -99,7 +100,7 @@ inline constexpr std::string_view lemmas =
     "brotherhood|brotherly|brow|browbeat|brown|brownish|brucellosis|bruise|bruised|bruit|brush|brushed|brushing|brushy|brutal|brutality|brute|bubble|buck|buckboard|bucket|buckle|buckskin|bucolic|bud|buddha|buddhist|buddy|budge|budget|budgetary|buff|buffalo|buffer|buffet|buffoon|"
     "bug|buggy|bugle|bugler|build|builder|building|buildup|built|bulb|bulgaria|bulge|bulging|bulk|bulky|bull|bullet|bullethead|bulletin|bullnecked|bullshit|bully|bullyboy|bum|bumblebee|bump|bunch|bunched|bundle|bunk|bunker|bunkmate|bunt|bunter|buoyant|burden|burdened|bureau|"
     "bureaucracy|bureaucratic|burgeon|burglar|burglary|burial|buried|burly|burma|burn|burned|burner|burning|burnish|burnt|burr|burrow|bursitis|burst|bursting|bury|bus|busboy|bush|bushel|bushwhack|bushwhacker|bushwhacking|bushy|busily|business|businesslike|businessman|"
-    "businessmen|bust|busted|bustle|bustling|busy|but|butcher|butler|butt|butter|butterfat|buttocks|button|buttoned|buttressed|buy|buyer|buying|buzz|buzzing|bygone|bypass|"
+    "businessmen|bust|busted|bustle|bustling|busy|but|butcher|butler|butt|butter|butterfat|buttocks|button|buttoned|buttressed|buy|buyer|buying|buzz|buzzing|bygone|bypass|",
     "cab|cabana|cabbage|cabin|cabinet|cable|cache|cackle|cackly|cadaver|cadaverous|cadence|cadenza|cadre|caesar|cafe|cafeteria|cage|cagey|cake|calamity|calcification|calcify|calcium|calculate|calculated|calculating|calculatingly|calculation|calculus|calendar|calf|caliber|"
     "calibrate|calibration|calibre|california|californian|caliph|call|called|caller|callous|calloused|callously|callousness|calm|calming|calmly|calmness|calorimeter|calorimetric|calumniate|calumny|calving|camaraderie|cambodia|cambridge|camera|camouflage|camp|campaign|camper|"
     "campfire|camping|campmate|campus|can|canada|canadian|cancel|cancellation|cancer|candid|candidacy|candidate|candidly|candle|candlewick|candour|candy|cane|caning|cannon|canon|canonist|canonize|canonized|cant|canteen|canter|cantering|cantilever|cantle|canvas|canvass|canyon|"
@@ -156,7 +157,7 @@ inline constexpr std::string_view lemmas =
     "crucial|crucifix|crucifixion|crucify|crude|crudely|crudity|cruel|cruelly|cruelty|cruise|crumble|crumbled|crummy|crumple|crumpled|crunch|crunched|crupper|crusade|crush|crushed|crusher|crushing|crust|crusted|crutch|cry|crying|cryostat|cryptic|crystal|crystallite|crystallize|"
     "crystallography|cuba|cuban|cube|cubism|cubist|cud|cuddle|cuff|cuffed|cufflink|culminate|culmination|culprit|cult|cultist|cultivate|cultivation|cultural|culturally|culture|cultured|cumbersome|cumulative|cumulus|cunning|cup|cupboard|cur|curb|curbside|curdling|cure|curio|"
     "curiosity|curious|curiously|curl|curled|curling|curly|currant|currency|current|currently|curricular|curriculum|curse|cursed|cursing|cursory|curtail|curtain|curtained|curtly|curtness|curvaceously|curve|curved|curving|cushion|cushioning|cusp|cuss|custodial|custodian|custody|"
-    "custom|customarily|customary|customer|cut|cute|cutlass|cutting|cyclades|cycle|cyclist|cylinder|cylindrical|cynic|cynical|cyst|cytolysis|cytoplasm|czechoslovakia|"
+    "custom|customarily|customary|customer|cut|cute|cutlass|cutting|cyclades|cycle|cyclist|cylinder|cylindrical|cynic|cynical|cyst|cytolysis|cytoplasm|czechoslovakia|",
     "dab|dabble|dabbled|dad|dadaism|daddy|daffodil|dagger|daily|daintily|dainty|daiquiri|dairy|dairyman|dais|daisy|dallas|dam|damage|damaging|damascus|dame|damn|damnation|damned|damp|dampen|dance|dancer|dancing|dandelion|dandily|dane|danger|dangerous|dangerously|dangle|danish|"
     "dank|dante|dapper|dappled|dare|daring|dark|darken|darkening|darkly|darkness|darling|darn|darned|dart|darwin|dash|dashing|data|date|dated|datum|daughter|daunt|dauntless|dawn|dawning|day|daybed|daybreak|daydream|daylight|days|daytime|dazed|dazzle|dazzling|deacon|dead|deaden|"
     "deadened|deadhead|deadline|deadlock|deadly|deaf|deafening|deal|dealer|dealing|dealings|dean|dear|dearly|death|deathbed|deathlike|deathly|debacle|debate|debauch|debilitate|debilitating|debility|debris|debt|debunking|debut|dec|decade|decadent|decay|decayed|deceased|decedent|"
@@ -194,7 +195,7 @@ inline constexpr std::string_view lemmas =
     "dreadful|dreadfully|dream|dreamed|dreamer|dreamfully|dreamlike|dreamy|drearily|dreary|dregs|drenched|dress|dressed|dresser|dressy|dribble|dried|drift|drifting|drill|drilled|drink|drinker|drinking|drip|dripping|drive|driven|driver|driveway|driving|drizzle|drizzling|drone|"
     "droop|drop|droplet|dropout|droppings|dross|drought|drover|drown|drowse|drowsily|drowsiness|drowsy|drug|drugged|drugging|drugless|drugstore|drum|drumhead|drumlin|drummer|drunk|drunkard|drunken|drunkenly|drunkenness|dry|drygoods|dryly|dryness|dual|dub|dubious|dublin|duck|"
     "ducking|duct|due|duel|duelist|duffer|dugout|duke|dull|dullard|dulled|dully|duly|dumb|dumbbell|dumfounded|dump|dumped|dun|dune|dung|dungeon|dunk|dupe|duplicable|duplicate|duplication|durability|durable|duration|dusk|dusky|dust|dustbin|dustpanful|dusty|dutch|duty|dwarf|dwell|"
-    "dweller|dwelling|dwindle|dwindling|dye|dyeing|dying|dynamic|dynamics|dynamite|dynasty|dysentery|"
+    "dweller|dwelling|dwindle|dwindling|dye|dyeing|dying|dynamic|dynamics|dynamite|dynasty|dysentery|",
     "each|eager|eagerly|eagerness|eagle|ear|eared|earl|earlier|earliest|early|earn|earned|earnest|earnestly|earnestness|earnings|earphone|earsplitting|earth|earthbound|earthlike|earthman|earthquake|earthshaking|earthy|ease|easel|easily|east|easter|eastern|eastward|easy|eat|"
     "eatable|eaten|eating|ebb|ebbing|ebony|ebullient|eccentric|eccentricity|ecclesiastical|ecclesiasticism|echo|eclectic|eclipse|ecliptic|economic|economical|economically|economics|economist|economize|economy|ecstasy|ecstatic|eddy|edema|edematous|edentulous|edge|edged|edgewise|"
     "edgy|edifice|edify|edifying|edit|edition|editor|editorial|editorially|educate|educated|education|educational|educator|eeg|efface|effect|effective|effectively|effectiveness|effectually|effectuate|efficacious|efficacy|efficiency|efficient|efficiently|effloresce|effluent|"
@@ -222,7 +223,7 @@ inline constexpr std::string_view lemmas =
     "experimentation|experimenter|expert|expertise|expiate|expiration|expire|explain|explanation|explanatory|expletive|explicit|explicitly|explode|exploding|exploit|exploitation|exploration|exploratory|explore|explorer|explosion|explosive|explosively|export|exporter|expose|"
     "exposed|exposition|expository|exposure|expound|express|expressed|expressible|expression|expressionistic|expressionless|expressive|expressively|expressiveness|expressly|expropriated|expulsion|expunge|expurgation|exquisite|extant|extend|extended|extension|extensive|"
     "extensively|extent|extenuate|exterior|exterminate|extern|external|extinguish|extinguished|extirpate|extra|extract|extralegal|extramarital|extraneous|extraneousness|extraordinarily|extraordinary|extrapolate|extrapolated|extrapolation|extraterrestrial|extravagant|"
-    "extravagantly|extravaganza|extreme|extremely|extremity|extremum|extricate|extrude|exuberant|exude|exultant|exultantly|exultation|eye|eyeball|eyebrow|eyed|eyelid|eyelike|eyepiece|eyes|eyeshadow|eyesight|eyestrain|"
+    "extravagantly|extravaganza|extreme|extremely|extremity|extremum|extricate|extrude|exuberant|exude|exultant|exultantly|exultation|eye|eyeball|eyebrow|eyed|eyelid|eyelike|eyepiece|eyes|eyeshadow|eyesight|eyestrain|",
     "fabled|fabric|fabulous|facade|face|faced|facet|facetious|facetiously|facilitate|facilitatory|facility|facing|facsimile|fact|faction|factor|factory|factual|faculty|fade|faded|fadeout|faery|fail|failure|faint|faintly|fair|fairly|fairness|fairway|fairy|fairyland|fairytale|"
     "faith|faithful|faithfully|fake|faker|falcon|fall|fallen|falling|falloff|fallout|fallow|false|falsify|falsity|falter|faltering|fame|famed|familiar|familiarity|familiarly|family|famous|fan|fanatic|fanaticism|fanciful|fancy|fanfare|fantasia|fantasist|fantastic|fantasy|fantods|"
     "far|faraway|farce|fare|farewell|farm|farmer|farmhouse|farming|farmland|farther|farthest|fasciculation|fascinate|fascinated|fascinating|fascinatingly|fascination|fascism|fascist|fashion|fashionable|fashions|fast|fastball|fasten|fastened|faster|fastidious|fat|fatal|fatally|"
@@ -245,7 +246,7 @@ inline constexpr std::string_view lemmas =
     "friable|friction|friday|fried|friend|friendliness|friendly|friendship|frieze|fright|frighten|frightened|frightening|frightful|frigid|frills|fringe|fringed|frivolous|frizzle|frog|frogmarch|frolic|front|frontage|frontal|frontier|frost|frostbite|frostbitten|froth|frothing|"
     "frown|frowningly|frowzled|frozen|fruit|fruitful|fruitfulness|fruitless|frustrate|frustrated|frustrating|frustration|fry|fuel|fueled|fugal|fugitive|fulfil|fulfill|fulfillment|full|fullback|fullness|fully|fulminate|fumble|fumbling|fume|fumes|fun|function|functional|"
     "functioning|fund|fundamental|fundamentalist|fundamentally|fundamentals|funds|funeral|fungal|funnel|funny|fur|furious|furiously|furl|furlong|furlough|furnace|furnish|furnished|furnishings|furniture|furor|furrow|furry|further|furthermore|furtive|furtively|fury|fuse|fusiform|"
-    "fusion|fuss|fussily|fussy|futile|futility|future|fuzz|fuzzed|fuzzy|"
+    "fusion|fuss|fussily|fussy|futile|futility|future|fuzz|fuzzed|fuzzy|",
     "gabardine|gabble|gabbling|gable|gadfly|gadget|gadgetry|gaelic|gag|gage|gagwriter|gaiety|gaily|gain|gainful|gait|gal|galaxy|gallant|gallantry|gallbladder|galling|gallon|gallop|galloping|gallows|gallus|galvanic|galvanism|galvanizing|gamble|gambler|gambling|game|gamecock|"
     "gamin|gamma|gamut|gang|gangster|gap|gape|gaping|garage|garb|garbage|garbed|garbled|garden|gardener|gardening|garland|garment|garner|garrison|gas|gaseous|gash|gasoline|gasp|gaspingly|gassing|gastrocnemius|gastrointestinal|gastronomy|gate|gatepost|gateway|gather|gathered|"
     "gathering|gauche|gaudy|gauge|gaunt|gauntleted|gauss|gavotte|gawk|gay|gayly|gaze|gear|gearset|gee|gegenschein|gelding|gem|gender|general|generalist|generalization|generalize|generalized|generally|generate|generation|generator|generosity|generous|generously|genesis|genetic|"
@@ -261,7 +262,7 @@ inline constexpr std::string_view lemmas =
     "grenade|grey|grief|grievance|grieve|grievous|grill|grille|grim|grimace|grimly|grimy|grin|grind|grinding|grinning|grip|gripe|gristmill|gritty|grizzled|groan|grocer|grocery|groggy|groin|groom|groomed|groove|grooved|grope|gross|grossly|grotesque|grotesquely|ground|grounder|"
     "groundless|grounds|groundwork|group|grouping|grove|grovel|grow|grower|growing|growl|growling|grown|grownup|growth|grub|grudge|grudgingly|gruesome|gruff|grumble|grumbling|grunt|grunting|guam|guarantee|guard|guardian|guarding|guatemala|guatemalan|gubernatorial|guerrilla|"
     "guess|guessing|guest|guidance|guide|guided|guideline|guidepost|guileless|guilt|guiltily|guilty|guitar|gulf|gull|gullible|gully|gulp|gulping|gum|gummy|gun|gunfire|gunman|gunner|gunplay|gunpowder|gunshot|gunslinger|guru|gush|gust|gusto|gut|guts|gutter|guttural|guy|guzzle|gym|"
-    "gymnast|gymnastic|gymnastics|gynecologist|gyrate|gyration|"
+    "gymnast|gymnastic|gymnastics|gynecologist|gyrate|gyration|",
     "haberdashery|habit|habitable|habitat|habitual|habitually|hack|hacker|hackneyed|hackwork|haggard|haggardly|haggle|haiku|hail|hair|haircut|hairdo|haired|hairless|hairtonic|hairy|half|halfback|halftime|halfway|hall|hallelujah|hallmark|hallowed|halloween|hallucination|hallway|"
     "halo|halogen|halt|halted|halter|haltingly|ham|hamlet|hammer|hamming|hamper|hand|handbag|handclasp|handcuffs|handful|handicap|handicapped|handiwork|handkerchief|handle|handlebar|handled|handless|handling|handmade|hands|handshaking|handsome|handspike|handstand|handwoven|"
     "handwriting|handwritten|handy|handyman|hang|hangout|hangover|hanker|hanukkah|haphazardly|hapless|happen|happening|happily|happiness|happy|harangue|harass|harassed|harbor|hard|hardbake|harden|hardened|hardly|hardship|hardtack|hardware|hardworking|hardy|hare|harem|harlem|"
@@ -279,7 +280,7 @@ inline constexpr std::string_view lemmas =
     "householder|housekeeping|housewife|housework|housing|houston|hover|how|however|howl|howling|hoydenish|hub|hubbub|hubris|huckster|huddle|huddled|hudson|hue|hued|hug|huge|hugging|hulk|hum|human|humane|humanely|humanism|humanist|humanistic|humanitarian|humanity|humanize|"
     "humble|humbly|humidity|humiliate|humiliating|humiliation|humility|humming|humor|humorist|humorous|hun|hunch|hundred|hung|hungarian|hungary|hunger|hungry|hunt|hunted|hunter|hunting|hurdle|hurl|hurler|hurling|hurricane|hurried|hurriedly|hurry|hurrying|hurt|hurtle|husband|"
     "husbandry|hush|husky|hustle|hut|hutment|hyacinth|hyaline|hyalinization|hydride|hydrocarbon|hydrochloride|hydrogen|hydrophilic|hydrophobic|hydrous|hydroxide|hydroxymethyl|hymn|hyperbolic|hyperbolically|hypercellularity|hyperemia|hyperemic|hyperfine|hyperplasia|hypertrophied|"
-    "hypertrophy|hypervelocity|hyphenated|hypnotize|hypoactive|hypoadrenocorticism|hypocellularity|hypocrisy|hypocrite|hypophyseal|hypophysectomised|hypothalamic|hypothalamically|hypothalamus|hypothesis|hypothesize|hypothetical|hypothyroidism|hysteria|hysterical|hysterically|"
+    "hypertrophy|hypervelocity|hyphenated|hypnotize|hypoactive|hypoadrenocorticism|hypocellularity|hypocrisy|hypocrite|hypophyseal|hypophysectomised|hypothalamic|hypothalamically|hypothalamus|hypothesis|hypothesize|hypothetical|hypothyroidism|hysteria|hysterical|hysterically|",
     "icbm|ice|icebox|iced|iceland|icelandic|icicle|icy|idea|ideal|idealist|idealization|idealized|ideally|identical|identifiable|identification|identified|identify|identity|ideologist|ideology|idiom|idiomatic|idiosyncrasy|idiosyncratic|idiot|idiotic|idiotically|idle|idleness|"
     "idler|idly|idol|idolize|idolized|idyllic|ignite|ignoramus|ignorance|ignorant|ignore|ileum|iliad|ilk|ill|illegal|illegitimacy|illegitimate|illicit|illinois|illiterate|illness|illuminate|illuminating|illumination|illumine|illusion|illusionary|illusory|illustrate|illustrated|"
     "illustration|illustrative|illustrator|illustrious|image|imagery|imaginary|imagination|imaginative|imaginatively|imagine|imagined|imaging|imbalance|imbecile|imbed|imbibe|imbued|imitate|imitation|imitative|immaculate|immaterial|immature|immediacy|immediate|immediately|"
@@ -313,14 +314,14 @@ inline constexpr std::string_view lemmas =
     "invulnerable|inward|inwardly|iodide|iodinate|iodinated|iodinating|iodination|iodine|iodocompound|iodoprotein|iodothyronine|iodotyrosine|ion|ionic|ionized|iran|iraq|ireland|irish|irishman|irksome|iron|ironic|ironical|ironlike|irons|ironshod|ironworker|irony|irrational|"
     "irrationally|irreconcilable|irreducible|irregular|irregularity|irregularly|irrelevant|irremediable|irreparable|irreproducibility|irresistible|irresolute|irresolution|irrespective|irresponsibility|irresponsible|irreverence|irreversible|irrevocable|irrigate|irrigation|"
     "irritability|irritable|irritably|irritate|irritating|irritation|irruption|ish|island|isle|ism|isocyanate|isolate|isolated|isolation|isolationist|isomer|isopleth|isothermal|isotonic|isotopic|isotropic|israeli|issuance|issue|italian|italic|italicize|italy|itch|item|itemize|"
-    "ivory|ivy|"
+    "ivory|ivy|",
     "jab|jabber|jabbing|jackass|jackdaw|jacket|jacksonian|jade|jaded|jagged|jail|jam|jamaican|jammed|jan|jangle|jangling|janissary|janitor|jansenist|january|jap|japan|japanese|jar|jargon|jarring|jaunty|java|jaw|jazz|jazzy|jealous|jealousy|jeep|jeer|jeffersonian|jejunum|jelly|"
     "jeopardize|jeopardy|jerk|jerking|jerky|jerusalem|jest|jesuit|jesus|jet|jetting|jew|jewel|jeweled|jeweler|jewish|jibe|jig|jilt|jimdandy|jimhickey|jimmy|jingle|jingling|jive|job|jockey|jocose|jocular|jog|joggle|john|johnny|join|joined|joint|jointly|joke|joker|jolly|jolt|"
     "jolted|jonquil|joss|jostle|jot|jouncing|journal|journalese|journalism|journalist|journey|journeying|joust|jovial|jowl|joy|joyous|jubilant|jubilantly|judaism|judge|judgment|judicial|judiciary|jug|juice|juicy|juju|jukebox|july|jumble|jumbled|jump|jumpy|junction|juncture|june|"
-    "jungian|jungle|junior|junk|junkyard|jupiter|jurisdiction|jurisprudence|jurisprudentially|jurist|juror|jury|just|justice|justifiably|justification|justify|justly|justness|jutting|juvenile|juxtapose|juxtaposition|"
+    "jungian|jungle|junior|junk|junkyard|jupiter|jurisdiction|jurisprudence|jurisprudentially|jurist|juror|jury|just|justice|justifiably|justification|justify|justly|justness|jutting|juvenile|juxtapose|juxtaposition|",
     "kale|kamikaze|kansas|keen|keenly|keenness|keep|keeping|keepsake|ken|kent|kentucky|kerchief|kerosene|kerygma|ketch|ketosis|kettle|key|keyboard|keyed|keyhole|keynote|khaki|khartoum|khmer|kick|kickoff|kid|kidnap|kidnaped|kidnapper|kidney|kill|killable|killer|killing|kilometer|"
     "kind|kinda|kindergarten|kindled|kindly|kindred|kinesthetic|kinesthetically|kinetic|king|kingdom|kinship|kipling|kiss|kissing|kit|kitchen|kitchenette|kitten|kittenish|kleenex|knack|knapsack|knead|knee|kneecap|kneel|kneeling|knickknacks|knife|knifelike|knight|knightly|knit|"
-    "knob|knock|knocking|knoll|knot|knotted|knotty|know|knowing|knowledge|knowledgeable|known|knuckle|knuckleball|korea|korean|kosher|krauthead|"
+    "knob|knock|knocking|knoll|knot|knotted|knotty|know|knowing|knowledge|knowledgeable|known|knuckle|knuckleball|korea|korean|kosher|krauthead|",
     "lab|label|labeled|labile|labor|laboratory|laborer|laborsaving|labour|labrador|labyrinth|lace|laced|lacerate|lack|lackey|lacking|lactating|lacy|lad|ladder|laden|ladened|lady|ladylike|lag|lager|laggard|lagoon|laid|lair|laity|lake|lam|lamb|lamblike|lament|lamentation|laminate|"
     "lamp|lamplight|lampoon|lance|land|landing|landler|landlocked|landlord|landmark|landmass|landowner|landrover|landscape|landscaped|landscaping|landslide|lane|language|languid|languish|languor|lanky|lantern|lao|laos|lap|lapel|lappet|lapse|lapsed|large|largely|larger|largest|"
     "larkspur|larva|larval|lash|lasher|lashing|last|lasting|lastly|lat|latch|latched|late|lately|latent|later|latest|lather|latin|latitude|latter|laudanum|laugh|laughingly|laughter|launch|launcher|launching|laundering|laundry|laurels|lavatory|lavender|lavish|lavishly|law|"
@@ -336,7 +337,7 @@ inline constexpr std::string_view lemmas =
     "longing|longitude|longshoreman|longshot|longstanding|look|looking|lookup|loom|loon|loop|loophole|loose|loosely|loosen|loot|looted|lope|lopsidedly|lord|lordly|lordship|lore|lorelei|lose|loser|loss|losses|lost|lot|lotion|lots|lotus|loud|loudly|loudspeaker|louisiana|"
     "louisianan|lounge|louse|lousiness|lousy|love|loveliness|lovely|lover|loving|lovingly|low|lower|lowered|lowering|loweringly|lowland|lowly|loyal|loyalist|loyalty|lucid|lucidity|lucifer|luck|luckily|lucky|ludicrous|lug|luger|luggage|lugubrious|lukewarm|lull|lullaby|lumbar|"
     "lumber|luminary|luminescence|luminescent|luminosity|luminous|lummox|lump|lumpish|lunar|lunatic|lunation|lunch|luncheon|lunchroom|lung|lunge|lunkhead|lurch|lure|lurid|lurk|lurking|luscious|lush|lust|luster|lustily|lustre|lusty|luxurious|luxuriously|luxury|lymphocyte|"
-    "lyophilize|lyric|lyrical|lyricist|"
+    "lyophilize|lyric|lyrical|lyricist|",
     "macabre|machine|machinelike|machinery|machinist|mackinaw|macromolecular|macrophage|macroscopically|mad|madam|maddened|maddening|made|madly|madman|madness|madrigal|magazine|maggot|magic|magical|magician|magistrate|magnet|magnetic|magnetically|magnetism|magnetize|"
     "magnification|magnificence|magnificent|magnificently|magnified|magnify|magnitude|magpie|mahogany|maid|maiden|mail|mailbox|mailman|maimed|main|maine|mainland|mainly|maintain|maintained|maintenance|majestic|majestically|majesty|major|majority|majors|make|maker|makeready|"
     "makeshift|makeup|making|maladroit|malady|malaise|malaria|male|malediction|maleness|malevolency|malfeasant|malformed|malign|malignancy|malinger|malingering|malposed|maltreat|mama|mamma|mammal|mammalian|mammoth|man|manage|management|manager|manchester|mandamus|mandate|"
@@ -364,7 +365,7 @@ inline constexpr std::string_view lemmas =
     "mould|mound|mount|mountain|mountainous|mountainside|mounted|mourn|mourner|mournful|mournfully|mouse|mousy|mouth|mouthful|mouthpiece|move|movement|mover|movie|moviegoer|moving|movingly|mow|mph|mrs|much|muck|mucosa|mucus|mud|muddied|muddle|muddleheaded|muddy|mudguard|muff|"
     "muffle|muffled|muffler|mulch|mule|mull|multi|multidimensional|multilateral|multiple|multiplication|multiplicity|multiplied|multiply|multitude|multitudinous|mum|mumble|munch|mundane|munich|municipal|munition|murder|murdered|murderer|murky|murmur|murmuring|muscle|muscleman|"
     "muscular|musculature|muse|museum|music|musical|musically|musician|musicianship|musing|musket|musketry|must|mustache|mustached|muster|mutant|mutational|mute|muted|mutely|mutilate|mutilation|mutineer|mutiny|mutter|muttering|mutton|mutual|mutuality|muzzle|mycenaean|"
-    "myelofibrosis|myeloid|myocardial|myocardium|myofibril|myofibrilla|myriad|myrrh|myrtle|mysterious|mysteriously|mystery|mystic|mystical|mystify|mystique|myth|mythic|mythological|mythology|"
+    "myelofibrosis|myeloid|myocardial|myocardium|myofibril|myofibrilla|myriad|myrrh|myrtle|mysterious|mysteriously|mystery|mystic|mystical|mystify|mystique|myth|mythic|mythological|mythology|",
     "nab|nadir|nag|nagging|nail|naive|naked|nakedly|nakedness|name|named|nameless|namely|namesake|napoleon|napoleonic|naprapath|narcotize|narrate|narrative|narrow|narrowed|narrowing|narrowly|narrowness|nasal|nasale|nascent|nashville|nassau|nasty|natal|nation|national|"
     "nationalism|nationalistic|nationality|nationalize|nationally|nationwide|native|natural|naturalism|naturalize|naturalized|naturally|naturalness|nature|naturopath|naught|nausea|nauseated|nautical|naval|navel|navigate|navigation|navigator|navy|nay|nazi|nazism|neanderthal|near|"
     "nearby|nearer|nearest|nearly|nearness|nearsighted|neat|neatly|nebraska|nebulous|necessarily|necessary|necessitate|necessity|neck|necklace|necktie|necropsy|necrosis|necrotic|nectar|nectary|need|needed|needle|needless|needlessly|negation|negative|neglect|neglected|negligence|"
@@ -376,7 +377,7 @@ inline constexpr std::string_view lemmas =
     "nonmetallic|nonobservant|nonoccurrence|nonparticulate|nonpartisan|nonparty|nonpolitical|nonproductive|nonresident|nonsense|nonspecific|nonspecifically|nonverbal|nonvolatile|noon|noradrenaline|norethandrolone|norm|normal|normally|north|northeast|northerly|northern|"
     "northerner|northland|northward|northwest|norway|nose|nosed|nostalgia|nostalgic|nostrils|not|notable|notably|notarize|notation|notch|note|notebook|noted|noteworthy|nothing|notice|noticeable|noticeably|notification|notify|notion|notorious|notoriously|notwithstanding|noun|"
     "nourish|nourished|nourishment|nov|novel|novelist|novelty|november|novitiate|now|nowhere|nowise|nozzle|nuance|nubbin|nubile|nuclear|nucleate|nucleolus|nucleus|nude|nudge|nuisance|null|numb|number|numbering|numbing|numbness|numerical|numerous|numinous|nun|nurse|nursery|"
-    "nursing|nurture|nut|nuthouse|nutrient|nutritional|nutritive|nuzzle|nymph|nymphomaniac|"
+    "nursing|nurture|nut|nuthouse|nutrient|nutritional|nutritive|nuzzle|nymph|nymphomaniac|",
     "oak|oaken|oat|oath|oatmeal|obdurate|obedience|obedient|obediently|obelisk|obey|object|objectification|objection|objectionable|objective|objectivity|obligated|obligation|obligational|oblige|obliged|obligingly|oblique|obliterate|obliterating|obliteration|oblivion|oblivious|"
     "obnoxious|obscene|obscenity|obscure|obscurely|obscurity|obsequious|observable|observance|observant|observation|observational|observe|observed|observer|obsess|obsessed|obsidian|obsolescent|obstacle|obstinately|obstruct|obstruction|obtain|obtainable|obtrusiveness|obverse|"
     "obvious|obviously|occasion|occasional|occasionally|occasions|occidental|occipital|occlude|occluded|occlusion|occlusive|occupancy|occupant|occupation|occupational|occupied|occupy|occur|occurrence|ocean|ocelot|ocher|oct|octahedron|octave|october|ocular|odd|oddly|odds|odessa|"
@@ -391,7 +392,7 @@ inline constexpr std::string_view lemmas =
     "overactive|overall|overbearing|overboard|overburden|overcast|overcoat|overcome|overconfident|overcurious|overdone|overdrive|overeat|overeating|overemphasize|overestimate|overestimation|overexpose|overfeed|overfill|overflow|overgrown|overhand|overhang|overhanging|overhaul|"
     "overhead|overhear|overheat|overheated|overindulge|overlap|overlapping|overlay|overload|overloaded|overlook|overlooked|overnight|overnighter|overpayment|overpower|overpriced|overproduce|overprotection|overprotective|overreach|override|overriding|overrun|overseas|overshadow|"
     "overshoe|overshoot|oversimplification|oversimplified|oversized|overstep|overstrain|overt|overtake|overthrow|overtime|overtly|overtone|overture|overturn|overturned|overvaliant|overweight|overwhelm|overwhelmed|overwhelming|overwhelmingly|overwork|owe|owing|owl|own|owned|"
-    "owner|ownership|oxcart|oxen|oxford|oxidation|oxidise|oxidised|oxygen|oxytetracycline|oyabun|oyster|ozone|"
+    "owner|ownership|oxcart|oxen|oxford|oxidation|oxidise|oxidised|oxygen|oxytetracycline|oyabun|oyster|ozone|",
     "pace|pachinko|pacific|pacification|pacify|pacing|pack|package|packaging|packed|packet|packing|packinghouse|pact|pad|padded|paddle|padlock|paean|pagan|paganism|page|pageant|paging|paid|pail|pain|painful|painfully|painless|pains|paint|painted|painter|painting|pair|paired|"
     "pajamas|pakistan|palace|pale|paleocortex|paleocortical|palermo|palestine|palette|paling|pall|pallid|pallor|palm|palpable|palpably|pamper|pampered|pamphlet|pan|panama|pander|pane|panel|paneling|pang|panic|panicked|panoramic|pansy|pant|pantheon|panther|panting|pantomime|"
     "pantry|pants|pap|papa|papal|paper|paperback|papers|paperwork|papery|papillary|par|parable|parachute|parade|paradigm|paradise|paradox|paradoxical|paradoxically|paragon|paragraph|parakeet|parallel|parallelism|paralyze|paramagnet|paramagnetic|parameter|parametric|paramount|"
@@ -439,10 +440,10 @@ inline constexpr std::string_view lemmas =
     "psychotic|pterygium|pubescent|public|publication|publicist|publicity|publicize|publicized|publicly|publish|published|publisher|publishing|pucker|puckered|puckish|puff|puffed|puke|pull|pulled|pulley|pulling|pulmonary|pulp|pulpit|pulsate|pulsating|pulsation|pulse|pulsed|"
     "pulseless|pulsing|pulverize|pulverized|pummel|pump|pumps|pun|punch|puncher|punctuality|punctuate|puncture|punctured|pundit|pungent|pungently|punish|punishable|punishment|punitive|punk|punster|punt|puny|pup|pupate|pupil|puppet|puppy|puppyish|purchase|pure|purely|purgatory|"
     "purge|purging|purification|purified|purify|purity|purl|purloin|purple|purport|purportedly|purpose|purposeful|purposely|purse|pursuant|pursue|pursued|pursuer|pursuing|pursuit|purveyor|push|pushing|pushup|pussy|put|putout|putt|puzzle|puzzled|puzzlement|puzzling|pyknotic|"
-    "pyramid|pyrex|pyrometer|python|"
+    "pyramid|pyrex|pyrometer|python|",
     "quack|quackery|quadriceps|quadruple|quadrupling|quail|quaint|quake|quaker|quakeress|quaking|qualification|qualified|qualify|qualitative|qualitatively|quality|qualm|quantitative|quantitatively|quantity|quantum|quarrel|quarrelsome|quart|quarter|quarterback|quarterly|quarters|"
     "quartz|quash|quasi|quatrain|quaver|quavering|quaveringly|queen|queer|quell|quench|querulous|querulously|query|quest|question|questionable|questioner|questioning|questioningly|questionnaire|quick|quicken|quickening|quicker|quickie|quickly|quickness|quicksilver|quickstep|"
-    "quiescent|quiet|quietly|quietness|quill|quilt|quilted|quintet|quip|quirk|quirt|quit|quite|quiver|quivering|quixotic|quiz|quota|quotation|quote|"
+    "quiescent|quiet|quietly|quietness|quill|quilt|quilted|quintet|quip|quirk|quirt|quit|quite|quiver|quivering|quixotic|quiz|quota|quotation|quote|",
     "rabat|rabbi|rabbit|rabble|race|racial|racine|racing|racist|rack|racket|racketeer|racy|radar|radial|radiance|radiant|radiate|radiation|radiator|radical|radicalism|radically|radio|radioactive|radioactivity|radiochlorine|radish|radius|raft|rafter|raftered|rag|ragamuffin|rage|"
     "ragged|raid|rail|railhead|railing|railroad|railway|rain|rainbow|rainfall|raise|raised|raising|rajah|rake|rakishly|rally|rallying|ram|ramble|ramification|ramp|rampant|rampart|ramrod|ranch|rancher|rancor|random|randomization|randomly|range|ranging|rangy|rank|ranked|ransack|"
     "ransom|rap|rape|raped|rapid|rapidity|rapidly|rapist|rapport|rapture|rare|rarely|rarified|rascal|rasp|rasping|rat|ratable|rate|rather|rathole|ratify|rating|ratio|ration|rational|rationale|rationalism|rationalization|rationalize|rationally|rationed|rationing|rattle|rattler|"
@@ -475,7 +476,7 @@ inline constexpr std::string_view lemmas =
     "roleplaying|roll|roller|rollickingly|rolling|roman|romance|romantic|romanticism|romanticize|rome|romp|roof|roofer|rooftop|rooftree|rookie|room|roomful|rooms|roosevelt|roost|rooster|root|rooting|rope|rosary|rose|rosebud|rosette|roster|rostrum|rosy|rot|rotary|rotate|rotated|"
     "rotating|rotation|rotc|rotor|rotten|rotting|rotundity|rough|roughen|roughhewn|roughly|roughneck|roughness|round|roundabout|rounded|roundhouse|roundly|roundup|rouse|rousing|rousseau|rousseauan|rout|route|routine|routinely|rove|row|rowdy|royal|royalty|rpm|rub|rubber|"
     "rubberized|rubberlike|rubbery|rubbish|rubble|rubric|ruby|ruck|rudder|rudderless|ruddy|rude|rudely|rudeness|rudimentary|ruefully|ruffian|ruffle|ruffled|rug|rugged|ruin|ruined|ruinous|rule|ruled|ruler|ruling|rumanian|rumble|rumen|rummage|rumor|rump|rumpus|run|runaway|rundown|"
-    "runner|running|runoff|rupture|rural|rush|rushing|russet|russia|russian|rust|rusted|rustic|rustle|rustler|rustling|rusty|rut|rutabaga|ruthless|ruthlessness|rutted|"
+    "runner|running|runoff|rupture|rural|rush|rushing|russet|russia|russian|rust|rusted|rustic|rustle|rustler|rustling|rusty|rut|rutabaga|ruthless|ruthlessness|rutted|",
     "sabbath|sabine|sable|sabotage|sack|sacrament|sacramento|sacred|sacrifice|sacrilege|sad|sadden|saddle|saddlebag|sadism|sadistic|sadly|sadness|safe|safebreaker|safeguard|safely|safety|sag|saga|sagacious|sage|sagebrush|sagging|said|sail|sailing|sailor|saint|sake|salable|"
     "salacious|salad|salamander|salary|sale|salesgirl|saleslady|salesman|salesmanship|salient|saline|salish|saliva|salivary|salivate|sallow|sally|salmon|salon|saloon|salt|saltwater|salty|salubrious|salutary|salute|salvage|salvation|salve|salvo|same|sameness|sample|sampler|"
     "sampling|sanctified|sanction|sanctity|sand|sandal|sandalwood|sandpaper|sandwich|sandy|sane|sanguineous|sanitation|sanity|sap|sapling|sapphire|saracen|sarcasm|sarcastic|sarcolemmal|sardine|sardonic|sari|sash|sashay|sassing|satanic|satellite|satiate|satiety|satin|satire|"
@@ -540,7 +541,7 @@ inline constexpr std::string_view lemmas =
     "sweatshirt|sweaty|swede|sweden|swedish|sweep|sweeping|sweet|sweetheart|sweetly|sweetness|swell|swelled|swelling|sweltering|swerve|swift|swiftly|swig|swim|swimming|swimsuit|swindle|swing|swinging|swingy|swipe|swirl|swirling|swish|swishing|swiss|switch|switchboard|switching|"
     "switzerland|swivel|swollen|swoon|swoop|sword|sworn|syllabicity|syllable|symbol|symbolic|symbolically|symbolism|symbolist|symbolize|symmetric|symmetrical|symmetrically|symmetry|sympathetic|sympathetically|sympathize|sympathy|symphonic|symphony|symposium|symptom|symptomatic|"
     "synagogue|synchronism|synchronize|synchronous|synchrony|syndicate|syndrome|synergism|synergistic|synonym|synonymous|syntactic|syntactically|syntax|synthesis|synthesise|synthesize|synthetic|syria|syrian|syringa|syrupy|system|systematic|systematically|systematization|"
-    "systematize|"
+    "systematize|",
     "table|tableau|tablet|tabletop|taboo|tabulate|tabulation|tack|tackle|tact|tactic|tactically|tactics|tactile|tactual|tactually|tadpole|taffy|tag|tagged|tahiti|tail|tailback|tailgate|tailor|tailored|taint|taiwan|take|taken|takeoff|takeover|takings|tale|talent|talented|"
     "talismanic|talk|talkative|talking|talks|talky|tall|tallow|tally|tame|tamper|tampering|tan|tang|tangent|tangential|tangible|tangibly|tangle|tangled|tango|tank|tanker|tanned|tantalize|tantalizing|tantalizingly|tantrum|tap|tape|taped|taper|tapered|tapering|tapestry|tapping|"
     "tar|target|tariff|tarnish|tarpaulin|tarry|tart|tartly|task|taste|tasteful|tat|tattered|taunt|taunting|taut|tavern|tawdry|tawny|tax|taxable|taxi|taxidriver|taxing|taxpayer|taxpaying|tea|teacart|teach|teacher|teaching|teakettle|teakwood|team|teammate|teamster|tear|tearfully|"
@@ -567,7 +568,7 @@ inline constexpr std::string_view lemmas =
     "trophotropic|tropical|tropidoclonion|trot|trouble|troubled|troubleshooter|troublesome|trough|troupe|trouser|trousers|truck|trucking|truculence|truculent|trudge|true|truly|trumpet|trumpeter|trundle|trunk|trust|trusted|trustee|trustfully|trustworthy|truth|truthful|"
     "truthfulness|try|trying|tsh|tsunami|tub|tube|tuberculosis|tubing|tubular|tubule|tuck|tudor|tuesday|tuft|tug|tuition|tularemia|tulip|tumble|tumbler|tumbling|tumor|tumour|tumult|tumultuous|tune|tuned|tuneful|tunelessly|tungsten|tuning|tunisia|tunnel|turban|turbinate|turbine|"
     "turbulence|turbulent|turf|turkey|turkish|turmoil|turn|turned|turning|turnover|turnpike|turntable|tutor|tutorial|tuxedoed|tweed|tweedy|tweeze|twelfth|twelve|twenties|twentieth|twenty|twice|twiddle|twig|twilight|twin|twine|twinge|twinkle|twinkling|twirl|twirler|twirlingly|"
-    "twist|twisted|twisting|twitch|two|twofold|twoscore|twotime|type|typewriter|typewriting|typhoid|typhus|typical|typically|typify|typing|typographic|typography|tyranny|tyrant|tyrosine|"
+    "twist|twisted|twisting|twitch|two|twofold|twoscore|twotime|type|typewriter|typewriting|typhoid|typhus|typical|typically|typify|typing|typographic|typography|tyranny|tyrant|tyrosine|",
     "ubermensch|ubiquitous|ugliness|ugly|ukrainian|ulcer|ulcerated|ulceration|ultimate|ultimately|ultimatum|ultra|ultracentrifugation|ultracentrifuge|ultramodern|ultrasonic|ultrasonically|ultraviolet|umbrella|unabated|unable|unacceptable|unaccompanied|unaccountable|unachievable|"
     "unadjusted|unaffected|unafraid|unaided|unalterable|unambiguity|unambiguous|unambiguously|unanimous|unanimously|unanswered|unarmed|unashamedly|unasked|unassisted|unasterisked|unattached|unattractive|unauthentic|unauthorized|unavailable|unavailing|unavoidable|unavoidably|"
     "unaware|unawareness|unawares|unbalance|unbearable|unbelievable|unbidden|unblinkingly|unborn|unbounded|unbreakable|unbroken|unbuttoned|uncanny|uncaused|unceasingly|uncertain|uncertainly|uncertainty|uncertified|unchangeable|unchanged|uncharged|uncheckable|unclaimed|unclasp|"
@@ -588,7 +589,7 @@ inline constexpr std::string_view lemmas =
     "unstructured|unstrung|unsuccessful|unsuitable|unsuitably|unsuited|unsung|unsympathetic|unteach|untellable|untenable|untested|unthaw|unthematic|unthinking|untie|untold|untouched|untoward|untraditional|untrammeled|untried|untrue|untruth|unused|unusual|unusually|unutterably|"
     "unvarying|unveil|unventilated|unwanted|unwarranted|unwavering|unwed|unwelcome|unwilling|unwillingness|unwind|unwire|unwise|unwisely|unwitting|unwittingly|unwomanly|unworn|unworthy|unwrinkled|unwritten|upbeat|upcoming|update|upgrade|upheaval|uphold|upholster|upkeep|upland|"
     "uplift|uplifted|uplifting|upper|uppercut|uppermost|upraise|upraised|upright|uprising|uproar|uproot|upset|upshot|upstairs|upstate|upstream|uptake|uptown|upward|upwards|urban|urbanize|urbanized|urchin|urge|urgency|urgent|urgently|urging|urinary|urine|urn|usable|usage|use|"
-    "useable|used|useful|usefulness|useless|uselessly|uselessness|user|usher|ussr|usual|usually|usurp|utah|utensil|utilitarian|utility|utilization|utilize|utmost|utopia|utopian|utopianism|utter|utterance|utterly|"
+    "useable|used|useful|usefulness|useless|uselessly|uselessness|user|usher|ussr|usual|usually|usurp|utah|utensil|utilitarian|utility|utilization|utilize|utmost|utopia|utopian|utopianism|utter|utterance|utterly|",
     "vacancy|vacant|vacantly|vacate|vacation|vacationing|vaccinating|vaccination|vaccine|vacuolated|vacuolization|vacuum|vagabond|vague|vaguely|vagueness|vain|valet|valiant|valid|validate|validation|validity|valley|valor|valuable|valuation|value|valued|valueless|values|valve|"
     "vandal|vandalism|vanguard|vanish|vanished|vanishing|vanity|vanquish|vapor|vaporization|vaquero|variability|variable|variant|variation|varied|variegated|variety|various|variously|vary|varying|vascular|vase|vast|vastly|vatican|vaudeville|vault|vector|veer|vegetable|"
     "vegetation|vehemence|vehement|vehicle|veil|veiled|vein|veined|vellum|velocity|velour|velours|velvet|velvety|vending|vendor|venerable|venerate|venezuela|vengeance|venice|vent|ventilate|ventilation|venture|venus|veracity|veranda|verandah|verb|verbal|verbena|verdict|verge|"
@@ -597,7 +598,7 @@ inline constexpr std::string_view lemmas =
     "vigorously|vile|village|villager|villain|villainous|vindicate|vindication|vindictive|vine|vinegar|vineyard|vintage|vinyl|violate|violation|violence|violent|violently|violet|violin|violinist|virgin|virginia|virginian|virginity|virile|virtual|virtually|virtue|virtuoso|"
     "virtuous|virulence|virulent|virus|visage|visceral|viscoelastic|viscometer|viscosity|viselike|visibility|visible|visibly|vision|visit|visiting|visitor|visored|vista|visual|visualization|visualize|visually|vital|vitality|vitally|vitals|vitamin|vivacious|vivid|vividly|"
     "vividness|vivify|viyella|vocabulary|vocal|vocalic|vocalist|vocalize|vocation|vocational|vocationally|vociferous|vociferously|vogue|voice|voiced|void|volatile|volcano|volition|volley|volleyball|voltage|voltaic|voltaire|voltmeter|volume|volumetric|volumetrically|voluminous|"
-    "voluntarily|voluntary|volunteer|voluptuous|vomit|vomiting|voodoo|vote|voter|voting|votive|vouch|vouchsafe|vow|vowel|voyage|voyager|vulgar|vulnerability|vulnerable|vulpine|vulture|"
+    "voluntarily|voluntary|volunteer|voluptuous|vomit|vomiting|voodoo|vote|voter|voting|votive|vouch|vouchsafe|vow|vowel|voyage|voyager|vulgar|vulnerability|vulnerable|vulpine|vulture|",
     "wacky|wad|wade|wads|wafer|waffle|waft|wag|wage|wager|wages|waggle|wagon|wail|wailful|wailing|wainscoted|waist|wait|waiter|waiting|waitress|waive|wake|wakeful|wakefulness|walk|walking|walkout|walkover|wall|walled|wallet|wallflower|wallop|walloping|wallow|wallpaper|walnut|"
     "walrus|wan|wand|wander|wanderer|wandering|wane|wangle|waning|want|war|warble|ward|wardrobe|wardroom|warehouse|warehousing|wares|warfare|warhorse|warily|warlike|warm|warmed|warming|warmly|warmongering|warmth|warn|warning|warp|warped|warrant|warrior|warsaw|wart|wary|wash|"
     "washbasin|washbowl|washed|washing|washington|washup|waste|wastebasket|wasted|wasteful|wasteland|wastewater|watch|watcher|watchful|watchfully|watching|watchmaker|watchman|water|watercolor|watercolorist|waterfall|waterfront|watermark|waterproof|waterproofing|watershed|"
@@ -610,62 +611,63 @@ inline constexpr std::string_view lemmas =
     "withering|withhold|withholding|within|withstand|witness|wittingly|witty|wizard|wobble|wobbling|wobbly|woe|woeful|woefully|wolf|wolflike|woman|womb|wonder|wonderful|wonderfully|wonderfulness|wonderworking|wondrous|wondrously|woo|wood|woodcarver|wooded|wooden|woodenly|"
     "woodgrain|woodgraining|woodpecker|woods|woodshed|woodwork|wool|woolen|woolgather|woolly|word|wording|wordlessly|words|wordsworth|wordy|work|workable|workbench|workboard|worker|working|workings|workman|workmanlike|workout|works|worksheet|workshop|worktable|workweek|world|"
     "worldly|worldwide|worm|worn|worried|worriedly|worriment|worry|worse|worsen|worship|worshiping|worshipper|worst|worsted|worth|worthless|worthlessness|worthwhile|worthy|would|wound|wounded|woven|wrack|wraithlike|wrangle|wrap|wrapped|wrapper|wrath|wrathful|wrathfully|wreak|"
-    "wreath|wreathe|wreathed|wreck|wreckage|wrench|wrenching|wrestle|wrestler|wrestling|wretch|wretched|wretchedness|wriggle|wring|wrinkle|wrinkled|wrist|writ|write|writer|writhe|writhed|writhing|writing|writings|written|wrong|wrongdoing|wrongly|wry|wryly|wyoming|"
-    "xenon|xylem|xylophone|"
+    "wreath|wreathe|wreathed|wreck|wreckage|wrench|wrenching|wrestle|wrestler|wrestling|wretch|wretched|wretchedness|wriggle|wring|wrinkle|wrinkled|wrist|writ|write|writer|writhe|writhed|writhing|writing|writings|written|wrong|wrongdoing|wrongly|wry|wryly|wyoming|",
+    "xenon|xylem|xylophone|",
     "yacht|yale|yank|yankee|yap|yard|yardage|yarder|yardstick|yawn|yawning|yaws|year|yearly|yearn|yearning|yearningly|years|yell|yelled|yelling|yellow|yelp|yelping|yen|yes|yesterday|yesteryear|yet|yield|yielding|yoga|yoke|yokel|yokuts|yonder|young|younger|youngish|youngster|"
-    "youth|youthful|yucca|yugoslavia|"
-    "zeal|zenith|zero|zest|zigzag|zinc|zionism|zionist|zip|zloty|zodiacal|zombie|zone|zoning|zoo|zoom|";
+    "youth|youthful|yucca|yugoslavia|",
+    "zeal|zenith|zero|zest|zigzag|zinc|zionism|zionist|zip|zloty|zodiacal|zombie|zone|zoning|zoo|zoom|",
+}};
 
 /// Sorted, each word followed by '|', laid out as `lemmas`.
-inline constexpr std::string_view irregular =
+inline constexpr std::array<std::string_view, 25> irregular = {{
     "abetted|abetting|abhorred|abhorring|abscissae|acquitted|acquitting|addrest|adenomata|adieux|admitted|admitting|airier|airiest|alkalies|allotted|allotting|alveoli|amplified|analyses|anastomoses|angrier|angriest|antennae|antisera|antitheses|aortae|apices|appendices|arcked|"
-    "arcking|arisen|arose|artier|artiest|ashes|auditoria|awoke|awoken|axes|"
+    "arcking|arisen|arose|artier|artiest|ashes|auditoria|awoke|awoken|axes|",
     "babied|bade|bagged|baggier|baggiest|bagging|bandied|bandier|bandiest|banditti|bani|banjoes|banned|banning|barred|barrelled|barrelling|barring|bases|basileis|batted|bawdier|bawdiest|bayonetted|bayonetting|beadier|beadiest|beadsmen|beautified|beaux|became|bedded|beefier|"
     "beefiest|beeves|befallen|befell|befitted|befitting|befogged|befogging|began|begat|begetting|begged|begging|begot|begotten|begun|beheld|beholden|bellied|belying|benefitted|benefitting|berried|besetting|besought|bespoke|bespoken|bethought|betted|betting|bevelled|bevelling|"
     "biassed|biassing|bidden|binned|binning|bitted|bitting|bivouacked|bivouacking|blabbed|blabbing|blackberried|blearier|bleariest|bled|blest|blew|blobbed|blobbing|bloodied|bloodier|bloodiest|bloodthirstier|bloodthirstiest|blotted|blotting|blowfishes|bluefishes|bluer|bluest|"
     "blurring|bobbed|bobbing|bodied|bolsheviki|bonier|boniest|bookshelves|borne|bought|bragged|bragging|brainier|brainiest|brassier|brassiest|bravadoes|bred|brethren|brimmed|brimming|bronchi|brought|browbeaten|budded|budding|buffaloes|bugged|buggier|buggiest|bugging|bulkier|"
-    "bulkiest|bullied|bullshitted|bullshitting|bummed|bumming|bureaux|burlier|burliest|bushelled|bushelling|bushier|bushiest|busied|busier|busiest|busses|bypast|"
+    "bulkiest|bullied|bullshitted|bullshitting|bummed|bumming|bureaux|burlier|burliest|bushelled|bushelling|bushier|bushiest|busied|busier|busiest|busses|bypast|",
     "cagier|cagiest|calcified|calculi|calves|came|camerae|cancelled|cancelling|candied|canned|canning|capped|capping|cargoes|carried|catted|catting|caught|cerebella|channelled|channelling|chapped|chapping|chatted|chatting|cheerier|cheeriest|chelae|chevied|chevies|chevying|chid|"
     "chidden|children|chillier|chilliest|chinned|chinning|chipped|chipping|chiselled|chiselling|chivied|chivvied|chivvies|chivvying|choosier|choosiest|chopped|chopping|chose|chugged|chugging|chunkier|chunkiest|cicadae|cilia|cladding|clammed|clammier|clammiest|clamming|clapped|"
     "clarified|cleanlier|cleanliest|clipped|clipping|clotting|cloudier|cloudiest|clove|cloven|clubbed|clubbing|clumsier|clumsiest|clung|cockier|cockiest|codified|cola|colones|comae|combatted|combatting|comics|commandoes|committing|compelling|complied|concerti|concurred|"
     "concurring|conferred|conferring|conned|conning|continua|contralti|copied|copped|copping|coronae|corralled|corralling|cortices|costlier|costliest|counselled|counselling|cozier|coziest|crabbed|crabbing|craftier|craftiest|craggier|craggiest|crammed|cramming|crankier|crankiest|"
-    "crazier|craziest|creamier|creamiest|crept|crescendi|cribbed|cribbing|cried|crises|criteria|cropping|crucified|crummier|crummiest|cryings|cumuli|cupped|cupping|curlier|curliest|curricula|curst|cuter|"
+    "crazier|craziest|creamier|creamiest|crept|crescendi|cribbed|cribbing|cried|crises|criteria|cropping|crucified|crummier|crummiest|cryings|cumuli|cupped|cupping|curlier|curliest|curricula|curst|cuter|",
     "dabbed|dabbing|daintier|daintiest|dammed|damming|deadlier|deadliest|dealt|decried|deeper|deferred|deferring|defied|degassed|degasses|degassing|demurred|demurring|denied|deterred|deterring|devilled|devilling|diagnoses|diagrammed|diagramming|dialled|dialling|dialyses|dicta|"
     "dimmed|dimmer|dimmest|dimming|dingier|dingiest|dinned|dinning|dipped|dipping|dirtied|dirtier|dirtiest|disinterred|disinterring|dispelled|dispelling|distilled|distilling|divertimenti|dizzied|dizzier|dizziest|dogmata|donned|donning|dotting|drabbed|drabber|drabbest|drabbing|"
     "draftier|draftiest|dragged|drank|draughtier|draughtiest|dreamier|dreamiest|dreamt|drearier|dreariest|dressier|dressiest|drew|drier|driest|dripped|dropped|dropping|drove|drowsier|drowsiest|drummed|drumming|dryer|dryest|dubbed|dubbing|duelled|duelling|dunned|dunner|dunnest|"
-    "dunning|duskier|duskiest|dustier|dustiest|dwarves|dwelt|"
+    "dunning|duskier|duskiest|dustier|dustiest|dwarves|dwelt|",
     "earthier|earthiest|easied|easier|easiest|echoes|eddied|edemata|edgier|edgiest|edified|embargoes|embedding|emitted|emphases|emptied|emptier|emptiest|enamelled|enamelling|enrolling|enthralled|enthralling|envied|epiphyses|equalled|equalling|equilibria|excelled|excelling|"
-    "exemplified|expelled|expelling|extrema|"
+    "exemplified|expelled|expelling|extrema|",
     "facetted|facetting|falsified|fancied|fancier|fanciest|fanned|fanning|fantasied|fatted|fatter|fattest|fattier|fattiest|fatting|feet|ferried|figged|figging|filthier|filthiest|fishes|fishwives|fitted|fitter|fittest|flagged|flagging|flannelled|flannelling|flapped|flapping|"
     "flashier|flashiest|flatted|flattest|flatting|fled|fleshier|fleshiest|flew|flimsier|flimsiest|flipped|flipping|flitted|flitting|flogged|flogging|flopped|flopping|flown|flubbed|flubbing|fluffier|fluffiest|flung|flurried|foamier|foamiest|foci|fogged|fogging|folksier|folksiest|"
     "foolhardier|foolhardiest|forbad|forbade|forbidding|foregone|foreknew|foreknown|foresaw|foreseen|forewent|forgave|forgetting|forgiven|forgone|forgot|formulae|forsaken|forsook|forswore|forsworn|forwent|fought|freer|freest|fretted|fretting|friendlier|friendliest|frogged|"
-    "frogging|frolicked|frolicking|froze|fuelled|fuelling|fulfilled|fulfilling|funned|funnelled|funnelling|funnier|funniest|funning|furred|furrier|furriest|furring|fussier|fussiest|fuzzier|fuzziest|"
+    "frogging|frolicked|frolicking|froze|fuelled|fuelling|fulfilled|fulfilling|funned|funnelled|funnelling|funnier|funniest|funning|furred|furrier|furriest|furring|fussier|fussiest|fuzzier|fuzziest|",
     "gagged|gagging|gapped|gapping|gassed|gasses|gaudier|gaudiest|gave|geese|gemmed|gemming|genera|geneses|genii|getting|ghastlier|ghastliest|ghettoes|ghostlier|ghostliest|gigged|gigging|ginkgoes|gladder|gladdest|glassier|glassiest|glommed|glomming|gloomier|gloomiest|gloried|"
     "glummer|glummest|glutted|glutting|gnawn|gorier|goriest|gotten|grabbed|grabbing|grandchildren|gravelled|gravelling|graven|greasier|greasiest|greedier|greediest|grew|grimmer|grimmest|grinned|gripped|gripping|gript|grittier|grittiest|groggier|groggiest|grovelled|grovelling|"
-    "grubbed|grubbing|guiltier|guiltiest|gullied|gummed|gummier|gummiest|gumming|gunned|gunning|"
+    "grubbed|grubbing|guiltier|guiltiest|gullied|gummed|gummier|gummiest|gumming|gunned|gunning|",
     "hairier|hairiest|halfways|haloes|halteres|halves|hammed|handicapping|handier|handiest|happier|happiest|harder|hardest|hardier|hardiest|harried|hastier|hastiest|hatted|hatting|haughtier|haughtiest|hazier|haziest|healthier|healthiest|heartier|heartiest|heavier|heaviest|"
-    "heftier|heftiest|hemmed|hemming|heroes|hila|hipper|hippest|hitting|hogged|hogging|homelier|homeliest|honied|hooves|hopped|hopping|hotter|hottest|housewives|hove|hugged|hummed|hungrier|hungriest|huskier|huskiest|hypothalami|hypotheses|"
-    "icier|iciest|imbedded|imbedding|impelling|incubi|incurred|incurring|indices|inferred|inferring|initialled|initialling|inlaid|insetting|installed|installing|intensified|interred|interring|interwove|intimae|"
+    "heftier|heftiest|hemmed|hemming|heroes|hila|hipper|hippest|hitting|hogged|hogging|homelier|homeliest|honied|hooves|hopped|hopping|hotter|hottest|housewives|hove|hugged|hummed|hungrier|hungriest|huskier|huskiest|hypothalami|hypotheses|",
+    "icier|iciest|imbedded|imbedding|impelling|incubi|incurred|incurring|indices|inferred|inferring|initialled|initialling|inlaid|insetting|installed|installing|intensified|interred|interring|interwove|intimae|",
     "jabbed|jamming|japanned|japanning|jarred|jauntier|jauntiest|jazzier|jazziest|jellied|jerkier|jerkiest|jetted|jewelled|jewelling|jigged|jigging|jimmied|jobbed|jobbing|jogged|jogging|jollied|jollier|jolliest|jotted|jotting|jugged|jugging|juicier|juiciest|jumpier|jumpiest|"
-    "justified|"
-    "kenned|kenning|kept|kidded|kidding|kidnapped|kidnapping|kindlier|kindliest|kneecapped|kneecapping|knelt|knew|knitted|knitting|knives|knobbed|knobbing|knottier|knottiest|knotting|"
+    "justified|",
+    "kenned|kenning|kept|kidded|kidding|kidnapped|kidnapping|kindlier|kindliest|kneecapped|kneecapping|knelt|knew|knitted|knitting|knives|knobbed|knobbing|knottier|knottiest|knotting|",
     "labelled|labelling|lacier|laciest|lagged|lagging|lain|lammed|lamming|lankier|lankiest|lapped|lapping|larvae|lati|latu|lazier|laziest|leant|leapfrogged|leapfrogging|leapt|learnt|leaves|leggier|leggiest|lemmata|lengthier|lengthiest|lent|letting|levelled|levelling|levied|"
     "libretti|lice|lipping|litai|livelier|liveliest|lives|loaves|lobbed|lobbied|lobbing|loftier|loftiest|logged|lonelier|loneliest|lordlier|lordliest|lotted|lotting|lousier|lousiest|lovelier|loveliest|lowlier|lowliest|luckier|luckiest|lugged|lugging|lullabied|lures|lustier|"
-    "lustiest|lustra|lying|"
+    "lustiest|lustra|lying|",
     "madded|madder|maddest|madding|mammae|manning|mapped|mapping|marred|marring|marshalled|marshalling|marvelled|marvelling|matrices|mausolea|maxima|meant|meatier|meatiest|medalled|medalling|media|memoranda|menservants|merrier|merriest|messier|messiest|messieurs|metalled|"
     "metalling|mice|mightier|mightiest|milieux|millennia|minima|minutiae|miscarried|mislaid|misled|mistier|mistiest|mistook|misunderstood|mobbed|mobbing|modelled|modelling|mollified|momenta|mopped|mopping|morses|mosquitoes|mottoes|mousier|mousiest|mown|mucosae|mudded|muddier|"
-    "muddiest|mudding|mummed|mumming|murkier|murkiest|mutinied|myocardia|myofibrillae|mystified|"
-    "nabbed|nabbing|nagged|nastier|nastiest|negroes|nemeses|netted|netting|neuroses|nickelled|nickelling|nipped|nipping|nodded|nodding|noisier|noisiest|notified|nuclei|nucleoli|nutted|nutting|"
+    "muddiest|mudding|mummed|mumming|murkier|murkiest|mutinied|myocardia|myofibrillae|mystified|",
+    "nabbed|nabbing|nagged|nastier|nastiest|negroes|nemeses|netted|netting|neuroses|nickelled|nickelling|nipped|nipping|nodded|nodding|noisier|noisiest|notified|nuclei|nucleoli|nutted|nutting|",
     "occurred|occurring|octahedra|oedemata|offsetting|oilier|oiliest|omitted|omitting|optima|ossified|outcried|outdid|outdone|outdrawn|outdrew|outfitted|outfitting|outfought|outgeneralled|outgeneralling|outgrew|outgrown|outlaid|outputted|outputting|outran|outrunning|outstripped|"
-    "outstripping|overcame|overdriven|overdrove|overflown|overheard|overhung|overlaid|overlapped|overran|overridden|overrode|overrunning|overshot|overstepped|overstepping|overtaken|overthrew|overthrown|overtook|"
+    "outstripping|overcame|overdriven|overdrove|overflown|overheard|overhung|overlaid|overlapped|overran|overridden|overrode|overrunning|overshot|overstepped|overstepping|overtaken|overthrew|overthrown|overtook|",
     "pacified|padding|panelled|panelling|panicking|panned|panning|parallelled|parallelling|parcelled|parcelling|parentheses|parodied|parried|partaken|partook|pastier|pastiest|patinae|patrolled|patrolling|patted|patting|pearlier|pearliest|pease|pegged|pegging|pelves|pence|"
     "pencilled|pencilling|penned|penning|pent|perkier|perkiest|permitted|permitting|personae|personified|petrified|petted|pfennige|phalanges|phantasied|phenomena|phonier|phoniest|phyla|picnicked|picnicking|pigged|pigging|pilloried|pinned|pistolled|pistolling|pithier|pithiest|"
     "pitied|pitted|pitting|platted|platting|pled|pleurae|plied|plodded|plotted|plotting|plugged|plugging|pommelled|pommelling|popped|potatoes|potted|potting|preferring|prettied|prettier|prettiest|pricklier|prickliest|pried|privier|priviest|prodded|prodding|programmed|programmes|"
-    "propelled|propelling|prophesied|propped|propping|proven|provisoes|pterygia|pummelled|pummelling|punier|puniest|punned|punning|pupped|pupping|pussier|pussiest|putting|"
-    "quanta|quarrelled|quarrelling|queried|quickstepped|quickstepping|quipped|quipping|quitted|quitting|quizzed|quizzes|quizzing|"
+    "propelled|propelling|prophesied|propped|propping|proven|provisoes|pterygia|pummelled|pummelling|punier|puniest|punned|punning|pupped|pupping|pussier|pussiest|putting|",
+    "quanta|quarrelled|quarrelling|queried|quickstepped|quickstepping|quipped|quipping|quitted|quitting|quizzed|quizzes|quizzing|",
     "racier|raciest|radii|ragging|rallied|rammed|ramming|rang|rangier|rangiest|rapped|rapping|ratified|ratted|ratting|readier|readiest|reales|rebelled|rebutted|rebutting|reclassified|recopied|recurred|recurring|redded|redder|reddest|redding|referenda|referred|referring|"
     "refuelled|refuelling|regretted|regretting|reis|relied|remade|remarried|remitted|remitting|repaid|repelled|repelling|replied|reran|rerunning|resetting|rethought|retinae|revelled|revelling|revved|revving|rewritten|rewrote|ribbed|ribbing|ricochetted|ricochetting|ridded|"
-    "ridding|rigged|rigging|rimmed|rimming|ripped|risen|riskier|riskiest|rivalled|rivalling|riven|robbed|robbing|rockier|rockiest|rode|rosier|rosiest|rostra|rotted|rowdier|rowdiest|rubbed|rubbing|ruddier|ruddiest|rumina|rung|rustier|rustiest|rutting|"
+    "ridding|rigged|rigging|rimmed|rimming|ripped|risen|riskier|riskiest|rivalled|rivalling|riven|robbed|robbing|rockier|rockiest|rode|rosier|rosiest|rostra|rotted|rowdier|rowdiest|rubbed|rubbing|ruddier|ruddiest|rumina|rung|rustier|rustiest|rutting|",
     "sadder|saddest|sagged|salaried|sallied|saltier|saltiest|salvoes|sandier|sandiest|sang|sank|sapped|sapping|savvied|savvier|savviest|sawn|scanned|scanning|scantier|scantiest|scarified|scarring|scarves|scherzi|scragglier|scraggliest|scrapped|scrapping|scrawnier|scrawniest|"
     "scrubbed|scudded|scudding|scurried|selves|senores|sent|septa|sera|sewn|sexier|sexiest|shabbier|shabbiest|shaggier|shaggiest|shakier|shakiest|shammed|shamming|shapelier|shapeliest|shat|sheaves|shedding|shelves|shied|shier|shiest|shimmed|shimmied|shimming|shinier|shiniest|"
     "shinned|shinning|shipped|shitted|shitting|shone|shook|shopped|shotgunned|shotgunning|shotted|shotting|shovelled|shovelling|showier|showiest|shown|shrank|shredded|shredding|shrugged|shrugging|shrunk|shrunken|shunned|shunning|shutting|shyer|shyest|sicked|sicking|sicklier|"
@@ -676,18 +678,19 @@ inline constexpr std::string_view irregular =
     "stealthier|stealthiest|stemming|stepchildren|stepped|stepping|sterna|stimuli|stirred|stockier|stockiest|stole|stolen|stood|stopped|stopping|stormier|stormiest|strapped|strapping|strata|stridden|stringier|stringiest|stripped|stripping|striven|strode|stronger|strongest|"
     "stropped|stropping|strove|struck|strummed|strumming|strutted|strutting|stubbed|stubbing|stuccoes|stuck|studding|studied|stuffier|stuffiest|stunk|sturdier|sturdiest|subbed|subbing|submitted|submitting|submucosae|sulkier|sulkiest|sultrier|sultriest|summed|summing|sunk|sunned|"
     "sunnier|sunniest|sunning|supped|supping|supplied|surlier|surliest|swabbed|swabbing|swam|swamies|swapped|swapping|swarthier|swarthiest|sweatier|sweatiest|swept|swigged|swigging|swivelled|swivelling|swopped|swopping|swops|swore|swum|swung|symbolled|symbolling|symposia|"
-    "syntheses|"
+    "syntheses|",
     "tableaux|tagging|talkier|talkiest|tallied|tanner|tannest|tanning|tapped|tarred|tarried|tarring|tatted|tatting|taught|tawdrier|tawdriest|taxes|taxies|taxying|teeth|tempi|testified|theses|thieves|thinned|thinner|thinnest|thinning|thirstier|thirstiest|threw|thriftier|"
     "thriftiest|thriven|throbbed|thrombi|throve|thrown|thudded|timelier|timeliest|tinier|tiniest|tinned|tinning|tinselled|tinselling|tipping|tipsier|tipsiest|tobaccoes|told|tomatoes|took|topping|tore|tornadoes|torsi|totalled|totalling|towelled|towelling|tracheae|trafficked|"
-    "trafficking|transferred|transferring|transfixt|travelled|travelling|tried|trimmed|trimmer|trimmest|tripped|tripping|trod|trodden|trotted|trotting|truer|truest|tugged|tugging|tunnelled|tunnelling|turves|tweedier|tweediest|twigged|twigging|twinned|twinning|tying|typified|"
+    "trafficking|transferred|transferring|transfixt|travelled|travelling|tried|trimmed|trimmer|trimmest|tripped|tripping|trod|trodden|trotted|trotting|truer|truest|tugged|tugging|tunnelled|tunnelling|turves|tweedier|tweediest|twigged|twigging|twinned|twinning|tying|typified|",
     "ubermenschen|uglier|ugliest|ultimata|undergone|underlain|underlay|underpinned|underpinning|undertaken|undertook|underwent|underwritten|underwrote|undid|unfitted|ungainlier|ungainliest|ungodlier|ungodliest|unhappier|unhappiest|unhealthier|unhealthiest|unholier|unholiest|"
-    "unravelled|unravelling|unrulier|unruliest|untaught|untying|unwound|upheld|uppercutting|upsetting|"
-    "vacua|verified|vertices|vertigines|vertigoes|vetoes|vetted|vetting|virtuosi|vivified|volcanoes|vying|"
+    "unravelled|unravelling|unrulier|unruliest|untaught|untying|unwound|upheld|uppercutting|upsetting|",
+    "vacua|verified|vertices|vertigines|vertigoes|vetoes|vetted|vetting|virtuosi|vivified|volcanoes|vying|",
     "wackier|wackiest|wadded|wadding|wagged|wagging|wanned|wanner|wannest|wanning|warier|wariest|warred|warring|wavier|waviest|waylaid|weaklier|weakliest|wealthier|wealthiest|wearier|weariest|weatherstripped|weatherstripping|webbed|webbing|wedded|wept|wetted|wetter|wettest|"
     "wharves|whetted|whetting|whinnied|whipped|whirred|whizzed|whizzes|whizzing|wigged|wigging|wildcatted|wildcatting|wilier|wiliest|windier|windiest|wintrier|wintriest|wirier|wiriest|withdrawn|withdrew|withheld|withstood|wittier|wittiest|wives|woke|woken|wolves|woollier|"
-    "woolliest|wordier|wordiest|wore|worldlier|worldliest|worshipped|worshipping|worthier|worthiest|wove|wrapping|wried|wrier|wriest|wrote|wrought|wrung|wryer|wryest|"
-    "yapped|yapping|yenned|yenning|youngest|"
-    "zeroes|zigzagged|zigzagging|zipped|zipping|";
+    "woolliest|wordier|wordiest|wore|worldlier|worldliest|worshipped|worshipping|worthier|worthiest|wove|wrapping|wried|wrier|wriest|wrote|wrought|wrung|wryer|wryest|",
+    "yapped|yapping|yenned|yenning|youngest|",
+    "zeroes|zigzagged|zigzagging|zipped|zipping|",
+}};
 // clang-format on
 
 /// Whether `w` is an English word: a lemma, an irregular form, or a lemma with a regular
@@ -698,15 +701,18 @@ bool is_english(std::string_view w);
 
 namespace english_detail {
 
-/// The words of a sorted '|'-terminated list, in order.
-inline std::vector<std::string_view> split(std::string_view list) {
+/// The words of sorted '|'-terminated lists, in order.
+template <std::size_t N>
+std::vector<std::string_view> split(const std::array<std::string_view, N>& lists) {
   std::vector<std::string_view> out;
-  std::size_t from = 0;
-  for (std::size_t i = 0; i < list.size(); ++i)
-    if (list[i] == '|') {
-      out.push_back(list.substr(from, i - from));
-      from = i + 1;
-    }
+  for (std::string_view list : lists) {
+    std::size_t from = 0;
+    for (std::size_t i = 0; i < list.size(); ++i)
+      if (list[i] == '|') {
+        out.push_back(list.substr(from, i - from));
+        from = i + 1;
+      }
+  }
   return out;
 }
 
