@@ -12,17 +12,20 @@
 /// is a verb whose other forms are generated ("take" also "takes", "took", "taken",
 /// "taking"; a phrasal verb inflects its first word: "picked up").
 
+#include <array>
+#include <cstddef>
 #include <string_view>
 
 #include <tandem/nl/grammar/lexicon_framing.hpp>
+#include <tandem/nl/grammar/lexicon_references.hpp>
 #include <tandem/nl/grammar/terms.hpp>
 
 namespace tandem::nl::grammar {
 
-/// The function words of commands. A phrase of several words is read as one token when
-/// the whole phrase is there (the longest one wins). The words of permission, of the person's
-/// own part and of framing are `framing_words` (`lexicon_framing.hpp`), read after these.
-inline constexpr FunctionWord function_words[] = {
+/// The words of actions (going, carrying, doing) and of how clauses go together (joining,
+/// order, conditions, keeping out). A phrase of several words is read as one token when the
+/// whole phrase is there (the longest one wins).
+inline constexpr FunctionWord clause_words[] = {
     // Going somewhere.
     {"go to", Term::go, true},
     {"go", Term::go, true},
@@ -498,180 +501,26 @@ inline constexpr FunctionWord function_words[] = {
     {"at no point", Term::ever},
     {"not before , not during , not after", Term::ever},
     {"not before , during or after", Term::ever},
-
-    // Counts ("vacuum room 3 twice", "at least 3 times") and repetition.
-    {"times", Term::times},
-    {"at least", Term::at_least},
-    {"a minimum of", Term::at_least},
-    {"no fewer than", Term::at_least},
-    {"no less than", Term::at_least},
-    {"not less than", Term::at_least},
-    {"at most", Term::at_most},
-    {"at the most", Term::at_most},
-    {"exactly", Term::at_most},
-    {"no more than", Term::at_most},
-    {"not more than", Term::at_most},
-    {"a maximum of", Term::at_most},
-    {"or more", Term::at_least},
-    {"or fewer", Term::at_most},
-    {"or less", Term::at_most},
-    // A goal said once more ("then do the dishes again"): after everything between.
-    {"again", Term::again},
-    {"once more", Term::again},
-    {"one more time", Term::again},
-    {"a second time", Term::again},
-    {"repeatedly", Term::repeat},
-    {"again and again", Term::repeat},
-    {"over and over", Term::repeat},
-    {"over and over again", Term::repeat},
-    {"time and again", Term::repeat},
-    {"time after time", Term::repeat},
-    {"again and again , forever", Term::repeat},
-    {"again and again forever", Term::repeat},
-    {"continually", Term::repeat},
-    {"continuously", Term::repeat},
-    {"constantly", Term::repeat},
-    {"all the time", Term::ever},
-    {"at all times", Term::ever},
-    {"forever", Term::ever},
-    {"for ever", Term::ever},
-
-    // References.
-    {"it", Term::pronoun},
-    {"them", Term::pronoun},
-    {"there", Term::pronoun},
-    {"that room", Term::pronoun},
-    {"that same room", Term::pronoun},
-    {"the same room", Term::pronoun},
-    {"this room", Term::pronoun},
-    {"that place", Term::pronoun},
-    {"the same place", Term::pronoun},
-    {"that same place", Term::pronoun},
-    {"the same spot", Term::pronoun},
-    {"that spot", Term::pronoun},
-    {"that area", Term::pronoun},
-    {"that one", Term::pronoun},
-    {"that same one", Term::pronoun},
-    {"each one", Term::pronoun},
-    {"each of them", Term::pronoun},
-    {"every one of them", Term::pronoun},
-    {"them both", Term::pronoun},
-    {"both of them", Term::pronoun},
-    {"those", Term::pronoun},
-    {"that", Term::pronoun},
-    {"all", Term::quantifier},
-    {"all the", Term::quantifier},
-    {"all of the", Term::quantifier},
-    {"every", Term::quantifier},
-    {"each", Term::quantifier},
-    {"both", Term::quantifier},
-    {"any", Term::quantifier},
-    {"a", Term::quantifier},
-    {"any of the", Term::quantifier},
-    {"each of the", Term::quantifier},
-    {"every single", Term::quantifier},
-    {"both", Term::set_ref},
-    {"both of them", Term::set_ref},
-    {"both of those", Term::set_ref},
-    {"all of them", Term::set_ref},
-    {"all of those", Term::set_ref},
-    {"all those", Term::set_ref},
-    {"all that", Term::set_ref},
-    {"all of that", Term::set_ref},
-    {"every one of them", Term::set_ref},
-    {"each of them", Term::set_ref},
-    {"they all", Term::set_ref},
-    {"they have all", Term::set_ref},
-    {"they are all", Term::set_ref},
-    {"they have both", Term::set_ref},
-    {"they", Term::set_ref},
-    {"those", Term::set_ref},
-    {"both rooms", Term::set_ref},
-    {"all the rooms", Term::set_ref},
-    {"all rooms", Term::set_ref},
-    {"everything", Term::set_ref},
-    {"everything else", Term::set_ref},
-    {"except", Term::except},
-    {"except for", Term::except},
-    {"but not", Term::except},
-    {"apart from", Term::except},
-    {"other than", Term::except},
-    {"save for", Term::except},
-    {"excluding", Term::except},
-    {"but", Term::except},
-    {"do the same for", Term::same},
-    {"the same for", Term::same},
-    {"likewise for", Term::same},
-    {"likewise with", Term::same},
-    {"the same thing for", Term::same},
-    {"last", Term::last},
-    {"at the end", Term::last},
-    {"at the very end", Term::last},
-    {"at the very end of it all", Term::last},
-    {"very last", Term::last},
-    {"last of all", Term::last},
-    {"the very last thing", Term::last},
-    {"the last thing", Term::last},
-    {"the last one", Term::last},
-    {"the last task", Term::last},
-    {"until last", Term::last},
-    {"till last", Term::last},
-    {"until the end", Term::last},
-    {"for last", Term::last},
-    {"first", Term::first},
-    {"to begin with", Term::first},
-    {"to start with", Term::first},
-    {"first of all", Term::first},
-    {"before anything else", Term::first},
-    {"the first thing", Term::first},
-    {"but", Term::but},
-    {"while", Term::but},
-    {"also", Term::but},
-    {"though", Term::but},
-    {"although", Term::but},
-    {"do", Term::do_, true},
-    {"of", Term::of},
-    {"repeat for", Term::same},
-    {"same for", Term::same},
-    {"likewise", Term::same},
-    {"and likewise", Term::same},
-    {"ditto for", Term::same},
-    {"same again for", Term::same},
-    {"the same again for", Term::same},
-    {"is fine", Term::fine},
-    {"is ok", Term::fine},
-    {"is okay", Term::fine},
-    {"ok", Term::fine},
-    {"is fine again", Term::fine},
-    {"is allowed", Term::fine},
-    {"is allowed again", Term::fine},
-    {"does not matter", Term::fine},
-    {"does not matter anymore", Term::fine},
-    {"does not matter any more", Term::fine},
-    {"it is fine to go in there again", Term::fine},
-    {"you can go in there again", Term::fine},
-    {"you can go out there again", Term::fine},
-    {"you can go there again", Term::fine},
-    {"it does not matter", Term::fine},
-    {"it does not matter anymore", Term::fine},
-    {"it is fine to go in there", Term::fine},
-    {"it is fine to go there", Term::fine},
-    {"it is fine to go in there again", Term::fine},
-    {"it is fine", Term::fine},
-    {"it is fine again", Term::fine},
-    {"it is ok", Term::fine},
-    {"is ok again", Term::fine},
-    {"is okay again", Term::fine},
-    {"does not matter after that", Term::fine},
-    {"it does not matter any more", Term::fine},
-    {"the rest", Term::rest},
-    {"everything else", Term::rest},
-    {"the others", Term::rest},
-    {"the other ones", Term::rest},
-    {"the other things", Term::rest},
-    {"the other tasks", Term::rest},
-    {"the rest of them", Term::rest},
 };
+
+namespace lexicon_detail {
+
+/// The words of `a`, then those of `b`, in their order.
+template <std::size_t A, std::size_t B>
+constexpr std::array<FunctionWord, A + B> concatenated(const FunctionWord (&a)[A],
+                                                       const FunctionWord (&b)[B]) {
+  std::array<FunctionWord, A + B> out{};
+  for (std::size_t i = 0; i < A; ++i) out[i] = a[i];
+  for (std::size_t i = 0; i < B; ++i) out[A + i] = b[i];
+  return out;
+}
+
+}  // namespace lexicon_detail
+
+/// The function words of commands: `clause_words`, then `reference_words`
+/// (`lexicon_references.hpp`). The words of permission, of the person's own part and of
+/// framing are `framing_words` (`lexicon_framing.hpp`), read after these.
+inline constexpr auto function_words = lexicon_detail::concatenated(clause_words, reference_words);
 
 /// Words skipped at a small cost: they carry no meaning for the grammar.
 inline constexpr std::string_view filler_words =

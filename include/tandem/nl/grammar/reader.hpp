@@ -7,31 +7,29 @@
 /// `read_command(text, vocabulary)` returns the cheapest reading and, when the next
 /// cheapest parse means something else, that one too; each reading carries its
 /// derivation (which rule read which words) for explanations.
+///
+/// The steps, in the order read: `lex_command` (`reader_lex.hpp`) makes the words and their
+/// edges; `parse_chart` (`chart.hpp`) parses them with the rule table (`rules.hpp`); each
+/// parse passes the checks of `reader_checks.hpp`; its meaning is built by the rules'
+/// actions (`actions.hpp`, `actions_order.hpp`), resolved by the discourse passes
+/// (`discourse.hpp`) and made a formula (`meaning.hpp`).
 
-#include <algorithm>
 #include <cstddef>
-#include <cstdint>
 #include <optional>
-#include <set>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include <tandem/ltl/formula.hpp>
-#include <tandem/nl/detail/english_words.hpp>
-#include <tandem/nl/detail/household_lexicon.hpp>
-#include <tandem/nl/detail/inflect.hpp>
-#include <tandem/nl/detail/offline_text.hpp>
+#include <tandem/nl/grammar/actions.hpp>
 #include <tandem/nl/grammar/chart.hpp>
 #include <tandem/nl/grammar/discourse.hpp>
-#include <tandem/nl/grammar/lexicon.hpp>
 #include <tandem/nl/grammar/meaning.hpp>
 #include <tandem/nl/grammar/parse_walk.hpp>
-#include <tandem/nl/grammar/preference_lexicon.hpp>
+#include <tandem/nl/grammar/reader_checks.hpp>
+#include <tandem/nl/grammar/reader_lex.hpp>
 #include <tandem/nl/grammar/rules.hpp>
-#include <tandem/nl/grammar/vocabulary_index.hpp>
 #include <tandem/nl/translator.hpp>
 #include <tandem/nl/vocabulary.hpp>
 
@@ -68,18 +66,6 @@ struct CommandReadings {
   std::optional<Reading> other;
 };
 
-/// The words of a command and its lexical edges (what each word or phrase can be).
-struct Lexed {
-  std::vector<detail::Word> words;
-  std::vector<LexEdge> edges;
-  std::vector<Value> values;  ///< one per edge: the terminal's semantic value
-  std::vector<double> skip;   ///< per word: the cost of skipping it
-  std::vector<bool> unknown;  ///< per word: no lexicon nor vocabulary knows it
-  /// Misspelt words one edit from two words or more the vocabulary uses ("mpo": "mop" and
-  /// "map"): the word and those words, left as written (a refusal names them).
-  std::vector<std::pair<std::size_t, std::vector<std::string>>> ambiguous;
-};
-
 /// A refusal about the sentence itself ("and" and "or" mixed, a wrong number of rooms): no
 /// other reader should guess at it.
 class FirmRefusal : public TranslationError {
@@ -91,245 +77,7 @@ class FirmRefusal : public TranslationError {
 /// found.
 CommandReadings read_command(std::string_view text, const Vocabulary& vocabulary);
 
-/// The lexical edges of `text` (exposed for tests).
-Lexed lex_command(std::string_view text, const Vocabulary& vocabulary);
-
 // Implementation
-
-namespace reader_detail {
-
-inline bool is_filler(const std::string& w) {
-  static const auto fillers = [] {
-    std::vector<std::string> out;
-    for (auto f : detail::vocabulary::alternatives(filler_words)) out.emplace_back(f);
-    return out;
-  }();
-  return std::find(fillers.begin(), fillers.end(), w) != fillers.end();
-}
-
-/// A word of English (WordNet's common words and their inflections, the older reader's
-/// lexicon, the household nouns, number and count words): never read as a misspelling of
-/// another ("bits" is not "bins", "putting" not "cutting").
-inline bool is_real_word(const std::string& w) {
-  if (detail::english::is_english(w)) return true;
-  for (const auto& c : detail::household::count_words)
-    if (c.word == w) return true;
-  if (detail::command_lexicon().known_words.count(w) != 0 ||
-      detail::preference_lexicon().known_words.count(w) != 0)
-    return true;
-  for (auto list : {detail::household::place_nouns, detail::household::object_nouns})
-    for (auto n : detail::vocabulary::alternatives(list))
-      if (n == w || detail::plural(n) == w) return true;
-  for (auto n : detail::household::number_words)
-    if (n == w) return true;
-  return false;
-}
-
-/// A word the preference lexicon reads (its phrases, fillers and filler phrases): never read
-/// as a misspelling, English or not ("bots", slang for the robots, is one edit from "both"),
-/// so that the preference grammar, which lexes with `lex_command`, sees it as written.
-inline bool never_corrected(const std::string& w) {
-  static const std::set<std::string> words = [] {
-    std::set<std::string> out;
-    for (const auto& p : preference_words)
-      for (auto& x : phrase_words(p.phrase)) out.insert(std::move(x));
-    for (auto f : detail::vocabulary::alternatives(preference_fillers)) out.emplace(f);
-    for (auto f : detail::vocabulary::alternatives(preference_filler_phrases))
-      for (auto& x : phrase_words(f)) out.insert(std::move(x));
-    return out;
-  }();
-  return words.count(w) != 0;
-}
-
-}  // namespace reader_detail
-
-inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
-  using reader_detail::PhraseIndex;
-  Lexed lx;
-  // "dishes + trash": a plus sign is "and" (the word splitter drops it; "&", of the same
-  // width, keeps the columns).
-  std::string joined(text);
-  std::replace(joined.begin(), joined.end(), '+', '&');
-  lx.words = detail::split_words(joined);
-  for (auto& w : lx.words)
-    for (const auto& t : typos)
-      if (w.text == t.typo) w.text = std::string(t.word);
-  // "its", "thats" written for "it's", "that's" ("until its done").
-  {
-    std::vector<detail::Word> expanded;
-    for (auto& w : lx.words) {
-      if (w.text == "its" || w.text == "thats") {
-        expanded.push_back({w.text.substr(0, w.text.size() - 1), w.column});
-        expanded.push_back({"is", w.column});
-      } else {
-        expanded.push_back(std::move(w));
-      }
-    }
-    lx.words = std::move(expanded);
-  }
-  const std::size_t n = lx.words.size();
-  const reader_detail::VocabularyIndex& vx = reader_detail::vocabulary_index(vocabulary);
-  const PhraseIndex& vocab = vx.phrases;
-  // Misspelt words ("vaccum", "bathrom", "studdy"): a word of 4 letters or more that no
-  // phrase uses, one edit from exactly one word a phrase uses, is read as that word.
-  {
-    const std::set<std::string>& known = vx.known;
-    for (auto& w : lx.words) {
-      // Real words are never "corrected" ("garage" is not "garbage", "five" not "give").
-      if (w.text.size() < 4 || known.count(w.text) != 0 || reader_detail::is_filler(w.text) ||
-          reader_detail::is_real_word(w.text) || reader_detail::never_corrected(w.text))
-        continue;
-      // A singular of a word it knows is a word ("chicken" is not "chickens").
-      if (known.count(detail::plural(w.text)) != 0) continue;
-      std::vector<std::string> near;
-      for (const auto& k : known)
-        if (k.size() >= 4 && detail::one_edit_apart(w.text, k)) near.push_back(k);
-      // A noun and its plural are one word ("dishs": "dish" and "dishes"): the plural.
-      if (near.size() == 2 && detail::plural(near[0]) == near[1]) near.erase(near.begin());
-      if (near.size() == 2 && detail::plural(near[1]) == near[0]) near.pop_back();
-      if (near.size() == 1) {
-        w.text = near.front();
-      } else if (near.size() > 1) {
-        const auto at = static_cast<std::size_t>(&w - lx.words.data());
-        lx.ambiguous.emplace_back(at, std::move(near));
-      }
-    }
-  }
-  const auto& words = lx.words;
-  auto matches = [&](const std::vector<std::string>& ws, std::size_t i) {
-    if (i + ws.size() > n) return false;
-    for (std::size_t k = 0; k < ws.size(); ++k)
-      if (words[i + k].text != ws[k]) return false;
-    return true;
-  };
-  lx.skip.assign(n, skip_unknown);
-  lx.unknown.assign(n, true);
-  auto edge = [&](std::size_t from, std::size_t to, Term term, Value v) {
-    lx.edges.push_back({from, to, static_cast<int>(term), 0.0});
-    v.word = from;
-    lx.values.push_back(std::move(v));
-    for (std::size_t k = from; k < to; ++k) lx.unknown[k] = false;
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::string& w = words[i].text;
-    const PhraseIndex* indexes[] = {&vocab, &reader_detail::lexicon_index()};
-    for (const PhraseIndex* ix : indexes) {
-      auto it = ix->by_first.find(w);
-      if (it == ix->by_first.end()) continue;
-      for (const auto& item : it->second) {
-        if (!matches(item.words, i)) continue;
-        Value v;
-        v.text = item.text;
-        if (item.term == Term::task || item.term == Term::place || item.term == Term::object) {
-          Goal g;
-          g.name = item.text;
-          g.kind = item.term == Term::task     ? EntryKind::task
-                   : item.term == Term::object ? EntryKind::object
-                                               : EntryKind::place;
-          g.word = i;
-          v.meaning = Meaning(std::move(g));
-          v.has_meaning = true;
-        } else if (item.term == Term::pronoun || item.term == Term::quantifier) {
-          if (item.term == Term::pronoun) {
-            Goal g;
-            g.ref = Reference::pronoun;
-            g.word = i;
-            g.name = item.text;
-            v.meaning = Meaning(std::move(g));
-            v.has_meaning = true;
-          }
-        }
-        edge(i, i + item.words.size(), item.term, std::move(v));
-      }
-    }
-    // Numbers: digits and number words.
-    int number = -1;
-    if (!w.empty() && w.size() <= 4 && w.find_first_not_of("0123456789") == std::string::npos)
-      number = std::stoi(w);
-    for (std::size_t k = 0; k < detail::household::number_words.size(); ++k)
-      if (w == detail::household::number_words[k]) number = static_cast<int>(k);
-    if (number >= 0) {
-      Value v;
-      v.number = number;
-      v.text = w;
-      edge(i, i + 1, Term::number, std::move(v));
-    }
-    for (const auto& c : detail::household::count_words)
-      if (w == c.word) {
-        Value v;
-        v.number = c.count;
-        v.text = w;
-        edge(i, i + 1, Term::count_word, std::move(v));
-      }
-    if (reader_detail::is_filler(w)) {
-      lx.skip[i] = skip_filler;
-      lx.unknown[i] = false;
-    } else if (!lx.unknown[i]) {
-      lx.skip[i] = w.size() == 1 && std::string_view(",.;:!?").find(w[0]) != std::string_view::npos
-                       ? 0.2
-                       : skip_known;
-    }
-  }
-  // A task said as done ("the dishes done", "the rubbish taken out"): the task, its edge
-  // widened over the participle (an edge, not a rule: "done" is common).
-  {
-    const std::size_t edges = lx.edges.size();
-    for (std::size_t e = 0; e < edges; ++e) {
-      if (lx.edges[e].term != static_cast<int>(Term::task)) continue;
-      const std::size_t at = lx.edges[e].to;
-      if (at >= n) continue;
-      const std::string& w = words[at].text;
-      if (w != "done" && w != "taken" && w != "finished" && w != "sorted") continue;
-      Value v = lx.values[e];
-      edge(lx.edges[e].from, at + 1, Term::task, std::move(v));
-    }
-  }
-  // "if" opening a phrase that carries nothing ("if you could pick it up") is no condition,
-  // and a negation inside one ("if you don't mind", "no problem") negates nothing.
-  {
-    std::vector<bool> filler_at(n, false);
-    std::vector<std::pair<std::size_t, std::size_t>> filler_spans;
-    for (const auto& e : lx.edges)
-      if (e.term == static_cast<int>(Term::filler)) {
-        filler_at[e.from] = true;
-        filler_spans.emplace_back(e.from, e.to);
-      }
-    auto inside_filler = [&filler_spans](const LexEdge& x) {
-      return std::any_of(filler_spans.begin(), filler_spans.end(),
-                         [&x](const auto& f) { return f.first <= x.from && x.to <= f.second; });
-    };
-    std::size_t kept = 0;
-    for (std::size_t e = 0; e < lx.edges.size(); ++e) {
-      if (lx.edges[e].term == static_cast<int>(Term::if_) &&
-          (filler_at[lx.edges[e].from] || inside_filler(lx.edges[e])))
-        continue;
-      // "I" opening a phrase that carries nothing ("I would like the dishes done", "I need
-      // two things"): no part of the person's own (a longer own phrase, "I would like to",
-      // stays).
-      if (lx.edges[e].term == static_cast<int>(Term::self_) &&
-          std::any_of(filler_spans.begin(), filler_spans.end(), [&](const auto& f) {
-            return f.first == lx.edges[e].from && f.second > lx.edges[e].to;
-          }))
-        continue;
-      if ((lx.edges[e].term == static_cast<int>(Term::never) ||
-           lx.edges[e].term == static_cast<int>(Term::not_)) &&
-          inside_filler(lx.edges[e]))
-        continue;
-      if (kept != e) {
-        lx.edges[kept] = lx.edges[e];
-        lx.values[kept] = std::move(lx.values[e]);
-      }
-      ++kept;
-    }
-    lx.edges.resize(kept);
-    lx.values.resize(kept);
-  }
-  // The words of a phrase that carries nothing ("at some point", "for me") are filler.
-  for (const auto& e : lx.edges)
-    if (e.term == static_cast<int>(Term::filler))
-      for (std::size_t k = e.from; k < e.to; ++k) lx.skip[k] = std::min(lx.skip[k], skip_filler);
-  return lx;
-}
 
 namespace reader_detail {
 
@@ -346,193 +94,6 @@ inline void derivation(const ParseTree& t, const Lexed& lx, std::vector<RuleUse>
   // The rule table lives as long as the program: the names are views into it.
   const auto name_of = [](std::size_t k) -> std::string_view { return command_rules()[k].name; };
   derivation_walk(t, lx.words, name_of, out);
-}
-
-/// Words after which a skipped unknown word must be a name: "go to the garage".
-inline bool opens_slot(const Lexed& lx, std::size_t word) {
-  for (std::size_t e = 0; e < lx.edges.size(); ++e) {
-    if (lx.edges[e].to != word &&
-        !(lx.edges[e].to + 1 == word && word >= 1 && lx.words[word - 1].text == "the"))
-      continue;
-    const auto t = static_cast<Term>(lx.edges[e].term);
-    if (t == Term::to || t == Term::go || t == Term::go_back || t == Term::carry ||
-        t == Term::drop || t == Term::enter || t == Term::avoid || t == Term::task_verb ||
-        t == Term::pick || t == Term::avoiding || t == Term::general_verb || t == Term::and_ ||
-        t == Term::do_)
-      return true;
-  }
-  return false;
-}
-
-/// The person's own part is said as one phrase: "I will" right before what they do ("I will
-/// need you to mop it" is no own part: the words between are the robots' task).
-inline void check_own_part(const ParseTree& t) {
-  if (t.rule >= 0) {
-    const std::string_view name = command_rules()[static_cast<std::size_t>(t.rule)].name;
-    if (name.substr(0, 3) == "own" && name != "own-comma" && name != "own-sentence" &&
-        name != "own-and" && name != "own-but" && name.substr(0, 9) != "own-first" &&
-        t.kids.size() >= 2 && t.kids[1].from != t.kids[0].to)
-      throw Refusal{"the words between \"I\" and what is done are not read", t.kids[0].to};
-  }
-  for (const auto& k : t.kids) check_own_part(k);
-}
-
-/// A place said alone ("then room 2", "then to the hall") beside a word the parse skipped
-/// that is no filler ("it's been sitting on the patio", "the bedroom's a tip"): the place is
-/// part of something the grammar does not read, not a visit.
-inline void check_bare_places(const ParseTree& t, const Lexed& lx,
-                              const std::vector<bool>& skipped) {
-  if (t.rule >= 0) {
-    const std::string_view name = command_rules()[static_cast<std::size_t>(t.rule)].name;
-    if (name == "bare-place" || name == "to-place") {
-      auto content = [&](std::size_t k) { return skipped[k] && lx.skip[k] > skip_filler; };
-      auto filler = [&](std::size_t k) { return skipped[k] && lx.skip[k] <= skip_filler; };
-      std::size_t before = t.from;
-      while (before > 0 && filler(before - 1)) --before;
-      std::size_t after = t.to;
-      while (after < lx.words.size() && filler(after)) ++after;
-      if (before > 0 && content(before - 1))
-        throw Refusal{"an unread word before a place said alone", before - 1};
-      if (after < lx.words.size() && content(after))
-        throw Refusal{"an unread word after a place said alone", after};
-    }
-  }
-  for (const auto& k : t.kids) check_bare_places(k, lx, skipped);
-}
-
-/// Whether a word of order ("after", "then", "once", "when", "before", "if") starts at `word`.
-inline bool precedes_order(const Lexed& lx, std::size_t word) {
-  for (const LexEdge& x : lx.edges) {
-    if (x.from != word) continue;
-    const auto t = static_cast<Term>(x.term);
-    if (t == Term::after || t == Term::then || t == Term::once || t == Term::before ||
-        t == Term::if_ || t == Term::whenever)
-      return true;
-  }
-  return false;
-}
-
-/// A phrase that says how the tasks go together ("on the way", "until it is done", "before",
-/// "in that order") whose words a parse skipped, every one: the phrase, unless a word is
-/// also part of a phrase that carries nothing ("if you can"). A reading that drops such a
-/// phrase means something else than the sentence, so it is refused instead.
-inline std::optional<std::string> unread_marker(const Lexed& lx, std::size_t word,
-                                                const std::vector<bool>& skipped) {
-  std::optional<std::string> marker;
-  for (std::size_t e = 0; e < lx.edges.size(); ++e) {
-    const LexEdge& x = lx.edges[e];
-    if (x.from > word || word >= x.to) continue;
-    bool all_skipped = true;
-    for (std::size_t k = x.from; k < x.to; ++k) all_skipped = all_skipped && skipped[k];
-    switch (static_cast<Term>(x.term)) {
-      case Term::fine:
-      case Term::ever:  // emphasis of a prohibition: "not at any point", "at any time"
-        // A release or an emphasis said whole and skipped drops nothing; one read in part
-        // ("you can go out there again" read as a visit, "before, during or after" read as
-        // "afterwards") is neither.
-        if (all_skipped) return std::nullopt;
-        break;
-      case Term::filler:
-      case Term::but:  // a connective ("..., but on the way do not enter room 1")
-        return std::nullopt;
-      case Term::on_the_way:
-      case Term::go_back:
-      case Term::until_done:
-      case Term::until:
-      case Term::before:
-      case Term::after:
-      case Term::last:
-      case Term::except:
-      case Term::whenever:
-      case Term::if_:
-      case Term::never:
-      case Term::not_:
-      case Term::avoid:
-      case Term::avoiding:
-      case Term::in_order:
-      case Term::then:
-      case Term::may:
-      case Term::first:
-      case Term::once:
-      case Term::times:
-      case Term::count_word:
-      case Term::at_least:
-      case Term::at_most:
-      case Term::repeat:
-        if (!marker && all_skipped) marker = words_between(lx.words, x.from, x.to);
-        break;
-      case Term::only:
-        // "only" matters before a word of order ("only after", "only then", "only once").
-        if (!marker && all_skipped && precedes_order(lx, x.to))
-          marker = words_between(lx.words, x.from, x.to);
-        break;
-      default:
-        break;
-    }
-  }
-  return marker;
-}
-
-/// Whether the number word `word` is in a longer phrase of a pronoun skipped whole ("that
-/// one": no count).
-inline bool in_skipped_phrase(const Lexed& lx, std::size_t word, const std::vector<bool>& skipped) {
-  for (const LexEdge& x : lx.edges) {
-    if (x.term != static_cast<int>(Term::pronoun) || x.to - x.from < 2 || x.from > word ||
-        word >= x.to)
-      continue;
-    bool all = true;
-    for (std::size_t k = x.from; k < x.to; ++k) all = all && skipped[k];
-    if (all) return true;
-  }
-  return false;
-}
-
-/// Whether `word` is in a phrase that carries nothing (`Term::filler`, of `least` words or
-/// more) skipped whole.
-inline bool in_skipped_filler(const Lexed& lx, std::size_t word, const std::vector<bool>& skipped,
-                              std::size_t least = 1) {
-  for (const LexEdge& x : lx.edges) {
-    if (x.term != static_cast<int>(Term::filler) || x.from > word || word >= x.to ||
-        x.to - x.from < least)
-      continue;
-    bool all = true;
-    for (std::size_t k = x.from; k < x.to; ++k) all = all && skipped[k];
-    if (all) return true;
-  }
-  return false;
-}
-
-/// Whether a place of the vocabulary where tasks are done is said at `word` ("the porch",
-/// "room 2").
-inline bool starts_place_of_tasks(const Lexed& lx, std::size_t word, const Vocabulary& v) {
-  for (std::size_t e = 0; e < lx.edges.size(); ++e) {
-    const LexEdge& x = lx.edges[e];
-    if (x.term != static_cast<int>(Term::place) ||
-        !(x.from == word ||
-          (x.from == word + 1 && word < lx.words.size() && lx.words[word].text == "the")))
-      continue;
-    for (const auto& entry : v.entries())
-      if (entry.kind == EntryKind::task && entry.place == lx.values[e].text) return true;
-  }
-  return false;
-}
-
-/// "then do the dishes again", "vacuum it once more": the goal said last before "again" is
-/// one said before, done once more (`Goal::returns`; the discourse pass `order_returns`
-/// orders what is between, as for a return to a place). Read after the parse, not by a rule:
-/// the word is common and a rule of it would widen every chart.
-/// Returns whether it marked one. ("once more": "once" may be read as a count of one.)
-inline bool mark_again(Meaning& m, const Lexed& lx, const std::vector<bool>& skipped) {
-  bool marked = false;
-  for (const LexEdge& x : lx.edges) {
-    if (x.term != static_cast<int>(Term::again) || !skipped[x.to - 1]) continue;
-    Goal* last = nullptr;
-    for_each_goal(m, [&](Goal& g) {
-      if (g.word < x.from && (last == nullptr || g.word > last->word)) last = &g;
-    });
-    if (last != nullptr) last->returns = last->again = marked = true;
-  }
-  return marked;
 }
 
 inline std::string where(const Lexed& lx, std::size_t word) {
