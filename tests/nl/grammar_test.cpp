@@ -255,7 +255,7 @@ const std::vector<Row> rule_rows = {
     {"delivered", "I would like the juice and the cup brought to the kitchen",
      "F(juice & F kitchen) & F(cup & F kitchen)"},
     {"be-delivered", "the book needs to be taken to desk b", "F(book & F desk_b)"},
-    {"end-up", "the cup should end up at desk a", "F(cup & F desk_a)"},
+    {"end-up", "the cup should end up on desk a", "F(cup & F desk_a)"},
     {"need-end-up", "the book needs to end up in the hall", "F(book & F hall)"},
     {"deliver-there", "go to the kitchen and take the cup there", "F kitchen & F(cup & F kitchen)"},
     {"deliver-it-there", "grab the juice, go to desk b and take it there", "F(juice & F desk_b)"},
@@ -434,6 +434,58 @@ const std::vector<Row> rule_rows = {
     {"object-goes-on", "the book goes on desk a", "F(book & F desk_a)"},
     {"object-must-go", "the mug needs to go to the kitchen", "F(cup & F kitchen)"},
     {"object-goes-back", "the cup should go back to the kitchen", "F(cup & F kitchen)"},
+    // The third review's constructions (tests/nl/data/household_commands_review3.tsv).
+    {"sentence-and", "Do the dishes, then take the rubbish out? And keep out of room 4.",
+     "F(dishes & F trash) & G !room4"},
+    {"kept-back-and",
+     "Don't do the dishes until you've taken the trash out, and please do them eventually.",
+     "(!dishes U trash) & F dishes"},
+    {"kept-back-but", "Don't do the dishes until the rubbish is out, but do do them.",
+     "(!dishes U trash) & F dishes"},
+    {"kept-back-then", "Do not mop room 2 until the laundry is done, then do it.",
+     "(!mop_room2 U laundry) & F mop_room2"},
+    {"restated", "Vacuum room 1 and mop room 2; do them in any order.",
+     "F vacuum_room1 & F mop_room2"},
+    {"kept-back-get-done", "Hold off on the washing-up until the bins are out, then get it done.",
+     "(!dishes U trash) & F dishes"},
+    {"then-only-then", "Do the laundry, and then, only once that's done, water the plants.",
+     "(!water_plants U laundry) & F water_plants & F laundry"},
+    {"prior-and-after", "Water the plants last, after the dishes and after mopping room 4.",
+     "F(dishes & F water_plants) & F(mop_room4 & F water_plants)"},
+    {"last-first", "Vacuum room 1 and do the dishes. Last of all go to the hall.",
+     "F(vacuum_room1 & F hall) & F(dishes & F hall)"},
+    {"last-first-comma",
+     "To start with, mop room 3; next, do the laundry; last of all, go to desk B.",
+     "F(mop_room3 & F(laundry & F desk_b))"},
+    {"last-first-prior", "Finish in the hall, after mopping room 3 and doing the laundry.",
+     "F(mop_room3 & F hall) & F(laundry & F hall)"},
+    {"off-limits-many", "Desk A and desk B are off limits.", "G !desk_a & G !desk_b"},
+    {"off-limits-until", "The kitchen is off limits until the trash has gone out.",
+     "!kitchen U trash"},
+    {"until-off-limits", "Until the plants are watered, room 4 is off limits.",
+     "!room4 U water_plants"},
+    {"until-before", "Wait until the laundry is finished before you water the plants.",
+     "(!water_plants U laundry) & F water_plants"},
+    {"keep-out-not-go", "Until dishes are done, you not go to hall.", "!hall U dishes"},
+    {"it-goes", "Any time the cup gets picked up, it should end up in the kitchen.",
+     "G(cup -> F kitchen)"},
+    {"numbers-range", "Mop rooms 1 through 3.", "F mop_room1 & F mop_room2 & F mop_room3"},
+    {"numbers-to", "vacuum rooms two to four", "F vacuum_room2 & F vacuum_room3 & F vacuum_room4"},
+    {"numbers-bare", "vacuum rooms 1 2 and 3", "F vacuum_room1 & F vacuum_room2 & F vacuum_room3"},
+    {"except-numbers", "vacuum every room but 4",
+     "F vacuum_room1 & F vacuum_room2 & F vacuum_room3"},
+    {"first-twice",
+     "Start by vacuuming room 2, that has to be the first thing, and then take the trash out.",
+     "F(vacuum_room2 & F trash)"},
+    {"response-passive-then",
+     "If room 1 is vacuumed, room 2 must subsequently be vacuumed as well.",
+     "G(vacuum_room1 -> F vacuum_room2)"},
+    {"response-delivered-then", "Whenever the juice is picked up, it must then be taken to desk B.",
+     "G(juice -> F desk_b)"},
+    {"likewise-objects", "Bring the book to desk A. Do the same with the cup.",
+     "F(book & F desk_a) & F(cup & F desk_a)"},
+    {"many-except", "Mop rooms 1 through 4 with the exception of room 2.",
+     "F mop_room1 & F mop_room3 & F mop_room4"},
 };
 
 std::vector<std::string> columns(const std::string& line) {
@@ -529,7 +581,7 @@ TEST_CASE("Grammar: the own household development commands", "[nl][grammar][hous
         return Vocabulary::from_names(names[c[1]]);
       });
   INFO(s.right << " of " << s.rows << " right, " << s.refused << " refused");
-  CHECK(s.rows >= 467);
+  CHECK(s.rows >= 568);
   CHECK(s.right * 10 >= s.rows * 9);
 }
 
@@ -547,6 +599,95 @@ TEST_CASE("Grammar: the second review's household commands", "[nl][grammar][hous
   INFO(s.right << " of " << s.rows << " right, " << s.refused << " refused");
   CHECK(s.rows == 146);
   CHECK(s.right >= 145);
+}
+
+/// The third outside review's commands (tests/nl/data/household_commands_review3.tsv, world
+/// H): every row is right or refused, never wrong (168 right, 25 refused, 7 wrong at main
+/// fa290d3), and at least 190 of the 200 are right.
+TEST_CASE("Grammar: the third review's household commands", "[nl][grammar][household]") {
+  const SetScore s = score_command_set(
+      "household_commands_review3.tsv",
+      [](const std::vector<std::string>& c) { return c[6] == "ok"; },
+      [](const std::vector<std::string>& c) {
+        REQUIRE(c[1] == "H");
+        return household();
+      });
+  INFO(s.right << " of " << s.rows << " right, " << s.refused << " refused");
+  CHECK(s.rows == 200);
+  CHECK(s.right >= 190);
+}
+
+/// The constructions behind the third review's silently wrong answers, read by the grammar
+/// (the offline translator's arbitration with the older reader aside).
+TEST_CASE("Grammar: the third review's wrong answers, by construction",
+          "[nl][grammar][household]") {
+  const std::vector<std::pair<const char*, const char*>> rows = {
+      // "last of all, C" opening a clause: C after the rest (was read as the step before it).
+      {"To start with, mop room 3; next, do the laundry; last of all, go to desk B.",
+       "F(mop_room3 & F(laundry & F desk_b))"},
+      // "start with", "move on to", "finish by": first, then, last (was read unordered).
+      {"Start with the washing, move on to the washing-up, and finish by mopping room 1.",
+       "F(laundry & F(dishes & F mop_room1))"},
+      // The task kept back, then wanted (the "do them" was dropped).
+      {"Don't do the dishes until you've taken the trash out, and please do them eventually.",
+       "(!dishes U trash) & F dishes"},
+      // A keep-out after a question mark is a sentence of its own, not a step of the sequence.
+      {"Morning! Could you do the dishes, then take the rubbish out? And please keep out of room "
+       "4, the baby's asleep in there.",
+       "F(dishes & F trash) & G !room4"},
+      // A keep-out inside a step of a sequence holds the whole time.
+      {"do the dishes, then take out the trash and stay out of room 4",
+       "F(dishes & F trash) & G !room4"},
+      // "in either order" after deliveries: each delivery free (was read as a sequence).
+      {"Move the cup to room 3 and the juice to room 4, in either order.",
+       "F(cup & F room3) & F(juice & F room4)"},
+      // "the bins" in a list of tasks is taking the trash out (was read as the place).
+      {"Do the washing, the washing-up and the bins, whichever order suits you.",
+       "F laundry & F dishes & F trash"},
+      // "Should you ..." is a condition (was read as a sequence).
+      {"Should you end up in the hall, head to room 3 afterwards.", "G(hall -> F room3)"},
+      // "likewise" said in the last step of a sequence repeats the whole sequence.
+      {"um vacuum room one then mop it and same for room two",
+       "F(vacuum_room1 & F mop_room1) & F(vacuum_room2 & F mop_room2)"},
+      // "the same constraint for room 3": the room, not the kitchen, is replaced.
+      {"Proceed to room 1 while avoiding the kitchen en route; apply the same constraint for "
+       "room 3.",
+       "F room1 & (!kitchen U room1) & F room3 & (!kitchen U room3)"},
+  };
+  for (const auto& [text, formula] : rows) {
+    INFO(text);
+    const auto r = tandem::nl::grammar::read_command(text, household());
+    CHECK(same(r.best.formula, f(formula)));
+  }
+  // "each of them" after a list: each place's own step (was every mop after every vacuuming).
+  CHECK(same(tandem::nl::grammar::read_command(
+                 "um vacuum rooms two to four and then um mop each of them", household())
+                 .best.formula,
+             f("F(vacuum_room2 & F mop_room2) & F(vacuum_room3 & F mop_room3) & "
+               "F(vacuum_room4 & F mop_room4)")));
+  // "them" stays the set: every mop after every vacuuming.
+  CHECK(same(tandem::nl::grammar::read_command("Vacuum rooms 1 and 2, then mop them.", household())
+                 .best.formula,
+             f("F(vacuum_room1 & F mop_room1 & F mop_room2) & "
+               "F(vacuum_room2 & F mop_room1 & F mop_room2)")));
+  // "just the once" is a bound no rule reads: refused, not `F c`.
+  CHECK_THROWS_AS(
+      tandem::nl::grammar::read_command("Go to the kitchen, but just the once.", household()),
+      TranslationError);
+  // "once you have," is a clause of its own: after that.
+  CHECK(
+      same(tandem::nl::grammar::read_command(
+               "You have to get to the hall and once you have, go on to the kitchen.", household())
+               .best.formula,
+           f("F(hall & F kitchen)")));
+  // A range that runs backwards names no rooms: refused, not guessed.
+  CHECK_THROWS_AS(tandem::nl::grammar::read_command("Mop rooms 3 to 1.", household()),
+                  TranslationError);
+  // "but" after a list is a contrast, not an exception ("... but room 3 only after ...").
+  CHECK(same(tandem::nl::grammar::read_command(
+                 "mop rooms 1, 2 and 3 but room 3 only after you take out the trash", household())
+                 .best.formula,
+             f("F mop_room1 & F mop_room2 & (!mop_room3 U trash) & F mop_room3")));
 }
 
 TEST_CASE("Grammar: the household commands of issue 12", "[nl][grammar][household]") {

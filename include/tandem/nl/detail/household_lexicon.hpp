@@ -77,7 +77,7 @@ inline constexpr std::array<TaskThing, 4> task_things{{
      "dishwashing"},
     {"laundry", "laundry|washing|clothes", "do|wash|fold", ""},
     {"trash", "trash|rubbish|garbage|bins|bin|waste|recycling",
-     "take out|empty|put out|throw out|bring out|take down|deal with", ""},
+     "take out|empty|put out|throw out|bring out|take down|deal with|do", ""},
     {"plants", "plants|plant|houseplants|flowers", "water", "watering"},
 }};
 
@@ -118,7 +118,7 @@ inline constexpr std::array<std::string_view, 14> noun_synonyms{{
     "cup|mug",
     "mail|post|letters",
     "living room|lounge|sitting room",
-    "hallway|corridor",
+    "hall|hallway|corridor",
     "coop|chicken coop|hen house",
     "sofa|couch",
     "nightstand|bedside table",

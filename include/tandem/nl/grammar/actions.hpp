@@ -7,6 +7,7 @@
 /// quantifiers, the person's own part); the actions of order, keeping out and counts are in
 /// `nl/grammar/actions_order.hpp`.
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -239,6 +240,7 @@ inline Value deliver(std::vector<Value>& k, const ActionContext&) {
     if (Goal* g = o.goal(); g != nullptr && g->ref == Reference::pronoun)
       g->kind = EntryKind::object;
     each.emplace_back(Shape::sequence, std::vector<Meaning>{std::move(o), place});
+    each.back().compound()->delivery = true;
   }
   if (each.size() == 1) return of(std::move(each.front()), k.front().word);
   return of(Meaning(Shape::all, std::move(each)), k.front().word);
@@ -384,6 +386,47 @@ inline Value numbers(std::vector<Value>& k, const ActionContext&) {
   return v;
 }
 
+/// Numbers said one after the other ("rooms 1 2 and 3"): the list, when nothing is between.
+inline Value bare_numbers(std::vector<Value>& k, const ActionContext& cx) {
+  const std::size_t before =
+      k.front().numbers.empty() ? k.front().word : k.front().numbers.back().second;
+  if (k.back().word != before + 1)
+    throw Refusal{"the number is not said right after the one before", k.back().word};
+  return numbers(k, cx);
+}
+
+/// The largest range of numbers a command reads ("rooms 1 through 20").
+inline constexpr int max_range = 20;
+
+/// "1 through 3", "2 to 4", "2-4": every number from the first to the last.
+inline Value number_range(std::vector<Value>& k, const ActionContext&) {
+  const Value& first = k.front();
+  const Value& last = k.back();
+  if (last.number <= first.number || last.number - first.number > max_range)
+    throw Refusal{"\"" + first.text + " to " + last.text + "\" is no range of numbers", last.word};
+  Value v;
+  v.word = first.word;
+  for (int n = first.number; n <= last.number; ++n)
+    v.numbers.emplace_back(n, n == last.number ? last.word : first.word);
+  return v;
+}
+
+/// quantifier + "except" + numbers ("every room but 4"): the places of the quantifier's noun
+/// and those numbers left out.
+inline Value except_numbers(std::vector<Value>& k, const ActionContext& cx) {
+  Value v = std::move(k.front());
+  Goal* g = v.meaning.goal();
+  for (const auto& [number, word] : k.back().numbers) {
+    const std::string name = g->noun + std::to_string(number);
+    const VocabularyEntry* e = cx.vocabulary.find(name);
+    if (e == nullptr || e->kind != EntryKind::place)
+      throw Refusal{
+          "\"" + g->noun + " " + std::to_string(number) + "\" is no place of the vocabulary", word};
+    g->except.push_back(name);
+  }
+  return v;
+}
+
 /// quantifier + noun ("every room"), with a number ("all four rooms").
 inline Value quantify(std::vector<Value>& k, const ActionContext&) {
   Goal g;
@@ -445,6 +488,37 @@ inline Value own_reference(std::vector<Value>& k, const ActionContext& cx) {
   kids[1] = std::move(k[2]);
   std::vector<Value> wrapped{std::move(k[0]), verb_reference(kids, cx)};
   return own(wrapped, cx);
+}
+
+/// "rooms 1 through 4 with the exception of room 2": the list less those places.
+inline Value list_except(std::vector<Value>& k, const ActionContext& cx) {
+  Value v = pass(k, cx);
+  std::vector<std::string> out;
+  for_each_goal(k.back().meaning, [&out](const Goal& g) { out.push_back(g.name); });
+  Compound* c = v.meaning.compound();
+  if (c == nullptr || c->shape != Shape::all)
+    throw Refusal{"the exception is said of no list of places", k.back().word};
+  for (const auto& name : out) {
+    auto it = std::find_if(c->parts.begin(), c->parts.end(), [&name](const Meaning& p) {
+      return p.goal() != nullptr && p.goal()->name == name;
+    });
+    if (it == c->parts.end())
+      throw Refusal{"the exception " + name + " is not one of them", k.back().word};
+    c->parts.erase(it);
+  }
+  if (c->parts.empty()) throw Refusal{"the exceptions leave no place", k.back().word};
+  if (c->parts.size() == 1) {
+    Meaning only = std::move(c->parts.front());
+    v.meaning = std::move(only);
+  }
+  return v;
+}
+
+/// place + "then" + "be" + verb in a response ("if room 1 is vacuumed, room 2 must
+/// subsequently be vacuumed"): the verb's task there (what follows a trigger comes after it).
+inline Value passive_then(std::vector<Value>& k, const ActionContext& cx) {
+  std::vector<Value> kids{std::move(k[3]), std::move(k[0])};
+  return verb_places(kids, cx);
 }
 
 /// "places or place": one of them ("h, d or a"); mixing "and" and "or" is refused.

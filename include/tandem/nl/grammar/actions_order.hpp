@@ -81,8 +81,10 @@ inline Value in_order(std::vector<Value>& k, const ActionContext& cx) {
 inline Value any_order(std::vector<Value>& k, const ActionContext& cx) {
   Value v = pass(k, cx);
   Compound* c = v.meaning.compound();
+  // A delivery first ("move the cup to room 3 and the juice to room 4, in either order") is
+  // no "then": every part is free.
   if (c == nullptr || c->shape != Shape::all || c->parts.size() < 2 ||
-      !c->parts.front().is(Shape::sequence))
+      !c->parts.front().is(Shape::sequence) || c->parts.front().compound()->delivery)
     return v;
   std::vector<Meaning> seq = std::move(c->parts.front().compound()->parts);
   std::vector<Meaning> group{std::move(seq.back())};
@@ -110,7 +112,10 @@ inline Value released(std::vector<Value>& k, const ActionContext&) {
 /// without passing through the hall": a "without" phrase after a clause whose last goal is
 /// a place), the places are kept out of on the way there: `!k U last`, as `on_the_way`.
 inline Value avoiding(std::vector<Value>& k, const ActionContext& cx) {
-  if (k.size() == 3 && k[1].text.rfind("without", 0) == 0 && k[0].has_meaning) {
+  const bool route =
+      k.size() == 3 && (k[1].text.rfind("without", 0) == 0 || k[1].text.rfind("but not", 0) == 0 ||
+                        k[1].text.rfind("not ", 0) == 0);
+  if (route && k[0].has_meaning) {
     const Goal* last = nullptr;
     for_each_goal(k[0].meaning, [&last](const Goal& g) {
       if (last == nullptr || g.word >= last->word) last = &g;
@@ -142,6 +147,42 @@ inline Value all_wanted(std::vector<Value>& k, const ActionContext& cx) {
   walk(walk, v.meaning);
   v.meaning = Meaning(Shape::all, std::move(wanted));
   return v;
+}
+
+/// "don't do the dishes until the rubbish is out, and do them eventually", "..., then get it
+/// done": the task kept back by the clause before (`!a U b`) is wanted as well (`F a`).
+inline Value kept_back_wanted(std::vector<Value>& k, const ActionContext&) {
+  Value v = std::move(k.front());
+  const Meaning* last = &v.meaning;
+  if (const Compound* c = last->compound(); c != nullptr && c->shape == Shape::all)
+    last = &c->parts.back();
+  std::vector<Meaning> wanted;
+  if (last->is(Shape::avoid_until))
+    for_each_goal(last->compound()->parts[0], [&wanted](const Goal& g) {
+      if (g.kind == EntryKind::task) wanted.emplace_back(g);
+    });
+  // "keep out of the kitchen until the trash is out, and do take it out": what ends the
+  // keep-out (wanted already: `!k U a` says `a` happens).
+  if (wanted.empty() && last->is(Shape::avoid_until))
+    for_each_goal(last->compound()->parts[1], [&wanted](const Goal& g) {
+      if (g.kind == EntryKind::task) wanted.emplace_back(g);
+    });
+  if (wanted.empty())
+    throw Refusal{"\"" + k.back().text + "\" names no task kept back just before it",
+                  k.back().word};
+  wanted.insert(wanted.begin(), std::move(v.meaning));
+  v.meaning = Meaning(Shape::all, std::move(wanted));
+  return v;
+}
+
+/// "...; do them in any order": a restatement of the tasks said before, or of the one kept
+/// back by the clause before ("don't do the dishes until the trash is out. Do them then.").
+inline Value restated(std::vector<Value>& k, const ActionContext& cx) {
+  const Meaning* last = &k.front().meaning;
+  if (const Compound* c = last->compound(); c != nullptr && c->shape == Shape::all)
+    last = &c->parts.back();
+  if (last->is(Shape::avoid_until)) return kept_back_wanted(k, cx);
+  return std::move(k.front());
 }
 
 /// The largest count a command reads ("vacuum room 3 at least 100 times").
@@ -198,6 +239,13 @@ inline Value last_of(std::vector<Value>& k, const ActionContext&) {
     return of(Meaning(Shape::all, {std::move(k[1].meaning), std::move(last)}), k[0].word);
   last.compound()->after_those = k[1].text == "those";
   return of(std::move(last), k[0].word);
+}
+
+/// "last" + action + prior ("finish in the hall, after mopping room 3 and doing the
+/// laundry"): the action after those, and after every other goal (as `last_of`).
+inline Value last_first_prior(std::vector<Value>& k, const ActionContext& cx) {
+  std::vector<Value> kids{std::move(k[1]), std::move(k[3])};
+  return last_of(kids, cx);
 }
 
 /// Two task verbs in order ("dusting and then vacuuming"; the second verb is child `I`).

@@ -7,6 +7,7 @@
 ///    takes the verb before it; a pronoun names the nearest fitting mention before it ("mop
 ///    it": the task of the verb mop at the place named last; "drop it": the object named
 ///    last; "go there": the place); "them" after a list names each of it.
+///    `distribute_each` then pairs "each of them" with the place's own step before it.
 /// 2. `expand_quantifiers`: "all four rooms" is every place of the noun (the number must
 ///    agree), less the exceptions; a pronoun bound by a quantifier ("vacuum each room, then
 ///    mop it") distributes the clause that holds both over the places.
@@ -18,12 +19,14 @@
 ///    ("visit the kitchen, go to the hall") does it first. `twice_in_a_row` then reads a
 ///    goal said again right after itself as done twice.
 /// 4. `repeat_likewise`: "likewise for room 4" repeats the clause before it with room 4 in
-///    place of its place.
+///    place of its place (`lift_likewise` first moves one said in a sequence's last step
+///    after the sequence).
 /// 5. `set_aside_own_part`: the person's own part ("I will clean them myself") leaves the
 ///    meaning, once its references are resolved; the reading lists its goals.
 /// 6. `order_last`: "do A last" puts A after every other goal of the command.
 /// 7. `order_first`: "do A first" said beside other clauses puts A before each of them (as
 ///    "A before B": `!b U a`); in a sequence it is where it is said.
+/// 8. `hoist_keep_outs`: a keep-out said inside a step of a sequence holds the whole time.
 ///
 /// Each pass throws `Refusal` (with the word it is about) when the text gives it nothing to
 /// resolve with. Passes 1, 2 and 2b, which resolve references and quantifiers, are in
@@ -45,16 +48,22 @@ namespace tandem::nl::grammar {
 
 namespace discourse_detail {
 
-/// The place a clause is about: its first goal's place (a task's place, or a place).
-inline std::string clause_place(const Meaning& m, const Vocabulary& v) {
-  std::string place;
+/// The place a clause is about: its first goal's place (a task's place, or a place); with a
+/// `noun`, its first place of that noun when it has one ("likewise for room 3" after "go to
+/// room 1 avoiding the kitchen" is about room 1, not the kitchen).
+inline std::string clause_place(const Meaning& m, const Vocabulary& v,
+                                const std::string& noun = {}) {
+  std::string place, like;
   for_each_goal(m, [&](const Goal& g) {
-    if (!place.empty()) return;
     const VocabularyEntry* e = v.find(g.name);
     if (e == nullptr) return;
-    place = e->kind == EntryKind::task ? e->place : e->kind == EntryKind::place ? e->name : "";
+    const std::string p = e->kind == EntryKind::task    ? e->place
+                          : e->kind == EntryKind::place ? e->name
+                                                        : "";
+    if (place.empty()) place = p;
+    if (like.empty() && !noun.empty() && !p.empty() && actions::place_noun_of(p) == noun) like = p;
   });
-  return place;
+  return like.empty() ? place : like;
 }
 
 /// `m` with place `from` replaced by `to` (and each task at `from` by its verb at `to`).
@@ -143,6 +152,26 @@ inline void twice_in_a_row(Meaning& m) {
   }
 }
 
+/// Pass 4a: "likewise for room 2" said last in the final step of a sequence ("vacuum room 1,
+/// then mop it and the same for room 2") repeats the whole sequence: it leaves the step to
+/// follow the sequence.
+inline void lift_likewise(Meaning& m) {
+  Compound* c = m.compound();
+  if (c == nullptr) return;
+  for (auto& p : c->parts) lift_likewise(p);
+  if (c->shape != Shape::sequence || !c->parts.back().is(Shape::all)) return;
+  Compound& step = *c->parts.back().compound();
+  if (step.parts.size() < 2 || !step.parts.back().is(Shape::likewise)) return;
+  Meaning likewise = std::move(step.parts.back());
+  step.parts.pop_back();
+  if (step.parts.size() == 1) {
+    Meaning only = std::move(step.parts.front());
+    c->parts.back() = std::move(only);
+  }
+  Meaning sequence = std::move(m);
+  m = Meaning(Shape::all, {std::move(sequence), std::move(likewise)});
+}
+
 /// Pass 4 (see the file comment).
 inline void repeat_likewise(Meaning& m, const Vocabulary& v) {
   using namespace discourse_detail;
@@ -157,13 +186,43 @@ inline void repeat_likewise(Meaning& m, const Vocabulary& v) {
     std::size_t word = 0;
     for_each_goal(part, [&word](const Goal& g) { word = g.word; });
     if (i == 0) throw Refusal{"\"the same\" repeats nothing said before it", word};
-    const std::string from = clause_place(c->parts[i - 1], v);
+    // "bring the book to desk A; do the same with the cup": the clause before with the cup in
+    // place of its object.
+    bool objects = true;
+    for_each_goal(part, [&](const Goal& g) {
+      const VocabularyEntry* e = v.find(g.name);
+      objects = objects && e != nullptr && e->kind == EntryKind::object;
+    });
+    if (objects) {
+      std::string object;
+      for_each_goal(c->parts[i - 1], [&](const Goal& g) {
+        const VocabularyEntry* e = v.find(g.name);
+        if (object.empty() && e != nullptr && e->kind == EntryKind::object) object = g.name;
+      });
+      if (object.empty()) throw Refusal{"the clause before \"the same\" names no object", word};
+      const Meaning before = c->parts[i - 1];
+      std::vector<Meaning> copies;
+      for_each_goal(part, [&](const Goal& g) {
+        Meaning copy = before;
+        for_each_goal(copy, [&](Goal& x) {
+          if (x.name == object) x.name = g.name;
+          x.word = g.word;
+        });
+        copies.push_back(std::move(copy));
+      });
+      part =
+          copies.size() == 1 ? std::move(copies.front()) : Meaning(Shape::all, std::move(copies));
+      continue;
+    }
+    std::string noun;  // the noun of the places said ("room" of "likewise for room 3")
+    for_each_goal(part, [&noun](const Goal& g) { noun = actions::place_noun_of(g.name); });
+    const std::string from = clause_place(c->parts[i - 1], v, noun);
     if (from.empty()) throw Refusal{"the clause before \"the same\" names no place", word};
     // The clauses before it about the same place, all of them ("room 1 needs vacuuming and
     // mopping; do not mop it until it has been vacuumed. Likewise for room 3").
     std::size_t first = i - 1;
     while (first > 0 && !c->parts[first - 1].is(Shape::likewise) &&
-           clause_place(c->parts[first - 1], v) == from)
+           clause_place(c->parts[first - 1], v, noun) == from)
       --first;
     std::vector<Meaning> run(c->parts.begin() + static_cast<std::ptrdiff_t>(first),
                              c->parts.begin() + static_cast<std::ptrdiff_t>(i));
@@ -337,17 +396,58 @@ inline void order_first(Meaning& m, const Vocabulary& v) {
   for (auto& p : c->parts) order_first(p, v);
 }
 
+/// Pass 8: a keep-out said inside a step of a sequence ("do the dishes, then take the rubbish
+/// out and keep out of room 4") holds the whole time, as "do A while keeping out of K" does
+/// (`G !k` beside the sequence, not after its step); a reaction's keep-outs stay its own.
+inline void hoist_keep_outs(Meaning& m) {
+  std::vector<Meaning> hoisted;
+  auto walk = [&hoisted](auto&& self, Meaning& x, bool in_sequence) -> bool {  // true: taken out
+    Compound* c = x.compound();
+    if (c == nullptr) return false;
+    if (c->shape == Shape::avoid) return in_sequence;
+    if (c->shape == Shape::reaction || c->shape == Shape::condition) return false;
+    const bool inner = in_sequence || c->shape == Shape::sequence;
+    std::vector<bool> out;
+    for (auto& p : c->parts) out.push_back(self(self, p, inner));
+    if (std::all_of(out.begin(), out.end(), [](bool b) { return b; }))
+      return false;  // nothing but keep-outs: left as said
+    std::vector<Meaning> kept;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (out[i])
+        hoisted.push_back(std::move(c->parts[i]));
+      else
+        kept.push_back(std::move(c->parts[i]));
+    }
+    c->parts = std::move(kept);
+    if (c->parts.size() == 1 && (c->shape == Shape::all || c->shape == Shape::sequence)) {
+      Meaning only = std::move(c->parts.front());
+      x = std::move(only);
+    }
+    return false;
+  };
+  walk(walk, m, false);
+  if (hoisted.empty()) return;
+  if (!m.is(Shape::all)) {
+    Meaning rest = std::move(m);
+    m = Meaning(Shape::all, {std::move(rest)});
+  }
+  for (auto& h : hoisted) m.compound()->parts.push_back(std::move(h));
+}
+
 /// Every pass, in order; returns the goals of the person's own part (`set_aside_own_part`).
 inline std::vector<std::string> resolve_discourse(Meaning& m, const Vocabulary& v) {
   resolve_mentions(m, v);
+  distribute_each(m, v);
   expand_quantifiers(m, v);
   drop_binders(m);
   order_returns(m, v);
   twice_in_a_row(m);
+  lift_likewise(m);
   repeat_likewise(m, v);
   std::vector<std::string> own = set_aside_own_part(m);
   order_last(m);
   order_first(m, v);
+  hoist_keep_outs(m);
   return own;
 }
 

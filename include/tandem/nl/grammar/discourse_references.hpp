@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include <tandem/nl/detail/household_lexicon.hpp>
+#include <tandem/nl/grammar/lexicon.hpp>
 #include <tandem/nl/grammar/meaning.hpp>
 #include <tandem/nl/grammar/rules.hpp>
 #include <tandem/nl/vocabulary.hpp>
@@ -50,6 +52,21 @@ namespace discourse_detail {
 inline std::string task_at(const Vocabulary& v, const std::string& verb, const std::string& place) {
   for (const auto& e : v.entries())
     if (e.kind == EntryKind::task && e.verb == verb && e.place == place) return e.name;
+  return {};
+}
+
+/// The task whose thing a place's name names as well ("bins": the place, and the rubbish of
+/// `trash`; household `task_things`), or empty.
+inline std::string task_of_thing_noun(const Vocabulary& v, const std::string& place) {
+  std::string said;
+  for (const auto& w : detail::vocabulary::name_words(place)) said += (said.empty() ? "" : " ") + w;
+  for (const auto& e : v.entries()) {
+    if (e.kind != EntryKind::task || e.thing.empty()) continue;
+    for (const auto& t : detail::household::task_things)
+      if (t.lemma == e.thing)
+        for (auto n : detail::vocabulary::alternatives(t.nouns))
+          if (n == said) return e.name;
+  }
   return {};
 }
 
@@ -92,9 +109,11 @@ inline void resolve_mentions(Meaning& m, const Vocabulary& v) {
   const Goal* last_quantifier = nullptr;
   std::size_t last_group_word = static_cast<std::size_t>(-1);
   std::size_t last_list = Goal::no_list;
+  bool last_was_task = false;  // the last mention named a task
   auto named = [&](const Goal& g) {
     const VocabularyEntry* e = v.find(g.name);
     const EntryKind kind = e != nullptr ? e->kind : g.kind;
+    last_was_task = kind == EntryKind::task;
     if (kind == EntryKind::object) {
       last_object = g.name;
       // Objects said together ("the book and the juice") form one group for "them".
@@ -128,7 +147,10 @@ inline void resolve_mentions(Meaning& m, const Vocabulary& v) {
     if (g->ref == Reference::name && g->verb == "=") {
       // A place alone: the verb of the task before it, when it has one here.
       g->verb.clear();
-      const std::string t = last_verb.empty() ? std::string() : task_at(v, last_verb, g->name);
+      std::string t = last_verb.empty() ? std::string() : task_at(v, last_verb, g->name);
+      // In a list of tasks, a place whose name is also a task's thing ("do the washing, the
+      // washing-up and the bins": the bins of `trash`) is that task.
+      if (t.empty() && last_was_task) t = discourse_detail::task_of_thing_noun(v, g->name);
       if (!t.empty()) {
         g->name = t;
         g->kind = EntryKind::task;
@@ -202,9 +224,13 @@ inline void resolve_mentions(Meaning& m, const Vocabulary& v) {
     if (last_places.empty())
       throw Refusal{"the pronoun names no place or task said before it", g->word};
     std::vector<Goal> out;
+    bool distributive = false;
+    for (auto d : detail::vocabulary::alternatives(distributive_pronouns))
+      distributive = distributive || g->name == d;
     for (const auto& p : last_places) {
       Goal r = *g;
       r.ref = Reference::name;
+      r.distributive = distributive && last_places.size() > 1;
       if (g->kind == EntryKind::task && !g->verb.empty()) {
         // "clean them": each task the verb names there.
         const std::vector<std::string> tasks = tasks_of(v, g->verb, p);
@@ -223,6 +249,46 @@ inline void resolve_mentions(Meaning& m, const Vocabulary& v) {
     resolved[g] = std::move(out);
   }
   discourse_detail::replace_goals(m, resolved);
+}
+
+/// Pass 1b: "vacuum rooms 2 to 4, then mop each of them": a distributive pronoun pairs each
+/// place of the list before it with its own step (`F(vacuum_room2 & F mop_room2)`, ...), where
+/// "them" puts every mopping after every vacuuming.
+inline void distribute_each(Meaning& m, const Vocabulary& v) {
+  Compound* c = m.compound();
+  if (c == nullptr) return;
+  for (auto& p : c->parts) distribute_each(p, v);
+  if (c->shape != Shape::sequence) return;
+  auto place_of = [&v](const Goal& g) {
+    const VocabularyEntry* e = v.find(g.name);
+    if (e == nullptr) return std::string();
+    return e->kind == EntryKind::task ? e->place : e->name;
+  };
+  for (std::size_t i = 0; i + 1 < c->parts.size(); ++i) {
+    Compound* a = c->parts[i].compound();
+    Compound* b = c->parts[i + 1].compound();
+    if (a == nullptr || b == nullptr || a->shape != Shape::all || b->shape != Shape::all ||
+        a->parts.size() != b->parts.size())
+      continue;
+    bool paired = true;
+    for (std::size_t k = 0; k < a->parts.size() && paired; ++k) {
+      const Goal* x = a->parts[k].goal();
+      const Goal* y = b->parts[k].goal();
+      paired = x != nullptr && y != nullptr && y->distributive && !place_of(*x).empty() &&
+               place_of(*x) == place_of(*y);
+    }
+    if (!paired) continue;
+    std::vector<Meaning> pairs;
+    for (std::size_t k = 0; k < a->parts.size(); ++k)
+      pairs.emplace_back(Shape::sequence,
+                         std::vector<Meaning>{std::move(a->parts[k]), std::move(b->parts[k])});
+    c->parts[i] = Meaning(Shape::all, std::move(pairs));
+    c->parts.erase(c->parts.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+  }
+  if (c->parts.size() == 1) {
+    Meaning only = std::move(c->parts.front());
+    m = std::move(only);
+  }
 }
 
 namespace discourse_detail {

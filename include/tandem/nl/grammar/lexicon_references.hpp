@@ -6,6 +6,8 @@
 /// words of actions and order (`clause_words`, `lexicon.hpp`), in this order: together
 /// they are `function_words`.
 
+#include <string_view>
+
 #include <tandem/nl/grammar/lexicon_framing.hpp>
 #include <tandem/nl/grammar/terms.hpp>
 
@@ -15,6 +17,9 @@ namespace tandem::nl::grammar {
 inline constexpr FunctionWord reference_words[] = {
     // Counts ("vacuum room 3 twice", "at least 3 times") and repetition.
     {"times", Term::times},
+    // A range of numbers ("rooms 1 through 3"; a dash between numbers is read as "through").
+    {"through", Term::through},
+    {"thru", Term::through},
     {"at least", Term::at_least},
     {"a minimum of", Term::at_least},
     {"no fewer than", Term::at_least},
@@ -29,6 +34,9 @@ inline constexpr FunctionWord reference_words[] = {
     {"or more", Term::at_least},
     {"or fewer", Term::at_most},
     {"or less", Term::at_most},
+    // "go to c, but just the once": exactly once, a bound no rule reads (refused, not `F c`).
+    {"just the once", Term::at_most},
+    {"only the once", Term::at_most},
     // A goal said once more ("then do the dishes again"): after everything between.
     {"again", Term::again},
     {"once more", Term::again},
@@ -112,6 +120,15 @@ inline constexpr FunctionWord reference_words[] = {
     {"other than", Term::except},
     {"save for", Term::except},
     {"excluding", Term::except},
+    {"with the exception of", Term::except},
+    // An exception from a list of places ("rooms 1 through 4 except room 2").
+    {"except", Term::exception},
+    {"except for", Term::exception},
+    {"with the exception of", Term::exception},
+    {"apart from", Term::exception},
+    {"other than", Term::exception},
+    {"save for", Term::exception},
+    {"excluding", Term::exception},
     {"but", Term::except},
     {"do the same for", Term::same},
     {"the same for", Term::same},
@@ -132,12 +149,41 @@ inline constexpr FunctionWord reference_words[] = {
     {"till last", Term::last},
     {"until the end", Term::last},
     {"for last", Term::last},
+    // "..., and finish by mopping room 1", "finish in the hall": the last thing done.
+    {"finish by", Term::last},
+    {"finish with", Term::last},
+    {"finish off with", Term::last},
+    {"finish off by", Term::last},
+    {"finish up with", Term::last},
+    {"finish up by", Term::last},
+    {"finish in", Term::last},
+    {"finish at", Term::last},
+    {"finish up in", Term::last},
+    {"finish up at", Term::last},
+    {"end with", Term::last},
+    {"end by", Term::last},
+    {"wrap up with", Term::last},
+    {"wrap up by", Term::last},
+    {"round off with", Term::last},
+    {"to finish", Term::last},
+    {"to finish off", Term::last},
     {"first", Term::first},
     {"to begin with", Term::first},
     {"to start with", Term::first},
     {"first of all", Term::first},
     {"before anything else", Term::first},
     {"the first thing", Term::first},
+    // "start with the washing", "begin by mopping room 1": the first thing done.
+    {"start with", Term::first},
+    {"start by", Term::first},
+    {"start off with", Term::first},
+    {"start off by", Term::first},
+    {"begin with", Term::first},
+    {"begin by", Term::first},
+    {"kick off with", Term::first},
+    {"kick off by", Term::first},
+    {"first up", Term::first},
+    {"first off", Term::first},
     {"but", Term::but},
     {"while", Term::but},
     {"also", Term::but},
@@ -152,6 +198,12 @@ inline constexpr FunctionWord reference_words[] = {
     {"ditto for", Term::same},
     {"same again for", Term::same},
     {"the same again for", Term::same},
+    {"same 4", Term::same},
+    {"the same 4", Term::same},
+    {"apply the same constraint for", Term::same},
+    {"the same constraint for", Term::same},
+    {"the same rule for", Term::same},
+    {"same rule for", Term::same},
     {"is fine", Term::fine},
     {"is ok", Term::fine},
     {"is okay", Term::fine},
@@ -186,5 +238,9 @@ inline constexpr FunctionWord reference_words[] = {
     {"the other tasks", Term::rest},
     {"the rest of them", Term::rest},
 };
+
+/// The pronouns that take the places of a list one by one ("vacuum rooms 2 to 4, then mop each
+/// of them": each room mopped after its own vacuuming; discourse pass `distribute_each`).
+inline constexpr std::string_view distributive_pronouns = "each of them|each one|every one of them";
 
 }  // namespace tandem::nl::grammar

@@ -64,6 +64,9 @@ struct Goal {
   /// goal itself (taken out by the discourse pass `drop_binders` once expanded).
   bool binder = false;
   bool again = false;  ///< said "again" ("vacuum it again"): also `returns`
+  /// Resolved from a distributive pronoun ("each of them"): one per place of the list it names
+  /// (paired with that place's step before it by the discourse pass `distribute_each`).
+  bool distributive = false;
   /// A task named by its place alone ("do the driveway"): the task said elsewhere in the
   /// command at this place (a reference, resolved by `resolve_mentions`).
   std::string at;
@@ -104,6 +107,8 @@ struct Compound {
   /// Shape::last: after the goals said just before it only ("last, after both of those"),
   /// not after every goal of the command.
   bool after_those = false;
+  /// Shape::sequence: a delivery (the object, then the place), not steps said in order.
+  bool delivery = false;
 };
 
 /// A meaning: a goal or a compound.

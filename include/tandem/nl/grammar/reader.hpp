@@ -77,6 +77,10 @@ class FirmRefusal : public TranslationError {
 /// found.
 CommandReadings read_command(std::string_view text, const Vocabulary& vocabulary);
 
+/// The same, from the words and edges `lex_command(text, vocabulary)` made (a caller that
+/// keeps them lexes once).
+CommandReadings read_command(const Lexed& lx, std::string_view text, const Vocabulary& vocabulary);
+
 // Implementation
 
 namespace reader_detail {
@@ -104,8 +108,12 @@ inline std::string where(const Lexed& lx, std::size_t word) {
 }  // namespace reader_detail
 
 inline CommandReadings read_command(std::string_view text, const Vocabulary& vocabulary) {
+  return read_command(lex_command(text, vocabulary), text, vocabulary);
+}
+
+inline CommandReadings read_command(const Lexed& lx, std::string_view text,
+                                    const Vocabulary& vocabulary) {
   using namespace reader_detail;
-  const Lexed lx = lex_command(text, vocabulary);
   const std::string whole(text);
   if (lx.words.size() > 150)
     throw TranslationError(whole, "the command is too long for the grammar (" +
@@ -125,6 +133,7 @@ inline CommandReadings read_command(std::string_view text, const Vocabulary& voc
     skipped_walk(t, skips);
     try {
       check_own_part(t);
+      check_sentence_ends(t, lx);
       std::vector<bool> is_skipped(lx.words.size(), false);
       for (std::size_t s : skips) is_skipped[s] = true;
       for (std::size_t s : skips) {

@@ -52,6 +52,24 @@ inline void check_own_part(const ParseTree& t) {
   for (const auto& k : t.kids) check_own_part(k);
 }
 
+/// A sentence end (". ; ? !") skipped between two parts of one construction ("then take the
+/// rubbish out? And keep out of room 4" read as one group; "never go into the hall; ... Would
+/// you water the plants" read as a prohibition of the watering): only clauses join across
+/// one (and a quantifier and its number said again).
+inline void check_sentence_ends(const ParseTree& t, const Lexed& lx) {
+  if (t.rule < 0) return;
+  const Nt lhs = command_rules()[static_cast<std::size_t>(t.rule)].lhs;
+  // A quantifier's number may be said again after one ("every room, would you? All three").
+  if (lhs != Nt::text && lhs != Nt::clauses && lhs != Nt::groups && lhs != Nt::quant)
+    for (std::size_t i = 0; i + 1 < t.kids.size(); ++i)
+      for (std::size_t w = t.kids[i].to; w < t.kids[i + 1].from; ++w) {
+        const std::string& x = lx.words[w].text;
+        if (x == "." || x == ";" || x == "?" || x == "!")
+          throw Refusal{"a sentence ends inside one construction", w};
+      }
+  for (const auto& k : t.kids) check_sentence_ends(k, lx);
+}
+
 /// A place said alone ("then room 2", "then to the hall") beside a word the parse skipped
 /// that is no filler ("it's been sitting on the patio", "the bedroom's a tip"): the place is
 /// part of something the grammar does not read, not a visit.
@@ -118,6 +136,7 @@ inline std::optional<std::string> unread_marker(const Lexed& lx, std::size_t wor
       case Term::after:
       case Term::last:
       case Term::except:
+      case Term::exception:
       case Term::whenever:
       case Term::if_:
       case Term::never:
@@ -132,9 +151,12 @@ inline std::optional<std::string> unread_marker(const Lexed& lx, std::size_t wor
       case Term::times:
       case Term::count_word:
       case Term::at_least:
-      case Term::at_most:
       case Term::repeat:
         if (!marker && all_skipped) marker = words_between(lx.words, x.from, x.to);
+        break;
+      case Term::at_most:
+        // A bound no rule reads, dropped whole or in part ("just the once" read as "once").
+        if (!marker) marker = words_between(lx.words, x.from, x.to);
         break;
       case Term::only:
         // "only" matters before a word of order ("only after", "only then", "only once").

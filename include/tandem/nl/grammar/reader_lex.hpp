@@ -115,6 +115,28 @@ inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
     }
     lx.words = std::move(expanded);
   }
+  // "rooms 2-4": a dash between two numbers is "through" (the word splitter drops it).
+  {
+    std::vector<std::size_t> byte_at{0};  // the byte of each code point, by 1-based column
+    for (std::size_t b = 0; b < joined.size(); ++b)
+      if ((static_cast<unsigned char>(joined[b]) & 0xC0U) != 0x80U) byte_at.push_back(b);
+    auto digits = [](const std::string& w) {
+      return !w.empty() && w.find_first_not_of("0123456789") == std::string::npos;
+    };
+    std::vector<detail::Word> ranged;
+    for (std::size_t i = 0; i < lx.words.size(); ++i) {
+      ranged.push_back(lx.words[i]);
+      if (i + 1 == lx.words.size() || !digits(lx.words[i].text) || !digits(lx.words[i + 1].text))
+        continue;
+      for (std::size_t c = lx.words[i].column + lx.words[i].text.size();
+           c < lx.words[i + 1].column && c < byte_at.size(); ++c)
+        if (joined[byte_at[c]] == '-') {
+          ranged.push_back({"through", c});
+          break;
+        }
+    }
+    lx.words = std::move(ranged);
+  }
   const std::size_t n = lx.words.size();
   const reader_detail::VocabularyIndex& vx = reader_detail::vocabulary_index(vocabulary);
   const PhraseIndex& vocab = vx.phrases;
@@ -135,6 +157,16 @@ inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
       // A noun and its plural are one word ("dishs": "dish" and "dishes"): the plural.
       if (near.size() == 2 && detail::plural(near[0]) == near[1]) near.erase(near.begin());
       if (near.size() == 2 && detail::plural(near[1]) == near[0]) near.pop_back();
+      // A letter typed twice in a short word ("moop", "mopp"): the word it doubles.
+      if (near.empty())
+        for (std::size_t p = 0; p + 1 < w.text.size(); ++p)
+          if (w.text[p] == w.text[p + 1]) {
+            std::string once = w.text;
+            once.erase(p, 1);
+            if (once.size() >= 3 && known.count(once) != 0 &&
+                std::find(near.begin(), near.end(), once) == near.end())
+              near.push_back(once);
+          }
       if (near.size() == 1) {
         w.text = near.front();
       } else if (near.size() > 1) {
@@ -216,6 +248,19 @@ inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
       lx.skip[i] = w.size() == 1 && std::string_view(",.;:!?").find(w[0]) != std::string_view::npos
                        ? 0.2
                        : skip_known;
+    }
+  }
+  // "bring the book 2 desk a": "2" for "to" right before a place.
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (words[i].text != "2") continue;
+    const std::size_t at = words[i + 1].text == "the" ? i + 2 : i + 1;
+    const bool place = std::any_of(lx.edges.begin(), lx.edges.end(), [at](const LexEdge& x) {
+      return x.from == at && x.term == static_cast<int>(Term::place);
+    });
+    if (place) {
+      Value v;
+      v.text = "to";
+      edge(i, i + 1, Term::to, std::move(v));
     }
   }
   // A task said as done ("the dishes done", "the rubbish taken out"): the task, its edge

@@ -44,6 +44,12 @@ inline const std::vector<Rule>& command_rules() {
        a::join<Shape::all>},
       {"but", N::clauses, {N::clauses, T::but, N::clause}, 0.1, a::join<Shape::all>},
       {"sentence", N::clauses, {N::clauses, T::stop, N::clause}, 0.1, a::join<Shape::all>},
+      // "Do the dishes, then take the rubbish out? And keep out of room 4": a new sentence.
+      {"sentence-and",
+       N::clauses,
+       {N::clauses, T::stop, T::and_, N::clause},
+       0.1,
+       a::join<Shape::all>},
       {"then", N::clauses, {N::clauses, T::then, N::clause}, 0, a::join<Shape::sequence>},
       // "A, then B. Also, C, and after that D": "also" opens a new group of clauses.
       {"also", N::groups, {N::clauses, T::also, N::clauses}, 0, a::join<Shape::all>},
@@ -72,6 +78,36 @@ inline const std::vector<Rule>& command_rules() {
       // "..., and yes, I need both done": every task said before is wanted, also the ones
       // said only as kept back ("don't do the dishes until the trash has gone out").
       {"all-wanted", N::clauses, {N::clauses, T::set_ref, T::done}, 0.1, a::all_wanted},
+      // "don't do the dishes until the rubbish is out, and do them eventually", "..., but do
+      // do them", "..., then get it done": the task kept back is wanted too.
+      {"kept-back-and",
+       N::clauses,
+       {N::clauses, T::and_, T::do_, T::pronoun},
+       0.1,
+       a::kept_back_wanted},
+      {"kept-back-but",
+       N::clauses,
+       {N::clauses, T::but, T::do_, T::pronoun},
+       0.1,
+       a::kept_back_wanted},
+      {"kept-back-then",
+       N::clauses,
+       {N::clauses, T::then, T::do_, T::pronoun},
+       0.1,
+       a::kept_back_wanted},
+      // "...; do them in any order": the tasks said before (or the one kept back), again.
+      {"restated", N::clauses, {N::clauses, T::stop, T::do_, T::pronoun}, 0.1, a::restated},
+      {"kept-back-get-done",
+       N::clauses,
+       {N::clauses, T::then, T::be, T::pronoun, T::done},
+       0.1,
+       a::kept_back_wanted},
+      // "A, and then, only once that is done, B": B not before A.
+      {"then-only-then",
+       N::clauses,
+       {N::clauses, T::then, T::only, T::then, N::clause},
+       0,
+       a::wrap<Shape::order>},
       // "..., and then, only once both of those are done, C": C not before any of them.
       {"only-once-all-done",
        N::clauses,
@@ -160,6 +196,8 @@ inline const std::vector<Rule>& command_rules() {
       {"keep-out-enter", N::keep_out, {T::never, T::enter, N::places}, 0, a::pass},
       {"keep-out-go", N::keep_out, {T::never, T::go, N::places}, 0, a::pass},
       {"keep-out-go-to", N::keep_out, {T::never, T::go, T::to, N::places}, 0, a::pass},
+      // "until the dishes are done, you not go to the hall" (said without "do").
+      {"keep-out-not-go", N::keep_out, {T::not_, T::go, N::places}, 0.1, a::pass},
       {"in-order", N::clauses, {N::clauses, T::in_order}, 0, a::in_order},
       {"in-order-first", N::text, {T::in_order, N::clauses}, 0, a::in_order},
       {"any-order", N::clauses, {N::clauses, T::any_order}, 0, a::any_order},
@@ -186,6 +224,17 @@ inline const std::vector<Rule>& command_rules() {
       // What follows a trigger ("if you go into the hall, water the plants afterwards").
       {"response", N::response, {N::clause}, 0, a::pass},
       {"response-afterwards", N::response, {N::clause, T::afterwards}, 0, a::pass},
+      // "..., room 2 must subsequently be vacuumed", "..., it must then be taken to desk B".
+      {"response-passive-then",
+       N::response,
+       {T::place, T::then, T::be, T::task_verb},
+       0.1,
+       a::passive_then},
+      {"response-delivered-then",
+       N::response,
+       {T::pronoun, T::then, T::be, T::carry, T::to, N::places},
+       0.1,
+       a::deliver},
       {"before", N::clause, {N::action, T::before, N::action}, 0.1, a::wrap<Shape::order>},
       {"before-then", N::clause, {N::action, T::before, N::action}, 0.4, a::join<Shape::sequence>},
       {"after",
@@ -270,6 +319,21 @@ inline const std::vector<Rule>& command_rules() {
       {"last-comma-prior", N::last_tail, {T::last, T::comma, N::prior}, 0.1, a::pass},
       {"prior", N::prior, {T::after, N::action}, 0, a::pass},
       {"prior-group", N::prior, {T::after, N::group}, 0, a::pass},
+      // "last, after the dishes and after mopping room 4": after each.
+      {"prior-and-after",
+       N::prior,
+       {N::prior, T::and_, T::after, N::action},
+       0,
+       a::join<Shape::all>},
+      // "last of all, go to desk B", "finish by mopping room 1", "finish in the hall, after
+      // mopping room 3 and doing the laundry": the action done last.
+      {"last-first", N::clause, {T::last, N::action}, 0.25, a::wrap<Shape::last>},
+      {"last-first-comma", N::clause, {T::last, T::comma, N::action}, 0.25, a::wrap<Shape::last>},
+      {"last-first-prior",
+       N::clause,
+       {T::last, N::action, T::comma, N::prior},
+       0.25,
+       a::last_first_prior},
       // "only do the dishes after the rubbish has gone out": the first not before the second.
       {"only-first-after",
        N::clause,
@@ -297,10 +361,32 @@ inline const std::vector<Rule>& command_rules() {
        a::wrap<Shape::avoid_until>},
       // "room 3 is off limits".
       {"off-limits", N::clause, {T::place, T::be, T::off_limits}, 0, a::wrap<Shape::avoid>},
+      {"off-limits-many", N::clause, {N::many, T::be, T::off_limits}, 0, a::wrap<Shape::avoid>},
+      // "the kitchen is off limits until the trash has gone out", "until the plants are
+      // watered, room 4 is off limits": kept out until then.
+      {"off-limits-until",
+       N::clause,
+       {T::place, T::be, T::off_limits, T::until, N::action},
+       0,
+       a::wrap<Shape::avoid_until>},
+      {"until-off-limits",
+       N::clause,
+       {T::until, N::action, T::comma, T::place, T::be, T::off_limits},
+       0,
+       a::on_the_way_to},
+      // "wait until the laundry is finished before you water the plants": B not before A.
+      {"until-before",
+       N::clause,
+       {T::until, N::action, T::before, N::action},
+       0.1,
+       a::wrap<Shape::order>},
       {"likewise", N::clause, {T::same, N::places}, 0, a::wrap<Shape::likewise>},
+      {"likewise-objects", N::clause, {T::same, N::objects}, 0, a::wrap<Shape::likewise>},
       {"first", N::clause, {T::first, N::action}, 0.1, a::wrap<Shape::first>},
       {"first-comma", N::clause, {T::first, T::comma, N::action}, 0.1, a::wrap<Shape::first>},
       {"first-after", N::clause, {N::action, T::first}, 0.1, a::wrap<Shape::first>},
+      // "start off by vacuuming the bedroom, that has to be the first thing".
+      {"first-twice", N::clause, {T::first, N::action, T::first}, 0.1, a::wrap<Shape::first>},
       // "A and only then B": B not before A, as "A before B".
       {"only-then", N::clause, {N::action, T::only, T::then, N::action}, 0, a::wrap<Shape::order>},
       {"and-only-then",
@@ -452,6 +538,8 @@ inline const std::vector<Rule>& command_rules() {
       {"object-must-go", N::action, {N::objects, T::be, T::go, N::places}, 0.1, a::deliver},
       {"object-goes-back", N::action, {N::objects, T::go_back, N::places}, 0.1, a::deliver},
       {"deliver-it", N::action, {T::carry, T::pronoun, T::to, N::places}, 0.1, a::deliver},
+      // "it should end up in the kitchen", said of an object named before.
+      {"it-goes", N::action, {T::pronoun, T::go, N::places}, 0.2, a::deliver},
       {"drop", N::action, {T::drop, N::objects, T::to, N::places}, 0, a::deliver},
       {"drop-it", N::action, {T::drop, T::pronoun, T::to, N::places}, 0.1, a::deliver},
       {"pick", N::action, {T::pick, N::objects}, 0, a::pass},
@@ -469,9 +557,15 @@ inline const std::vector<Rule>& command_rules() {
       // "room 3 and 4": the number a place of the same noun.
       {"places-and-number", N::many, {N::places, T::and_, T::number}, 0.1, a::place_and_number},
       {"numbered", N::many, {T::place_plural, N::numbers}, 0, a::numbered},
+      {"many-except", N::many, {N::many, T::exception, N::places}, 0.1, a::list_except},
       {"number", N::numbers, {T::number}, 0, a::numbers},
       {"numbers-and", N::numbers, {N::numbers, T::and_, T::number}, 0, a::numbers},
       {"numbers-comma", N::numbers, {N::numbers, T::comma, T::number}, 0, a::numbers},
+      // "rooms 1 2 and 3" (the comma left out).
+      {"numbers-bare", N::numbers, {N::numbers, T::number}, 0.3, a::bare_numbers},
+      // "rooms 1 through 3", "rooms 2-4", "rooms two to four": every number between.
+      {"numbers-range", N::numbers, {T::number, T::through, T::number}, 0, a::number_range},
+      {"numbers-to", N::numbers, {T::number, T::to, T::number}, 0.1, a::number_range},
       {"object", N::objects, {T::object}, 0, a::pass},
       {"objects-and", N::objects, {N::objects, T::and_, T::object}, 0, a::join<Shape::all>},
       {"objects-comma", N::objects, {N::objects, T::comma, T::object}, 0.1, a::join<Shape::all>},
@@ -483,6 +577,8 @@ inline const std::vector<Rule>& command_rules() {
       {"every", N::quant, {T::quantifier, T::place_noun}, 0, a::quantify},
       {"all-n", N::quant, {T::quantifier, T::number, T::place_noun}, 0, a::quantify},
       {"except", N::quant, {N::quant, T::except, N::places}, 0, a::except},
+      // "every room but 4": the numbers of places of the quantifier's noun.
+      {"except-numbers", N::quant, {N::quant, T::except, N::numbers}, 0.1, a::except_numbers},
   };
   return rules;
 }

@@ -77,6 +77,8 @@ enum class Term : std::uint8_t {
   go_back,       ///< go back to, come back to, return to: a visit to a place said before
   off_limits,    ///< said of a place: "is off limits", "is out of bounds"
   again,         ///< again, once more: a goal said before, done once more after what is between
+  through,       ///< through, thru, a dash between numbers: "rooms 1 through 3", "rooms 2-4"
+  exception,     ///< except, apart from, with the exception of (not "but": a contrast after a list)
   count_,        ///< number of terms
 };
 
