@@ -143,6 +143,23 @@ const std::vector<Row> rule_rows = {
     {"claim: T is mine", "the dishes are my job", "!dishes"},
     {"claim: T is mine (the tasks just named)", "the dishes? mine", "!dishes"},
     {"claim: T, I do", "the dishes I will do myself", "!dishes"},
+    {"item: <place> (the verb of a task said beside)", "Room 4, you mop it please.", "mop_room4"},
+    {"topic: tasks for me", "mop room 3 and vacuum room 4 for me", "mop_room3 & vacuum_room4"},
+    {"excepted: the <verb>ing",
+     "vacuum room 3 and mop room 3 for me, except the mopping, I will do that",
+     "vacuum_room3 & !mop_room3"},
+    {"numbers: 1 through 3", "I will mop rooms 1 through 3",
+     "!mop_room1 & !mop_room2 & !mop_room3"},
+    {"claim: T: me", "The dishes? Me.", "!dishes"},
+    {"hand over: T: you", "The laundry: you.", "laundry"},
+    {"claim: it is me who does T", "it is me doing the laundry today", "!laundry"},
+    {"refuse: it is not me who does T", "it is not me doing the laundry today", "laundry"},
+    {"hand over: it is you who do T", "it is you doing the dishes, not me", "dishes"},
+    {"keep off: it is not you who do T", "it is not you doing the dishes", "!dishes"},
+    {"keep off: I will not let you near T", "I will not let you near the laundry", "!laundry"},
+    {"keep off: do not let you near T", "please don't let the robots near the dishes", "!dishes"},
+    {"claim: I do T (its subject said before)",
+     "I will leave the laundry to you and do the dishes myself", "laundry & !dishes"},
     {"claim: leave T to me", "leave the laundry to me", "!laundry"},
     {"claim: leave T to me (the tasks just named)", "the laundry, leave that to me", "!laundry"},
     {"claim: let me do T", "let me do the dishes", "!dishes"},
@@ -224,9 +241,9 @@ const std::vector<Row> rule_rows = {
 
 /// A rule's name without the elliptic variant's suffix.
 std::string base(std::string_view rule) {
-  const std::string_view suffix = " (the tasks just named)";
-  if (rule.size() > suffix.size() && rule.substr(rule.size() - suffix.size()) == suffix)
-    rule.remove_suffix(suffix.size());
+  for (const std::string_view suffix : {" (the tasks just named)", " (its subject said before)"})
+    if (rule.size() > suffix.size() && rule.substr(rule.size() - suffix.size()) == suffix)
+      rule.remove_suffix(suffix.size());
   return std::string(rule);
 }
 
@@ -258,6 +275,9 @@ constexpr int constructions_right = 237;
 
 /// The sentences of review2_preferences_dev.tsv the grammar reads right (of 75).
 constexpr int review2_right = 75;
+
+/// The sentences of review3_preferences_dev.tsv the grammar reads right (of 100).
+constexpr int review3_right = 91;
 
 }  // namespace
 
@@ -296,6 +316,14 @@ TEST_CASE("Preference grammar: polarity follows who does the task, never the wor
   CHECK(preference("I refuse to let the robots water my plants.") == f("!water_plants"));
   CHECK(preference("I refuse to let you do the laundry") == f("!laundry"));
   CHECK(preference("Letting you mop room 2 is fine by me") == f("mop_room2"));
+  // Who does it said before the task is named: of the task named next.
+  CHECK(preference("Not me. The dishes.") == f("dishes"));
+  CHECK(preference("It isn't me doing the bins today, it's you lot.") == f("trash"));
+  CHECK(preference("it is me doing the dishes tonight, not you") == f("!dishes"));
+  // The subject said once for two clauses joined by "and".
+  CHECK(preference("I'll leave vacuuming room 1 to you and do the mopping of room 1 myself.") ==
+        f("vacuum_room1 & !mop_room1"));
+  CHECK(preference("I'm not letting you near the washing-up.") == f("!dishes"));
 }
 
 TEST_CASE("Preference grammar: the second review's constructions", "[nl][pref]") {
@@ -462,22 +490,22 @@ TEST_CASE("Preference grammar: the constructions set, scored by meaning",
   CHECK(right >= constructions_right);
 }
 
-TEST_CASE("Preference grammar: the second review's preferences, scored by meaning",
-          "[nl][pref][review2]") {
-  // tests/nl/data/review2_preferences_dev.tsv: an independent writer's 75 preferences over
-  // the demo world (world H), development data since the review. A wrong answer is worse
-  // than a refusal: none is allowed; the refusals count against the floor.
+namespace {
+
+/// Scores an outside writer's preferences over the demo world (world H) by meaning: a wrong
+/// answer fails (worse than a refusal: none is allowed); the refusals count against `floor`.
+void score_review(const std::string& file, std::size_t rows, int floor) {
   namespace household = tandem::testing::detail::household;
   const std::string dir = TANDEM_TEST_DATA;
   const auto worlds = tandem::testing::read_household_worlds(dir + "/household_worlds.tsv");
   REQUIRE(worlds);
-  const auto lines = household::data_lines(dir + "/review2_preferences_dev.tsv");
+  const auto lines = household::data_lines(dir + "/" + file);
   REQUIRE(lines);
   const Vocabulary vocab = Vocabulary::from_names(tandem::testing::world_names(*worlds, "H"));
   int right = 0, wrong = 0, refused = 0;
   for (const auto& [number, line] : *lines) {
     const auto cols = household::split(line, '\t');
-    INFO("review2_preferences_dev.tsv:" << number << ": " << line);
+    INFO(file << ":" << number << ": " << line);
     REQUIRE(cols.size() == 2);
     const Scored r = score(cols[0], vocab, cols[1]);
     right += r.verdict == Verdict::right ? 1 : 0;
@@ -489,11 +517,27 @@ TEST_CASE("Preference grammar: the second review's preferences, scored by meanin
       WARN(r.got);
     }
   }
-  WARN("review2 preferences: " << right << " right, " << wrong << " wrong, " << refused
-                               << " refused of " << lines->size());
-  CHECK(lines->size() == 75);
+  WARN(file << ": " << right << " right, " << wrong << " wrong, " << refused << " refused of "
+            << lines->size());
+  CHECK(lines->size() == rows);
   CHECK(wrong == 0);
-  CHECK(right >= review2_right);
+  CHECK(right >= floor);
+}
+
+}  // namespace
+
+TEST_CASE("Preference grammar: the second review's preferences, scored by meaning",
+          "[nl][pref][review2]") {
+  // tests/nl/data/review2_preferences_dev.tsv: an independent writer's 75 preferences over
+  // the demo world (world H), development data since the review.
+  score_review("review2_preferences_dev.tsv", 75, review2_right);
+}
+
+TEST_CASE("Preference grammar: the third review's preferences, scored by meaning",
+          "[nl][pref][review3]") {
+  // tests/nl/data/review3_preferences_dev.tsv: a fresh writer's 100 preferences over world H
+  // (85 right, 11 refused, 4 wrong before they were development data).
+  score_review("review3_preferences_dev.tsv", 100, review3_right);
 }
 
 TEST_CASE("Preference grammar: the lexer keeps every word of the preference lexicon as it is",

@@ -45,10 +45,14 @@ struct TaskItem {
 /// A clause's meaning: who does which tasks (no verdict: a topic).
 struct Clause {
   std::optional<bool> robot;
-  bool elliptic = false;  ///< the tasks are the ones just named
-  bool contrast = false;  ///< after "but": may take tasks of the list before as an exception
-  bool relative = false;  ///< after "which": about the tasks just named
-  bool likewise = false;  ///< the clause before again at the places of `tasks` (one place item)
+  bool elliptic = false;    ///< the tasks are the ones just named
+  bool contrast = false;    ///< after "but": may take tasks of the list before as an exception
+  bool relative = false;    ///< after "which": about the tasks just named
+  bool likewise = false;    ///< the clause before again at the places of `tasks` (one place item)
+  bool subject_me = false;  ///< the person is its subject, said or elided
+  bool elided = false;      ///< its subject is the clause's before ("... and do B myself")
+  bool imperative = false;  ///< said to the robots without a subject ("do B")
+  std::vector<std::pair<std::size_t, std::string>> verbs;  ///< a verb said for the tasks, by word
   std::vector<TaskItem> tasks;
   std::vector<TaskItem> except;
   std::size_t word = 0;
@@ -77,10 +81,12 @@ struct PLexed {
   std::vector<PValue> values;
   std::vector<double> skip;
   std::vector<bool> unknown;
-  std::vector<bool> task_verb;  ///< per word: a verb of the vocabulary's tasks starts here
-  std::vector<bool> place;      ///< per word: a place of the vocabulary starts here
-  std::vector<bool> task;       ///< per word: a task of the vocabulary starts here
-  std::vector<bool> in_filler;  ///< per word: in a filler phrase
+  std::vector<bool> task_verb;    ///< per word: a verb of the vocabulary's tasks starts here
+  std::vector<bool> place;        ///< per word: a place of the vocabulary starts here
+  std::vector<bool> task;         ///< per word: a task of the vocabulary starts here
+  std::vector<bool> in_filler;    ///< per word: in a filler phrase
+  std::vector<bool> number;       ///< per word: a number
+  std::vector<bool> punctuation;  ///< per word: a comma or a sentence's end
 };
 
 inline std::string where(const PLexed& lx, std::size_t word) {
@@ -120,6 +126,7 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
   lx.task_verb.assign(n, false);
   lx.place.assign(n, false);
   lx.task.assign(n, false);
+  lx.number.assign(n, false);
   auto add = [&lx](std::size_t from, std::size_t to, PTerm t, PValue v) {
     v.word = from;
     lx.edges.push_back({from, to, static_cast<int>(t), 0.0});
@@ -143,6 +150,11 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
       case Term::place: {
         lx.place[edge.from] = true;
         add(edge.from, edge.to, PTerm::place, v);
+        if (std::any_of(vocabulary.entries().begin(), vocabulary.entries().end(),
+                        [&value](const auto& x) {
+                          return x.kind == EntryKind::task && x.place == value.text;
+                        }))
+          add(edge.from, edge.to, PTerm::task_place, v);
         const std::string task = task_of_thing_noun(lx.words[edge.to - 1].text, vocabulary);
         if (task.empty()) break;
         auto& names = task_spans[{edge.from, edge.to}];
@@ -162,6 +174,7 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
         add(edge.from, edge.to, PTerm::place_plural, v);
         break;
       case Term::number:
+        lx.number[edge.from] = true;
         v.count = value.number;
         add(edge.from, edge.to, PTerm::number, v);
         break;
@@ -231,6 +244,7 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
         return 1.0;
       case PTerm::request:
       case PTerm::for_me:
+      case PTerm::through:
       case PTerm::particle:
       case PTerm::of:
       case PTerm::be:
@@ -303,11 +317,16 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
     for (auto f : detail::vocabulary::alternatives(preference_fillers)) out.emplace_back(f);
     return out;
   }();
+  lx.punctuation.assign(n, false);
   for (std::size_t i = 0; i < n; ++i) {
     const std::string& w = lx.words[i].text;
+    lx.punctuation[i] =
+        w.size() == 1 && std::string_view(",.;:!?-").find(w[0]) != std::string_view::npos;
     const bool filler = std::find(fillers.begin(), fillers.end(), w) != fillers.end();
     if (w.size() == 1 && std::string_view(",.;:!?-").find(w[0]) != std::string_view::npos)
-      lx.skip[i] = pskip_punctuation;
+      lx.skip[i] = std::string_view(".;!?").find(w[0]) != std::string_view::npos
+                       ? pskip_stop
+                       : pskip_punctuation;
     else if (word_cost[i] >= 0 && !(filler && word_cost[i] == pskip_known))
       lx.skip[i] = word_cost[i];
     else if (filler)
@@ -315,6 +334,19 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
     else if (!lx.unknown[i])
       lx.skip[i] = pskip_known;
     if (filler) lx.unknown[i] = false;
+  }
+  // A person said without a verb ends its clause ("Trash: me. Plants: you."): the word of
+  // the person or the robots that only filler follows up to punctuation or the end (the
+  // "I" of "the dishes, I'm out" begins a clause of its own).
+  for (std::size_t e = 0, edges = lx.edges.size(); e < edges; ++e) {
+    const LexEdge x = lx.edges[e];
+    const bool me = x.term == static_cast<int>(PTerm::me);
+    if (!me && x.term != static_cast<int>(PTerm::you)) continue;
+    std::size_t k = x.to;
+    while (k < n && lx.skip[k] <= pskip_filler && !lx.punctuation[k]) ++k;
+    if (k < n && !lx.punctuation[k]) continue;
+    PValue v = lx.values[e];
+    add(x.from, x.to, me ? PTerm::me_end : PTerm::you_end, std::move(v));
   }
   return lx;
 }

@@ -73,6 +73,11 @@ enum class PTerm : std::uint8_t {
   likewise,    ///< likewise, the same for, same goes for (a clause again at other places)
   no_way,      ///< no way, no chance, not a chance (a refusal put first: "no way am I ...")
   split,       ///< split, share, divide up (the tasks of a verb, divided by the clauses after)
+  through,     ///< through, to (a range of numbers: "rooms 1 through 3")
+  // Made by the preference lexer of the ones above.
+  me_end,      ///< a word of the person that ends its clause ("Trash: me.")
+  you_end,     ///< a word of the robots that ends its clause ("Plants: you.")
+  task_place,  ///< a place where the vocabulary has a task ("room 1 is for you")
   count_,      ///< number of terms
 };
 
@@ -105,6 +110,7 @@ inline constexpr PreferenceWord preference_words[] = {
     {"our job", PTerm::mine}, {"all mine", PTerm::mine}, {"mine to do", PTerm::mine},
     {"my job to do", PTerm::mine}, {"my own thing", PTerm::mine},
     {"for me", PTerm::for_me}, {"for us", PTerm::for_me}, {"with me", PTerm::for_me},
+    {"4 me", PTerm::for_me}, {"4 us", PTerm::for_me},
     {"with us", PTerm::for_me},
     // The robots.
     {"you", PTerm::you}, {"u", PTerm::you}, {"ur", PTerm::you}, {"ya", PTerm::you}, {"you robots", PTerm::you},
@@ -127,7 +133,7 @@ inline constexpr PreferenceWord preference_words[] = {
     {"your task", PTerm::yours}, {"your thing", PTerm::yours}, {"your chore", PTerm::yours},
     {"your responsibility", PTerm::yours}, {"ur job", PTerm::yours}, {"ur task", PTerm::yours},
     {"your department", PTerm::yours}, {"your own", PTerm::yours}, {"all yours", PTerm::yours},
-    {"for you", PTerm::yours}, {"for u", PTerm::yours}, {"for you robots", PTerm::yours},
+    {"for you", PTerm::yours}, {"for u", PTerm::yours}, {"4 you", PTerm::yours}, {"4 u", PTerm::yours}, {"for you robots", PTerm::yours},
     {"for u robots", PTerm::yours}, {"for the robots", PTerm::yours},
     {"the robots job", PTerm::yours}, {"robots job", PTerm::yours},
     {"the robot job", PTerm::yours}, {"down to you", PTerm::yours},
@@ -188,7 +194,8 @@ inline constexpr PreferenceWord preference_words[] = {
     {"have not got the time to", PTerm::dislike}, {"have not got time for", PTerm::dislike},
     {"too tired to", PTerm::dislike}, {"too tired for", PTerm::dislike},
     {"too busy to", PTerm::dislike}, {"too busy for", PTerm::dislike},
-    {"too busy", PTerm::dislike}, {"exhausted", PTerm::dislike}, {"shattered", PTerm::dislike},
+    {"too busy", PTerm::dislike}, {"exhausted", PTerm::dislike}, {"tired", PTerm::dislike},
+    {"tired of", PTerm::dislike}, {"so tired", PTerm::dislike}, {"too tired", PTerm::dislike}, {"shattered", PTerm::dislike},
     {"worn out", PTerm::dislike}, {"swamped", PTerm::dislike}, {"overwhelmed", PTerm::dislike},
     {"not good at", PTerm::dislike}, {"bad at", PTerm::dislike}, {"terrible at", PTerm::dislike},
     {"hopeless at", PTerm::dislike}, {"dread", PTerm::dislike}, {"dreading", PTerm::dislike},
@@ -233,6 +240,10 @@ inline constexpr PreferenceWord preference_words[] = {
     {"none of it", PTerm::neither},
     // Giving and keeping.
     {"let me", PTerm::let_me}, {"allow me", PTerm::let_me}, {"let us", PTerm::let_me},
+    {"lemme", PTerm::let_me}, {"letting me", PTerm::let_me},
+    {"letting you", PTerm::let_you}, {"letting u", PTerm::let_you},
+    {"letting the robots", PTerm::let_you}, {"letting a robot", PTerm::let_you},
+    {"letting one of you", PTerm::let_you}, {"letting any of you", PTerm::let_you},
     {"let you", PTerm::let_you}, {"let u", PTerm::let_you}, {"allow you", PTerm::let_you},
     {"let you robots", PTerm::let_you}, {"let the robots", PTerm::let_you},
     {"let a robot", PTerm::let_you}, {"let one of you", PTerm::let_you},
@@ -248,6 +259,7 @@ inline constexpr PreferenceWord preference_words[] = {
     {"touch", PTerm::touch}, {"touches", PTerm::touch}, {"touching", PTerm::touch}, {"worry about", PTerm::touch},
     {"bother with", PTerm::touch}, {"bothered with", PTerm::touch}, {"bother", PTerm::touch},
     {"mess with", PTerm::touch}, {"interfere with", PTerm::touch}, {"go near", PTerm::touch},
+    {"near", PTerm::touch}, {"anywhere near", PTerm::touch},
     {"get involved with", PTerm::touch}, {"lay a finger on", PTerm::touch},
     {"worrying about", PTerm::touch}, {"be bothered with", PTerm::touch},
     {"hand over", PTerm::hand_over}, {"handing over", PTerm::hand_over},
@@ -344,6 +356,7 @@ inline constexpr PreferenceWord preference_words[] = {
     {"share out", PTerm::split}, {"divide", PTerm::split}, {"divide up", PTerm::split},
     {"we split", PTerm::split}, {"we share", PTerm::split}, {"we can split", PTerm::split},
     {"we will split", PTerm::split}, {"lets split", PTerm::split}, {"lets share", PTerm::split},
+    {"through", PTerm::through}, {"thru", PTerm::through}, {"to", PTerm::through},
     {"no way", PTerm::no_way}, {"no chance", PTerm::no_way}, {"not a chance", PTerm::no_way},
     {"not a hope", PTerm::no_way}, {"no way on earth", PTerm::no_way},
 };
@@ -373,7 +386,9 @@ inline constexpr std::string_view preference_filler_phrases =
     "this week|next week|every day|each day|all day|at all|for a change|as usual|okay|"
     "i mean|you know|i guess|i think|i suppose|i am afraid|to be fair|in a bit|"
     "one of those days|be a darling|be a dear|that is all|ever so|so much|for once|"
-    "i would be ever so grateful|i would be grateful|that would be great thanks";
+    "i would be ever so grateful|i would be grateful|that would be great thanks|"
+    "is fine by me|is fine with me|is ok by me|is ok with me|is okay by me|is okay with me|"
+    "fine by me|fine with me|ok by me|ok with me|okay by me|okay with me";
 
 /// The cost of skipping a word: filler, a known word the parse did not use, a word of the
 /// person or the robots (a subject left out can turn a reading round), a negation (it
@@ -384,5 +399,8 @@ inline constexpr double pskip_person = 2.5;
 inline constexpr double pskip_negation = 4.0;
 inline constexpr double pskip_unknown = 3.0;
 inline constexpr double pskip_punctuation = 0.2;
+/// A sentence's end (. ; ! ?) costs more: no clause runs over one, and a parse that skips one
+/// inside a clause is dearer than those that end the clause there.
+inline constexpr double pskip_stop = 2.0;
 
 }  // namespace tandem::nl::grammar

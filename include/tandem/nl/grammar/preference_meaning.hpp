@@ -68,8 +68,7 @@ inline bool has_term(const ParseTree& t, const PLexed& lx, PTerm term) {
 /// Whether the word before `word`, past filler, ends a word of the person or the robots.
 inline bool follows_person(const PLexed& lx, std::size_t word) {
   std::size_t end = word;
-  while (end > 0 && lx.skip[end - 1] <= pskip_filler && lx.skip[end - 1] != pskip_punctuation)
-    --end;
+  while (end > 0 && lx.skip[end - 1] <= pskip_filler && !lx.punctuation[end - 1]) --end;
   for (const auto& e : lx.edges)
     if (e.to == end &&
         (e.term == static_cast<int>(PTerm::me) || e.term == static_cast<int>(PTerm::you) ||
@@ -93,10 +92,15 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
     out.error = std::make_pair(std::move(why), word);
     return out;
   };
-  // A task is said in words side by side: none of its words is past a comma or a stop.
-  if (rule.lhs == PNt::item)
-    for (std::size_t s : t.skipped)
-      if (lx.skip[s] == pskip_punctuation) return fail("a task said over a comma", s);
+  // A task is said in words side by side: none of its words is past a comma or a stop, nor
+  // past a word that says something else ("mop room 3 for me except the mopping" is no one
+  // task of "mop room 3" and "mopping"); so is a vocative ("<clause>, robots").
+  if (rule.lhs == PNt::item || rule.action == PAction::vocative)
+    for (std::size_t s : t.skipped) {
+      if (lx.punctuation[s]) return fail("a task said over a comma", s);
+      if (lx.skip[s] > pskip_filler && !lx.unknown[s])
+        return fail("a task said over a word that says something else", s);
+    }
   auto of_term = [&](PTerm term) -> PValue* {
     for (std::size_t k = 0; k < kids.size(); ++k)
       if (t.kids[k].rule < 0 &&
@@ -109,6 +113,8 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       return kids.front();
     case PAction::text_first:
       out.clauses = kids.front().clauses;
+      if (!out.clauses.empty() && out.clauses.front().elided)
+        return fail("a clause without its subject", t.from);
       return out;
     case PAction::pass_last:
       return kids.back();
@@ -118,6 +124,17 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       if (kids.size() == 3 && !kids.back().clauses.empty()) {
         kids.back().clauses.front().contrast = kids[1].contrast;
         kids.back().clauses.front().relative = has_term(t.kids[1], lx, PTerm::which);
+      }
+      // "I'll leave A to you and do B myself": after "and", a clause of the person's says
+      // its subject for the next; there a clause without one is the person's, not an
+      // imperative, and nowhere else is a clause without its subject.
+      if (!kids.back().clauses.empty() && !kids.front().clauses.empty()) {
+        const Clause& next = kids.back().clauses.front();
+        const bool shared = kids.size() == 3 && has_term(t.kids[1], lx, PTerm::and_) &&
+                            kids.front().clauses.back().subject_me;
+        if (next.elided && !shared) return fail("a clause without its subject", t.kids.back().from);
+        if (next.imperative && shared)
+          return fail("an imperative where the person's subject goes on", t.kids.back().from);
       }
       out.clauses = kids.front().clauses;
       out.clauses.insert(out.clauses.end(), kids.back().clauses.begin(), kids.back().clauses.end());
@@ -190,6 +207,17 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       out.items.push_back(std::move(i));
       return out;
     }
+    case PAction::excepted_verb: {
+      // "except the mopping": every task of the verb, one phrase the list it excepts from
+      // says which of (preference_reader.hpp's resolve).
+      TaskItem i = item_of(TaskItem::Kind::named, t.from);
+      i.names = tasks_of_verb(vocabulary, kids.front().text);
+      if (i.names.empty())
+        return fail("no task of the vocabulary is " + kids.front().text + "ing", t.from);
+      i.ambiguous = i.names.size() > 1;
+      out.items.push_back(std::move(i));
+      return out;
+    }
     case PAction::item_place:
       out.items.push_back(item_of(TaskItem::Kind::place, t.from));
       out.items.back().places = places_of(kids.front());
@@ -213,6 +241,13 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       if (out.numbers.empty()) out.numbers.push_back(kids.front().count);
       out.numbers.push_back(kids.back().count);
       return out;
+    case PAction::numbers_range: {
+      const int from = kids.front().count, to = kids.back().count;
+      if (from < 0 || to <= from || to - from > 20)
+        return fail("a range of numbers that is none", t.kids.back().from);
+      for (int k = from; k <= to; ++k) out.numbers.push_back(k);
+      return out;
+    }
     case PAction::vocative:
       for (std::size_t k = 0; k < kids.size(); ++k)
         if (t.kids[k].rule >= 0) return kids[k];
@@ -306,8 +341,9 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
     }
     case PAction::item_gap:
     case PAction::item_places:
+    case PAction::item_one_place:
       out.items.push_back(item_of(TaskItem::Kind::place, t.kids.back().from));
-      out.items.back().places = rule.action == PAction::item_gap
+      out.items.back().places = rule.action != PAction::item_places
                                     ? places_of(kids.back())
                                     : rooms_of(kids.front(), kids.back());
       // A place said for a task is one where the vocabulary has a task ("the garden" of no
@@ -333,23 +369,35 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
     }
     case PAction::clause_topic: {
       Clause c;
-      c.tasks = kids.back().items;
-      for (const auto& i : c.tasks)
-        if (i.kind == TaskItem::Kind::place) return fail("a place is no topic", i.word);
+      for (std::size_t k = 0; k < kids.size(); ++k)
+        if (t.kids[k].rule >= 0) c.tasks = kids[k].items;
       c.word = t.from;
       out.clauses.push_back(std::move(c));
       return out;
     }
     case PAction::clause_who: {
+      // "Trash: me.": nothing but punctuation between the tasks and the person said without
+      // a verb ("mopping room 2 is fine by me" says no more who mops it).
+      if (has_term(t, lx, PTerm::me_end) || has_term(t, lx, PTerm::you_end))
+        for (std::size_t s : t.skipped)
+          if (!lx.punctuation[s]) return fail("a person said without a verb, apart", s);
       // An imperative has no subject: "I do all of them" is no "I" and then "do all of them".
       if (rule.imperative && follows_person(lx, t.from))
         return fail("an imperative after a subject", t.from);
       Clause c;
       c.robot = rule.robot;
       c.elliptic = rule.elliptic;
+      c.subject_me = rule.subject_me;
+      c.elided = rule.elided;
+      c.imperative = rule.imperative;
       c.word = t.from;
-      for (std::size_t k = 0; k < kids.size(); ++k)
+      for (std::size_t k = 0; k < kids.size(); ++k) {
         if (t.kids[k].rule >= 0) c.tasks = kids[k].items;
+        // "which I will mop myself", "rooms 1 and 2 I'll vacuum": the verb said for the tasks
+        else if (lx.edges[static_cast<std::size_t>(t.kids[k].edge)].term ==
+                 static_cast<int>(PTerm::task_verb))
+          c.verbs.emplace_back(t.kids[k].from, kids[k].text);
+      }
       (void)of_term;
       // A clause does not run over the end of a sentence, nor over a comma after who does
       // the tasks or after a negation ("never has been, so you ...": two clauses).
@@ -386,12 +434,17 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       if (listed)
         for (const auto& x : kids.back().items) {
           if (x.kind != TaskItem::Kind::named) continue;
+          // A phrase that could be several tasks ("the mopping") is one of the list's.
+          std::size_t listed_names = 0;
           for (const auto& n : x.names) {
             const bool in_main = std::any_of(main.begin(), main.end(), [&n](const auto& i) {
               return std::find(i.names.begin(), i.names.end(), n) != i.names.end();
             });
-            if (!in_main) return fail("an exception that is not in the list", x.word);
+            listed_names += in_main ? 1U : 0U;
+            if (!in_main && !x.ambiguous)
+              return fail("an exception that is not in the list", x.word);
           }
+          if (listed_names == 0) return fail("an exception that is not in the list", x.word);
         }
       out.clauses.back().except = kids.back().items;
       return out;

@@ -83,7 +83,11 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
     std::vector<std::string> except;  ///< its exceptions ("vacuum A, B and C, apart from A")
     bool verbal;
     std::size_t word;
+    std::optional<bool> ahead;  ///< what a clause before any task said ("It isn't me: the bins")
   };
+  // A clause that says who does the tasks just named, said before any task is ("It isn't
+  // me, ..."): it is about the tasks named next.
+  std::optional<std::pair<bool, std::size_t>> ahead;
   std::vector<Topic> topics;
   auto refuse = [&](const std::string& why, std::size_t word) {
     throw TranslationError(text, why + " (" + where(lx, word) + ")");
@@ -100,6 +104,13 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
         if (i.kind == TaskItem::Kind::named && !i.names.empty())
           if (const auto* e = vocabulary.find(i.names.front()); e != nullptr && !e->verb.empty())
             verbs_said.emplace_back(i.word, e->verb);
+  // And the verbs said for tasks named before ("mop it", "rooms 1 and 2 I'll vacuum").
+  for (const auto& c : clauses) {
+    verbs_said.insert(verbs_said.end(), c.verbs.begin(), c.verbs.end());
+    for (const auto& i : c.tasks)
+      if (i.kind == TaskItem::Kind::reference && !i.verbs.empty())
+        verbs_said.emplace_back(i.word, i.verbs.front());
+  }
   std::sort(verbs_said.begin(), verbs_said.end());
   auto verb_near = [&verbs_said](std::size_t word) {
     std::string before, after;
@@ -120,14 +131,24 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
     };
     for (const auto& i : items) {
       switch (i.kind) {
-        case TaskItem::Kind::named:
-          if (i.ambiguous && !i.quantified) {
+        case TaskItem::Kind::named: {
+          // An exception's phrase that could be several tasks is the one of the list it
+          // excepts from ("vacuum rooms 3 and 4 and mop room 3, except the mopping").
+          std::vector<std::string> names = i.names;
+          if (in_except && i.ambiguous) {
+            std::vector<std::string> listed;
+            for (const auto& n : names)
+              if (std::find(main.begin(), main.end(), n) != main.end()) listed.push_back(n);
+            if (!listed.empty()) names = listed;
+          }
+          if (i.ambiguous && !i.quantified && names.size() > 1) {
             std::string list;
-            for (const auto& n : i.names) list += (list.empty() ? "" : ", ") + n;
+            for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
             refuse("this could be any of " + list + ": say which", i.word);
           }
-          for (const auto& n : i.names) push(n);
+          for (const auto& n : names) push(n);
           break;
+        }
         case TaskItem::Kind::reference: {
           if (last_group.empty() && flat.empty()) {
             // "it's been a long day": a topic's "it" with nothing before says nothing.
@@ -226,6 +247,11 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
       continue;
     }
     std::vector<std::string> main, except;
+    std::optional<bool> told;  // what a clause before any task said of these tasks
+    if (ahead && !c.elliptic) {
+      told = ahead->first;
+      ahead.reset();
+    }
     in_topic = !c.robot;
     if (c.elliptic && c.robot && !c.relative && topic_before && !topics.back().verbal &&
         !topics.back().except.empty()) {
@@ -236,8 +262,11 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
       main.insert(main.end(), except.begin(), except.end());
       topics.pop_back();
     } else if (c.elliptic) {
-      // "I am exhausted" before any task is named says nothing of a task.
-      if (last_group.empty()) continue;
+      // "I am exhausted" before any task is named says nothing of a task yet.
+      if (last_group.empty()) {
+        if (c.robot) ahead = std::make_pair(*c.robot, c.word);
+        continue;
+      }
       main = last_group;
     } else {
       main = names_of(c.tasks, false, {});
@@ -250,7 +279,7 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
     if (!c.robot) {
       bool verbal = !c.tasks.empty();
       for (const auto& i : c.tasks) verbal = verbal && i.verbal;
-      topics.push_back({kept, except, verbal, c.word});
+      topics.push_back({kept, except, verbal, c.word, told});
     } else {
       // "neither of those is for you": the clause turned round.
       const bool turned =
@@ -291,8 +320,9 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
       const bool decided = std::any_of(verdicts.begin(), verdicts.end(),
                                        [&n](const auto& v) { return v.first == n; });
       if (decided) continue;
-      if (!topic.verbal) refuse("nothing says who does " + n, topic.word);
-      assign(n, robot, topic.word);  // a bare imperative: "mop room 2"
+      if (!topic.verbal && !topic.ahead) refuse("nothing says who does " + n, topic.word);
+      // a bare imperative ("mop room 2"), or what was said before it ("It isn't me: the bins")
+      assign(n, topic.verbal || !topic.ahead ? robot : robot == *topic.ahead, topic.word);
     }
   };
   for (const auto& topic : topics) settle(topic, topic.names, true);
@@ -323,6 +353,9 @@ inline std::optional<std::string> unread(const ParseTree& tree, const PLexed& lx
     if (lx.place[s] && s + 1 < lx.words.size() &&
         (lx.words[s + 1].text == "and" || lx.words[s + 1].text == ","))
       return "a place where a task is expected (" + where(lx, s) + ")";
+  // A number left unread could be a room of a task ("mop rooms 1 through 3"): refuse.
+  for (std::size_t s : skips)
+    if (lx.number[s]) return "a number no construction reads here (" + where(lx, s) + ")";
   // A negation left unread could turn a clause round ("I want neither"): refuse.
   for (std::size_t s : skips)
     if (lx.skip[s] >= pskip_negation)

@@ -75,6 +75,7 @@ enum class PAction : std::uint8_t {
   places_more,       ///< places -> places (and|,) place
   places_rooms,      ///< places -> place_plural numbers ("rooms 1 and 2")
   numbers_more,      ///< numbers -> numbers (and|,) number
+  numbers_range,     ///< numbers -> number through number
   verbs_two,         ///< verbs -> task_verb and task_verb
   clause_topic,      ///< clause -> tasks (no verdict: the clauses after say)
   clause_who,        ///< clause -> one of the patterns of who does the tasks
@@ -87,7 +88,10 @@ enum class PAction : std::uint8_t {
   clause_likewise,   ///< clause -> likewise places ("likewise room 2": the clause before, there)
   item_gap,          ///< item -> do places (the verb of a task said beside: "you do room 3")
   item_places,       ///< item -> place_plural numbers (the same: "rooms 1 and 3 are mine")
+  item_one_place,    ///< item -> place (the same: "room 1 is for you", "room 4, you mop it")
   clause_split,      ///< clause -> split task_verb ("let's split the mopping": a topic)
+  excepted_verb,     ///< excepted -> task_verb ("except the mopping": the tasks of the verb
+                     ///< in the list excepted from)
 };
 
 /// One rule of the preference grammar.
@@ -100,6 +104,9 @@ struct PreferenceRule {
   bool robot = false;       ///< clause_who: the robots do the tasks
   bool elliptic = false;    ///< clause_who: the tasks are the ones just named
   bool imperative = false;  ///< clause_who: said without a subject ("take care of T")
+  bool subject_me = false;  ///< clause_who: the person is its subject ("I'll do T")
+  bool elided = false;      ///< clause_who: its subject, the person, is the clause's before
+                            ///< ("I'll leave A to you and do B myself")
 };
 
 namespace preference_detail {
@@ -114,6 +121,8 @@ inline std::optional<int> pattern_symbol(std::string_view w) {
       {"T", static_cast<int>(PNt::tasks)},
       {"me", static_cast<int>(PTerm::me)},
       {"you", static_cast<int>(PTerm::you)},
+      {"me_end", static_cast<int>(PTerm::me_end)},
+      {"you_end", static_cast<int>(PTerm::you_end)},
       {"nobody", static_cast<int>(PTerm::nobody)},
       {"mine", static_cast<int>(PTerm::mine)},
       {"yours", static_cast<int>(PTerm::yours)},
@@ -170,7 +179,12 @@ inline constexpr Pattern patterns[] = {
     {"claim: I do not mind doing T", "me neg dislike do? T", false},
     {"claim: I do not need help with T", "me? neg help_with T", false},
     {"claim: T is mine", "T be? mine", false},
-    {"claim: T, I do", "T me do?", false},
+    {"claim: T, I do", "T me do", false},
+    {"claim: T: me", "T me_end", false},
+    {"claim: it is me who does T", "it be me do? T", false},
+    {"refuse: it is not me who does T", "it be neg me do? T", true},
+    {"hand over: it is you who do T", "it be you do? T", true},
+    {"keep off: it is not you who do T", "it be neg you do? T", false},
     {"claim: leave T to me", "you? leave T? to_me", false},
     {"claim: leave T to me", "you? leave T for_me", false},
     {"claim: let me do T", "request? let_me do? T", false},
@@ -196,12 +210,15 @@ inline constexpr Pattern patterns[] = {
     {"keep off: I refuse to let you do T", "me dislike let_you do? T", false},
     {"keep off: I do not want you to do T", "me neg like you do? T", false},
     {"keep off: do not let you do T", "request? neg let_you do? T", false},
+    {"keep off: I will not let you near T", "me neg let_you touch T", false},
+    {"keep off: do not let you near T", "request? neg let_you touch T", false},
     // The person hands them over or asks.
     {"hand over: you do T", "you request? do? T for_me?", true},
     {"hand over: please do T", "request you? do? T for_me?", true},
     {"hand over: do T (an imperative)", "do T for_me?", true, 0.5, true},
     {"hand over: T is yours", "T be? yours", true},
     {"hand over: T, you do", "T you request? do", true},
+    {"hand over: T: you", "T you_end", true},
     {"hand over: I would like you to do T", "me like you do? T", true},
     {"hand over: I leave T to you", "me? leave T to_you", true},
     {"hand over: I leave to you T", "me? leave to_you T", true},
@@ -313,6 +330,7 @@ inline std::vector<PreferenceRule> build_rules() {
       PAction::item_compound);
   add("excepted: tasks", PNt::excepted, {nt(PNt::tasks)}, 0, PAction::pass);
   add("excepted: a place", PNt::excepted, {nt(PNt::places)}, 0.2, PAction::item_place);
+  add("excepted: the <verb>ing", PNt::excepted, {t(PTerm::task_verb)}, 0.2, PAction::excepted_verb);
   add("places: one", PNt::places, {t(PTerm::place)}, 0, PAction::pass);
   add("places: and", PNt::places, {nt(PNt::places), t(PTerm::and_), t(PTerm::place)}, 0,
       PAction::places_more);
@@ -323,12 +341,18 @@ inline std::vector<PreferenceRule> build_rules() {
   add("numbers: one", PNt::numbers, {t(PTerm::number)}, 0, PAction::pass);
   add("numbers: and", PNt::numbers, {nt(PNt::numbers), t(PTerm::and_), t(PTerm::number)}, 0,
       PAction::numbers_more);
+  add("numbers: 1 through 3", PNt::numbers, {t(PTerm::number), t(PTerm::through), t(PTerm::number)},
+      0, PAction::numbers_range);
   add("numbers: ,", PNt::numbers, {nt(PNt::numbers), t(PTerm::comma), t(PTerm::number)}, 0,
       PAction::numbers_more);
   add("verbs: <verb> and <verb>", PNt::verbs,
       {t(PTerm::task_verb), t(PTerm::and_), t(PTerm::task_verb)}, 0, PAction::verbs_two);
   // Clauses.
   add("topic: tasks named", PNt::clause, {nt(PNt::tasks)}, 0.6, PAction::clause_topic);
+  // A bare imperative with the favour said ("mop room 3 for me"): who does it is settled as
+  // for any bare imperative (preference_reader.hpp's resolve).
+  add("topic: tasks for me", PNt::clause, {nt(PNt::tasks), t(PTerm::for_me)}, 0.6,
+      PAction::clause_topic);
   add("topic: of tasks", PNt::clause, {t(PTerm::of), nt(PNt::tasks)}, 0.5, PAction::clause_topic);
   add("topic: there are tasks", PNt::clause, {t(PTerm::there_is), nt(PNt::tasks)}, 0.5,
       PAction::clause_topic);
@@ -349,6 +373,8 @@ inline std::vector<PreferenceRule> build_rules() {
       PAction::item_gap);
   add("item: rooms <numbers> (the verb of a task said beside)", PNt::item,
       {t(PTerm::place_plural), nt(PNt::numbers)}, 0.4, PAction::item_places);
+  add("item: <place> (the verb of a task said beside)", PNt::item, {t(PTerm::task_place)}, 0.5,
+      PAction::item_one_place);
   for (const auto& p : patterns) {
     // Expand the optional words: every subset of them.
     std::vector<std::pair<int, bool>> words;  // symbol, optional
@@ -384,7 +410,19 @@ inline std::vector<PreferenceRule> build_rules() {
       r.elliptic = !has_tasks;
       if (r.elliptic && !says_who(rhs)) continue;
       r.rhs = rhs;
+      r.subject_me = rhs.front() == t(PTerm::me);
       out.push_back(r);
+      // The subject said once for two clauses ("I'll leave A to you and [I'll] do B myself"):
+      // the clause without it, read only after "and" and a clause of the person
+      // (preference_meaning.hpp).
+      if (has_tasks && r.subject_me && !words.front().second && rhs.size() > 2) {
+        PreferenceRule d = r;
+        d.name = std::string(p.name) + " (its subject said before)";
+        d.rhs.erase(d.rhs.begin());
+        d.weight = r.weight + 0.3;
+        d.elided = true;
+        out.push_back(std::move(d));
+      }
       // The elliptic reading: the tasks are the ones just named ("please don't", "u dont").
       if (has_tasks) {
         std::vector<int> short_rhs;
@@ -400,7 +438,9 @@ inline std::vector<PreferenceRule> build_rules() {
         e.rhs = rhs;
         std::replace(e.rhs.begin(), e.rhs.end(), nt(PNt::tasks), t(PTerm::task_verb));
         out.push_back(e);
-        if (!says_who(short_rhs)) continue;
+        // (A bare "does" is no imperative of the tasks just named.)
+        if (!says_who(short_rhs) || (r.imperative && short_rhs == std::vector<int>{t(PTerm::do_)}))
+          continue;
         e.rhs = std::move(short_rhs);
         e.weight = 1.2;
         out.push_back(std::move(e));
