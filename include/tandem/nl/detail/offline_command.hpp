@@ -36,12 +36,14 @@
 ///   3 times", "in this order:", "never the other way round", "..., never go to b otherwise").
 /// The benchmark `bench_translate --confusion` shows what wrong answers mean by pattern.
 ///
-/// Where each part is: the constructions and formula builders in `offline_construction.hpp`,
-/// the passes before statements are read ("once", "never stop", the split) in
-/// `offline_statements.hpp`, a statement's queries in `offline_statement.hpp`, its readers in
-/// `offline_read_reaction.hpp` (conditions, reactions, waits) and `offline_read_visit.hpp`
-/// (counts, avoidance, sequences), composition in `offline_compose.hpp`; this header grounds
-/// the words, reads each statement and composes the command.
+/// Where each part is: the words and the names of the vocabulary found, and a word in a place
+/// slot that names nothing, in `offline_text.hpp`; the constructions and formula builders in
+/// `offline_construction.hpp`; the passes before statements are read ("once", "never stop",
+/// "in any order", the split) in `offline_statements.hpp`; a statement's queries in
+/// `offline_statement.hpp`, its readers in `offline_read_reaction.hpp` (conditions, reactions,
+/// waits) and `offline_read_visit.hpp` (counts, avoidance, sequences); composition in
+/// `offline_compose.hpp`. This header reads each statement, qualifies the statements that
+/// name no place by the places named in the others, and composes the command.
 
 #include <algorithm>
 #include <cstddef>
@@ -93,131 +95,6 @@ inline std::vector<Construction> read_statement(const std::vector<Item>& items) 
   return {c};
 }
 
-/// Finds a word in a place slot that is not a name of the vocabulary ("go to the garage").
-/// With an empty vocabulary, such words become propositions instead (joined by '_').
-inline void ground_slots(std::vector<Item>& items, const std::vector<std::string>& vocabulary,
-                         std::string_view text) {
-  for (std::size_t k = 0; k < items.size(); ++k) {
-    // A run of unknown words (with a vocabulary) or of unknown words and place nouns (without
-    // one: "the server room" is the proposition server_room).
-    if (items[k].sym != Sym::word && !(vocabulary.empty() && items[k].sym == Sym::place_noun))
-      continue;
-    std::optional<Sym> prev;
-    bool after_article = false;
-    for (std::size_t j = k; j-- > 0;) {
-      const Sym s = items[j].sym;
-      if (s == Sym::article || s == Sym::place_noun) {
-        after_article = true;
-        continue;
-      }
-      prev = s;
-      break;
-    }
-    std::size_t end = k;
-    while (end < items.size() && (items[end].sym == Sym::word || items[end].sym == Sym::place_noun))
-      ++end;
-    const std::optional<Sym> next =
-        end < items.size() ? std::optional<Sym>(items[end].sym) : std::nullopt;
-    const bool verb_slot =
-        prev && (*prev == Sym::prep || *prev == Sym::visit || *prev == Sym::revisit ||
-                 *prev == Sym::avoid || *prev == Sym::stay || *prev == Sym::leave);
-    // After a connective, a bare unknown word is more likely a verb ("and return"): with a
-    // vocabulary it is a name only after an article ("and the garage").
-    const bool list_slot =
-        prev && (vocabulary.empty() || after_article) &&
-        (*prev == Sym::then || *prev == Sym::and_ || *prev == Sym::comma || *prev == Sym::until ||
-         *prev == Sym::before || *prev == Sym::after || *prev == Sym::or_);
-    const bool next_is_boundary =
-        !next || *next == Sym::stop || *next == Sym::comma || *next == Sym::and_ ||
-        *next == Sym::or_ || *next == Sym::then || *next == Sym::but_ || *next == Sym::until ||
-        *next == Sym::before || *next == Sym::after || *next == Sym::number ||
-        *next == Sym::times || *next == Sym::at_least || *next == Sym::at_most ||
-        *next == Sym::exactly || *next == Sym::repeat || *next == Sym::immediately;
-    // Only the last word of a noun phrase is a name: "go to the garage", "then the garage."
-    // Adverbs (-ly) and participles (-ed, -ing) are never names.
-    const std::string& last = items[end - 1].text;
-    auto ends_with = [&last](std::string_view suf) {
-      return last.size() > suf.size() + 2 &&
-             last.compare(last.size() - suf.size(), suf.size(), suf) == 0;
-    };
-    if (ends_with("ly") || ends_with("ed") || ends_with("ing")) continue;
-    if (!((verb_slot || list_slot) && next_is_boundary)) continue;
-    if (!vocabulary.empty()) {
-      std::string words;
-      for (std::size_t j = k; j < end; ++j) words += (j > k ? " " : "") + items[j].text;
-      throw TranslationError(std::string(text), "\"" + words + "\" (column " +
-                                                    std::to_string(items[k].column) +
-                                                    ") is not a name of the vocabulary (" +
-                                                    vocabulary_list(vocabulary) + ")");
-    }
-    std::string name;
-    for (std::size_t j = k; j < end; ++j) name += (j > k ? "_" : "") + items[j].text;
-    items[k].sym = Sym::prop;
-    items[k].prop = name;
-    items.erase(items.begin() + static_cast<std::ptrdiff_t>(k + 1),
-                items.begin() + static_cast<std::ptrdiff_t>(end));
-  }
-}
-
-/// Reads an order noun ("order", "sequence") that is negated or left free ("in any given
-/// order", "regardless of the order", "the order is up to you") as no order at all.
-inline void resolve_free_order(std::vector<Item>& items) {
-  auto is_free_word = [](const std::string& t) {
-    return t == "any" || t == "no" || t == "whatever" || t == "whichever" || t == "random" ||
-           t == "regardless" || t == "irrespective" || t == "matter" || t == "free" ||
-           t == "arbitrary" || t == "disregarding" || t == "ignoring" || t == "without" ||
-           t == "unimportant" || t == "irrelevant" || t == "choice" || t == "choosing" ||
-           t == "flexible" || t == "up" || t == "prefer" || t == "like" || t == "want" ||
-           t == "wish" || t == "important" || t == "matters" || t == "either" || t == "not" ||
-           t == "doesn't" || t == "unordered" || t == "up to you" || t == "is up to you";
-  };
-  for (std::size_t k = 0; k < items.size(); ++k) {
-    if (items[k].sym != Sym::in_order) continue;
-    const std::string& t = items[k].text;
-    auto ends = [&t](std::string_view w) {
-      return t.size() >= w.size() && t.compare(t.size() - w.size(), w.size(), w) == 0;
-    };
-    const bool article = t.rfind("the ", 0) == 0 || t.rfind("this ", 0) == 0 ||
-                         t.rfind("that ", 0) == 0 || t.find(' ') == std::string::npos;
-    const bool noun = (article && (ends("order") || ends("sequence"))) || t == "succession" ||
-                      t == "sequential" || t == "ordered" || t == "sequential order";
-    if (!noun) continue;
-    // "the order matters", "order is important": words of weight that free the order only
-    // with a negation ("does not matter", "is not important").
-    auto weighty = [](const std::string& w) {
-      return w.find("matter") != std::string::npos || w.find("important") != std::string::npos;
-    };
-    auto negative = [](const std::string& w) {
-      return w == "not" || w == "no" || w.rfind("not ", 0) == 0 ||
-             w.find(" not ") != std::string::npos || w.rfind("no ", 0) == 0 ||
-             w.find("unimportant") != std::string::npos;
-    };
-    bool free = false;
-    bool weighed = false, negation = false;
-    for (std::size_t j = k >= 4 ? k - 4 : 0; j < k && !free; ++j) {
-      if (items[j].sym == Sym::prop || items[j].sym == Sym::stop) free = false;
-      negation = negation || items[j].sym == Sym::neg || negative(items[j].text);
-      if (weighty(items[j].text)) {
-        weighed = true;
-        continue;
-      }
-      free = items[j].sym != Sym::prop && is_free_word(items[j].text) && items[j].text != "not";
-    }
-    for (std::size_t j = k + 1; j < items.size() && j <= k + 4 && !free; ++j) {
-      if (items[j].sym == Sym::prop || items[j].sym == Sym::stop || items[j].sym == Sym::comma)
-        break;
-      negation = negation || items[j].sym == Sym::neg || negative(items[j].text);
-      if (weighty(items[j].text)) {
-        weighed = true;
-        continue;
-      }
-      free = is_free_word(items[j].text) || items[j].sym == Sym::neg;
-    }
-    if (weighed && negation) free = true;
-    if (free) items[k].sym = Sym::filler;
-  }
-}
-
 /// A place the text leaves implicit ("stay there", "..., but not more than 3 times"), read
 /// as if named at `column`.
 inline Item place_item(const std::string& name, std::size_t column) {
@@ -229,7 +106,6 @@ inline Item place_item(const std::string& name, std::size_t column) {
   return it;
 }
 
-/// Translates a command (see the file comment).
 /// In a household vocabulary (one with tasks or objects), a command that keeps out of a place
 /// "on the way" or returns to a place ("..., then come back to room 1") is the grammar's
 /// (nl/grammar/reader.hpp): its reading, or its refusal. This reader reads "on the way" as
@@ -253,6 +129,7 @@ inline std::optional<ltl::Formula> household_route(std::string_view text,
   return grammar::read_command(text, cached).best.formula;
 }
 
+/// Translates a command (see the file comment).
 inline ltl::Formula translate_command(std::string_view text,
                                       const std::vector<std::string>& vocabulary) {
   if (auto routed = household_route(text, vocabulary)) return *routed;

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// \file The offline command grammar's passes over a command's items before they are read:
-/// "once" and "never stop" resolved, and the command split into statements.
+/// "once", "never stop" and free order nouns ("in any order") resolved, and the command
+/// split into statements.
 
 #include <algorithm>
 #include <cstddef>
@@ -377,6 +378,65 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
   }
   flush();
   return out;
+}
+
+/// Reads an order noun ("order", "sequence") that is negated or left free ("in any given
+/// order", "regardless of the order", "the order is up to you") as no order at all.
+inline void resolve_free_order(std::vector<Item>& items) {
+  auto is_free_word = [](const std::string& t) {
+    return t == "any" || t == "no" || t == "whatever" || t == "whichever" || t == "random" ||
+           t == "regardless" || t == "irrespective" || t == "matter" || t == "free" ||
+           t == "arbitrary" || t == "disregarding" || t == "ignoring" || t == "without" ||
+           t == "unimportant" || t == "irrelevant" || t == "choice" || t == "choosing" ||
+           t == "flexible" || t == "up" || t == "prefer" || t == "like" || t == "want" ||
+           t == "wish" || t == "important" || t == "matters" || t == "either" || t == "not" ||
+           t == "doesn't" || t == "unordered" || t == "up to you" || t == "is up to you";
+  };
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    if (items[k].sym != Sym::in_order) continue;
+    const std::string& t = items[k].text;
+    auto ends = [&t](std::string_view w) {
+      return t.size() >= w.size() && t.compare(t.size() - w.size(), w.size(), w) == 0;
+    };
+    const bool article = t.rfind("the ", 0) == 0 || t.rfind("this ", 0) == 0 ||
+                         t.rfind("that ", 0) == 0 || t.find(' ') == std::string::npos;
+    const bool noun = (article && (ends("order") || ends("sequence"))) || t == "succession" ||
+                      t == "sequential" || t == "ordered" || t == "sequential order";
+    if (!noun) continue;
+    // "the order matters", "order is important": words of weight that free the order only
+    // with a negation ("does not matter", "is not important").
+    auto weighty = [](const std::string& w) {
+      return w.find("matter") != std::string::npos || w.find("important") != std::string::npos;
+    };
+    auto negative = [](const std::string& w) {
+      return w == "not" || w == "no" || w.rfind("not ", 0) == 0 ||
+             w.find(" not ") != std::string::npos || w.rfind("no ", 0) == 0 ||
+             w.find("unimportant") != std::string::npos;
+    };
+    bool free = false;
+    bool weighed = false, negation = false;
+    for (std::size_t j = k >= 4 ? k - 4 : 0; j < k && !free; ++j) {
+      if (items[j].sym == Sym::prop || items[j].sym == Sym::stop) free = false;
+      negation = negation || items[j].sym == Sym::neg || negative(items[j].text);
+      if (weighty(items[j].text)) {
+        weighed = true;
+        continue;
+      }
+      free = items[j].sym != Sym::prop && is_free_word(items[j].text) && items[j].text != "not";
+    }
+    for (std::size_t j = k + 1; j < items.size() && j <= k + 4 && !free; ++j) {
+      if (items[j].sym == Sym::prop || items[j].sym == Sym::stop || items[j].sym == Sym::comma)
+        break;
+      negation = negation || items[j].sym == Sym::neg || negative(items[j].text);
+      if (weighty(items[j].text)) {
+        weighed = true;
+        continue;
+      }
+      free = is_free_word(items[j].text) || items[j].sym == Sym::neg;
+    }
+    if (weighed && negation) free = true;
+    if (free) items[k].sym = Sym::filler;
+  }
 }
 
 }  // namespace tandem::nl::detail

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// \file The offline translator's front end: normalising, tokenising, grounding names.
+/// \file The offline translator's front end: normalising, tokenising, grounding names (and
+/// refusing a word in a place slot that names nothing).
 ///
 /// Text is lower-cased, contractions are expanded ("don't" -> "do not", "I'll" -> "i will"),
 /// punctuation becomes separate tokens, and letters and digits are split apart ("room1" ->
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstddef>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -421,6 +423,72 @@ inline std::string vocabulary_list(const std::vector<std::string>& vocabulary) {
     s += (i ? ", " : "") + vocabulary[i];
   if (vocabulary.size() > 12) s += ", ...";
   return s;
+}
+
+/// Finds a word in a place slot that is not a name of the vocabulary ("go to the garage").
+/// With an empty vocabulary, such words become propositions instead (joined by '_').
+inline void ground_slots(std::vector<Item>& items, const std::vector<std::string>& vocabulary,
+                         std::string_view text) {
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    // A run of unknown words (with a vocabulary) or of unknown words and place nouns (without
+    // one: "the server room" is the proposition server_room).
+    if (items[k].sym != Sym::word && !(vocabulary.empty() && items[k].sym == Sym::place_noun))
+      continue;
+    std::optional<Sym> prev;
+    bool after_article = false;
+    for (std::size_t j = k; j-- > 0;) {
+      const Sym s = items[j].sym;
+      if (s == Sym::article || s == Sym::place_noun) {
+        after_article = true;
+        continue;
+      }
+      prev = s;
+      break;
+    }
+    std::size_t end = k;
+    while (end < items.size() && (items[end].sym == Sym::word || items[end].sym == Sym::place_noun))
+      ++end;
+    const std::optional<Sym> next =
+        end < items.size() ? std::optional<Sym>(items[end].sym) : std::nullopt;
+    const bool verb_slot =
+        prev && (*prev == Sym::prep || *prev == Sym::visit || *prev == Sym::revisit ||
+                 *prev == Sym::avoid || *prev == Sym::stay || *prev == Sym::leave);
+    // After a connective, a bare unknown word is more likely a verb ("and return"): with a
+    // vocabulary it is a name only after an article ("and the garage").
+    const bool list_slot =
+        prev && (vocabulary.empty() || after_article) &&
+        (*prev == Sym::then || *prev == Sym::and_ || *prev == Sym::comma || *prev == Sym::until ||
+         *prev == Sym::before || *prev == Sym::after || *prev == Sym::or_);
+    const bool next_is_boundary =
+        !next || *next == Sym::stop || *next == Sym::comma || *next == Sym::and_ ||
+        *next == Sym::or_ || *next == Sym::then || *next == Sym::but_ || *next == Sym::until ||
+        *next == Sym::before || *next == Sym::after || *next == Sym::number ||
+        *next == Sym::times || *next == Sym::at_least || *next == Sym::at_most ||
+        *next == Sym::exactly || *next == Sym::repeat || *next == Sym::immediately;
+    // Only the last word of a noun phrase is a name: "go to the garage", "then the garage."
+    // Adverbs (-ly) and participles (-ed, -ing) are never names.
+    const std::string& last = items[end - 1].text;
+    auto ends_with = [&last](std::string_view suf) {
+      return last.size() > suf.size() + 2 &&
+             last.compare(last.size() - suf.size(), suf.size(), suf) == 0;
+    };
+    if (ends_with("ly") || ends_with("ed") || ends_with("ing")) continue;
+    if (!((verb_slot || list_slot) && next_is_boundary)) continue;
+    if (!vocabulary.empty()) {
+      std::string words;
+      for (std::size_t j = k; j < end; ++j) words += (j > k ? " " : "") + items[j].text;
+      throw TranslationError(std::string(text), "\"" + words + "\" (column " +
+                                                    std::to_string(items[k].column) +
+                                                    ") is not a name of the vocabulary (" +
+                                                    vocabulary_list(vocabulary) + ")");
+    }
+    std::string name;
+    for (std::size_t j = k; j < end; ++j) name += (j > k ? "_" : "") + items[j].text;
+    items[k].sym = Sym::prop;
+    items[k].prop = name;
+    items.erase(items.begin() + static_cast<std::ptrdiff_t>(k + 1),
+                items.begin() + static_cast<std::ptrdiff_t>(end));
+  }
 }
 
 }  // namespace tandem::nl::detail
