@@ -43,7 +43,46 @@ inline void add_motion_words(Lexicon& l) {
       "stay far from|stay far away from|keep far from|be kept away from|not allowed in|"
       "keep clear|give a wide berth to|shy away from",
       S::avoid);
-  l.many("not|no|nor|without|none", S::neg);
+  l.many("not|no|nor|without|none|neither", S::neg);
+  // "do not finish without going to a": a visit.
+  l.many(
+      "not finish without|not end without|not stop without|not be done without|"
+      "never finish without|never end without",
+      S::visit);
+  // "keep being at a until b": a stay, not a repetition.
+  l.many(
+      "keep being at|keep being in|keep being there|keep occupying|keep staying at|"
+      "keep staying in|keep standing at|keep holding|continue being at|keep on being at",
+      S::stay);
+  // "do not care how", "whichever comes first is fine": no order.
+  l.many(
+      "not care|whichever comes first|whichever first|whichever is first|"
+      "whichever you reach first|not necessarily in that order|not necessarily in this order|"
+      "not necessarily in order|not necessarily in the given order|without break|"
+      "without interruption|without pause|without a pause",
+      S::filler);
+  // "b never occurs other than right after a": an exception (read_reaction).
+  l.many("except|except for|apart from|save for|other than", S::filler);
+  // "the same goes for c": the statement before, said of other places.
+  l.many(
+      "the same goes for|same goes for|the same for|same for|the same applies to|"
+      "same applies to|the same holds for|same holds for|likewise for|do the same for|"
+      "do the same with|the same with|same with|same thing for|the same is true for|"
+      "ditto for|and likewise|likewise",
+      S::filler);
+  // "you do not have to go to a, but if you do": no obligation ("not optional" is one).
+  l.many(
+      "not have to|not need to|not required to|not obliged to|not obligated to|"
+      "no need to|not necessary to|not forced to|optional|free to|are free to|is free to|"
+      "welcome to|as often as you like|as often as you want|as many times as you like",
+      S::modal);
+  l.many("not optional|is not optional", S::modal);
+  // "on the way", "on your way to b": with a prohibition, until the place is reached (see
+  // resolve_on_the_way); else a new conjunct.
+  l.many(
+      "on your way|on its way|on the way there|on your way there|en route|on the way to|"
+      "on your way to|on its way to|en route to|along the way to|on the road to",
+      S::but_);
   l.many(
       "never|at no time|at no point|under no circumstances|not ever|in no case|not once|"
       "no matter what|never ever|not at any time|at no moment|on no account",

@@ -3,6 +3,9 @@
 /// \file The command lexicon's words of order and constraint: "before", "only after",
 /// "never the other way round", "in the given sequence", "each in its turn", ...
 
+#include <string>
+#include <utility>
+
 #include <tandem/nl/detail/lexicon_symbols.hpp>
 
 namespace tandem::nl::detail {
@@ -20,7 +23,7 @@ inline void add_order_words(Lexicon& l) {
       "in between|between|per|the run|the trip|the journey|journey|route|the route|path|"
       "the path|the mission|episode|the remainder of|remainder|the rest of|current moment|"
       "the current moment|comes|goes|day|the day|the whole time|the entire time|"
-      "the whole way|the entire way|en route|the current step|in total|in all|altogether|"
+      "the whole way|the entire way|the current step|in total|in all|altogether|"
       "all together|overall|total",
       S::filler);
   l.many("under any circumstances|under any circumstance|in any case|whatsoever|at all", S::filler);
@@ -53,6 +56,53 @@ inline void add_order_words(Lexicon& l) {
   // "you cannot go to b without first going to a": not b until a.
   l.many("no sooner than|no earlier than|not sooner than|never sooner than|never earlier than",
          {S::neg, S::before});
+  // "visit a, b, c in order, never earlier", "no visiting ahead": a negated release with no
+  // place (as "early"); "earlier then" is "earlier than" misspelt.
+  l.many("never earlier|not earlier|none earlier|not go ahead|never go ahead",
+         {S::never, S::before});
+  l.many(
+      "earlier then|sooner then|visiting ahead|going ahead|get ahead|getting ahead|"
+      "run ahead|running ahead|move ahead|moving ahead|rush ahead",
+      S::before);
+  // "keep the order": an order kept, no repetition.
+  l.many(
+      "keep the order|keep this order|keep that order|keep to the order|keep the sequence|"
+      "keeping the order|keep the given order|keep order|keep the same order",
+      S::in_order);
+  // "before you are done", "by the end": the end of the run, no place to be before.
+  l.many(
+      "before you are done|before you are finished|before you finish|before finishing|"
+      "before the task is over|before the task ends|before the run is over|before the run ends|"
+      "before the end|by the end|before it is over|before the mission is over|"
+      "before the mission ends|before the end of the run|by the end of the run|"
+      "before you wrap up|before you stop|before stopping|by the time you are done|"
+      "by the time you finish",
+      S::filler);
+  // "wait until you reach b", "up to the point where you are at b": a release.
+  l.many(
+      "up to the point where|up to the point when|up to the point|up to the moment|"
+      "up to the moment when|up to the time|up to the time when|until the moment|"
+      "until the point|until the time",
+      S::until);
+  // "at the step before", "if you just came from a": the step before.
+  l.many(
+      "the step before|the previous step|the step just before|one step before|"
+      "the preceding step|the prior step|just came from|have just been at|were just at",
+      S::immediately);
+  // Ordinal visits: "never visit c for the third time" (at most 2).
+  for (const auto& [ordinal, n] :
+       {std::pair<const char*, int>{"second", 2}, {"third", 3}, {"fourth", 4}, {"fifth", 5}}) {
+    const std::string o(ordinal);
+    l.many("for the " + o + " time|for a " + o + " time|a " + o + " time|the " + o + " time",
+           {S::number, S::times}, n);
+  }
+  // "one visit each", "a single visit per place": one visit.
+  l.many(
+      "one visit|one single visit|a single visit|single visit|one stop|"
+      "one visit only|one single stop",
+      {S::number, S::times}, 1);
+  l.many("just one visit|only one visit|only one stop|just one stop|only a single visit",
+         {S::only, S::number, S::times}, 1);
   l.many("without first|without having first|without previously|without having previously",
          {S::until});
   l.many(
@@ -69,7 +119,8 @@ inline void add_order_words(Lexicon& l) {
       "return|returning|go back to|going back to|went back to|come back to|coming back to|"
       "came back to|get back to|head back to|heading back to|go back|going back|come back|"
       "coming back|visit again|visiting again|be back at|go back into|double back to|"
-      "retrace your steps to|backtrack to|backtracking to",
+      "retrace your steps to|backtrack to|backtracking to|backtracking|backtrack|doubling back|"
+      "double back|returns",
       S::revisit);
   l.many(
       "them|ones|the latter|the former|latter|former|each other|one another|itself|"

@@ -129,9 +129,9 @@ struct Lexicon {
     by_first_word[e.words.front()].push_back(std::move(e));
   }
   /// Adds each phrase of `phrases` ('|'-separated: "go to|head to|reach"), standing for
-  /// `syms`, in order.
-  void many(std::string_view phrases, std::initializer_list<Sym> syms) {
-    for_each_phrase(phrases, [&](std::string_view p) { add(p, syms); });
+  /// `syms` (and `value`), in order.
+  void many(std::string_view phrases, std::initializer_list<Sym> syms, int value = 0) {
+    for_each_phrase(phrases, [&](std::string_view p) { add(p, syms, value); });
   }
   /// Adds each phrase of `phrases` ('|'-separated), standing for `s`.
   void many(std::string_view phrases, Sym s) {

@@ -146,6 +146,8 @@ inline ltl::Formula translate_command(std::string_view text,
   resolve_never_stop(items);
   resolve_free_order(items);
   resolve_once(items);
+  resolve_on_the_way(items);
+  resolve_pronoun_clauses(items);
   ground_slots(items, vocabulary, text);
   std::vector<Construction> all;
   auto stmts = split_statements(items);
@@ -158,6 +160,7 @@ inline ltl::Formula translate_command(std::string_view text,
   std::string last_prop;     // of the statements read so far
   std::vector<std::string> only_as_response;  // "never go to b otherwise"
   bool patrol_all = false;                    // "..., and repeat forever"
+  std::vector<Construction> optional_visits;  // "you may go to a": no obligation
   bool order_visits = false;                  // "in this order:" with no place
   std::size_t stmt_index = 0;
   // Marks the constructions read since the last call with the statement they came from.
@@ -178,7 +181,8 @@ inline ltl::Formula translate_command(std::string_view text,
     const bool negated = has(Sym::neg) || has(Sym::never) || has(Sym::avoid);
     // "do not go to b until then", "..., not before that": the release is the place of the
     // statement before.
-    if (negated && !last_prop.empty() && !props.empty())
+    if (negated && !last_prop.empty() && !props.empty() &&
+        std::find(props.begin(), props.end(), last_prop) == props.end())
       for (std::size_t k = 0; k < stmt.size(); ++k) {
         if (stmt[k].sym != Sym::until && stmt[k].sym != Sym::before) continue;
         std::size_t j = k + 1;
@@ -255,12 +259,13 @@ inline ltl::Formula translate_command(std::string_view text,
       while (end > 0 && (is_light(stmt[end - 1].sym) || stmt[end - 1].sym == Sym::comma)) --end;
       if (end > 0 && (stmt[end - 1].sym == Sym::before || stmt[end - 1].sym == Sym::until)) {
         const std::string& w = stmt[end - 1].text;
-        const bool early_word = w.find("early") != std::string::npos ||
-                                w.find("soon") != std::string::npos ||
-                                w.find("turn") != std::string::npos || w == "prematurely" ||
-                                w == "ahead of time" || w.find("other way") != std::string::npos ||
-                                w == "vice versa" || w.find("reverse") != std::string::npos ||
-                                w.find("opposite") != std::string::npos || w == "backwards";
+        const bool early_word =
+            w.find("early") != std::string::npos || w.find("soon") != std::string::npos ||
+            w.find("turn") != std::string::npos || w == "prematurely" || w == "ahead of time" ||
+            w.find("other way") != std::string::npos || w == "vice versa" ||
+            w.find("reverse") != std::string::npos || w.find("opposite") != std::string::npos ||
+            w == "backwards" || w.find("earlier") != std::string::npos ||
+            w.find("ahead") != std::string::npos;
         std::size_t negp = end - 1;
         while (negp > 0 && is_light(stmt[negp - 1].sym)) --negp;
         const bool not_before =
@@ -276,6 +281,10 @@ inline ltl::Formula translate_command(std::string_view text,
                  stmt[neg_at].sym != Sym::avoid)
             --neg_at;
           ordered_all = true;
+          // "..., do not visit any twice or early": one visit each, too.
+          for (std::size_t k = neg_at; k < end; ++k)
+            if ((stmt[k].sym == Sym::number && stmt[k].value == 2) || stmt[k].sym == Sym::revisit)
+              strict_all = true;
           const bool head =
               std::any_of(stmt.begin(), stmt.begin() + static_cast<std::ptrdiff_t>(neg_at),
                           [](const Item& i) { return i.sym == Sym::prop; });
@@ -426,7 +435,44 @@ inline ltl::Formula translate_command(std::string_view text,
       last_prop = props.back();
       continue;
     }
+    // "the same goes for c": the construction of the statement before, of other places.
+    if (!all.empty() && std::any_of(stmt.begin(), stmt.end(), [](const Item& i) {
+          return i.sym == Sym::filler && ((i.text.find("same ") != std::string::npos &&
+                                           i.text.find(' ') != std::string::npos) ||
+                                          i.text.find("likewise") != std::string::npos ||
+                                          i.text.find("ditto") != std::string::npos);
+        })) {
+      const Construction::Kind k = all.back().kind;
+      if ((k == Construction::Kind::patrol || k == Construction::Kind::avoid ||
+           k == Construction::Kind::visit || k == Construction::Kind::count) &&
+          all.back().chain[0].size() == 1 && all.back().statement + 1 == stmt_index) {
+        for (const auto& p : props) {
+          Construction same = all.back();
+          same.chain = {{p}};
+          same.statement = 0;
+          all.push_back(same);
+        }
+        last_prop = props.back();
+        continue;
+      }
+    }
     auto cs = read_statement(stmt);
+    // "you do not have to go to a", "you are free to visit a": a visit allowed, not asked
+    // for (kept only if the command asks for nothing else).
+    if (cs.size() == 1 && cs[0].kind == Construction::Kind::visit && !cs[0].disjunctive &&
+        std::any_of(stmt.begin(), stmt.end(), [](const Item& i) {
+          return i.sym == Sym::modal &&
+                 (i.text.rfind("not ", 0) == 0 || i.text.find("free to") != std::string::npos ||
+                  i.text == "optional" || i.text == "welcome to" || i.text == "no need to" ||
+                  i.text.find("as often as") != std::string::npos ||
+                  i.text.find("as many times") != std::string::npos || i.text == "may") &&
+                 i.text != "not optional";
+        })) {
+      optional_visits.insert(optional_visits.end(), cs.begin(), cs.end());
+      for (const auto& it : stmt)
+        if (it.sym == Sym::prop) last_prop = it.prop;
+      continue;
+    }
     // "go to a while avoiding b, then go to b": a statement that starts with "then" and
     // visits one place continues the last sequence (or visit) of the statements before.
     if (cs.size() == 1 &&
@@ -515,6 +561,7 @@ inline ltl::Formula translate_command(std::string_view text,
           break;
         }
   }
+  if (all.empty()) all = optional_visits;
   if (all.empty())
     throw TranslationError(std::string(text), vocabulary.empty()
                                                   ? std::string("no place or task is named")

@@ -99,6 +99,54 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
             stmt.props.size() >= 2 && stmt.items[k + 1].prop == stmt.props[0])))
         trig = k;
   }
+  const bool negated = stmt.has(Sym::neg) || stmt.has(Sym::never) || stmt.has(Sym::avoid);
+  auto only_right_after = [&c](const std::string& earlier, const std::string& later) {
+    c.a = earlier;
+    c.b = later;
+    c.response = Construction::Response::before_next;
+    c.responses = {c.b};
+    return c;
+  };
+  // "each b comes right after an a", "every b is immediately preceded by a": every b comes
+  // right after an a.
+  if (trig && stmt.items[*trig].sym == Sym::each && imm) {
+    std::optional<std::size_t> rel = stmt.find(Sym::after, *trig + 1);
+    if (!rel) rel = stmt.find(Sym::preceded, *trig + 1);
+    const auto later = stmt.prop_after(*trig + 1);
+    const auto earlier = rel ? stmt.prop_after(*rel + 1) : std::nullopt;
+    if (later && earlier && *later != *earlier) return only_right_after(*earlier, *later);
+  }
+  // "never be at b unless you just came from a": b only right after a.
+  if (negated && stmt.props.size() == 2)
+    if (auto u = stmt.find(Sym::until)) {
+      const auto released = stmt.prop_after(*u + 1);
+      const auto held = stmt.prop_before(*u);
+      if (stmt.find(Sym::immediately, *u) && released && held && *released != *held)
+        return only_right_after(*released, *held);
+    }
+  // "b never occurs other than right after a", "b is off limits except right after a".
+  if (negated && imm && stmt.props.size() == 2)
+    for (std::size_t k = 0; k + 1 < stmt.items.size(); ++k) {
+      const std::string& w = stmt.items[k].text;
+      const bool except = w == "except" || w == "except for" || w == "apart from" ||
+                          w == "save for" || w == "other than";
+      if (!except) continue;
+      const auto after = stmt.find(Sym::after, k);
+      const auto later = stmt.prop_before(k);
+      const auto earlier = after ? stmt.prop_after(*after + 1) : std::nullopt;
+      if (stmt.find(Sym::immediately, k) && later && earlier && *later != *earlier)
+        return only_right_after(*earlier, *later);
+      break;
+    }
+  // "you may only be at b if you were at a just before": b only right after a.
+  if (trig && stmt.items[*trig].sym == Sym::if_ && imm && stmt.props.size() == 2) {
+    const auto only = stmt.find(Sym::only);
+    const auto later = stmt.prop_before(*trig);
+    const auto earlier = stmt.prop_after(*trig + 1);
+    if (only && *only < *trig && stmt.find(Sym::before, *trig) && later && earlier &&
+        *later != *earlier)
+      return only_right_after(*earlier, *later);
+  }
   auto preceded = stmt.find(Sym::preceded);
   auto then_pos = stmt.find(Sym::then);
   // A trigger with no place after it ("b right after a, every time") is no trigger.
@@ -311,7 +359,27 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
     for (const auto& it : stmt.items)
       if (it.sym == Sym::then && (it.text == "next" || it.text == "the next"))
         c.response = Construction::Response::next;
-  if (stmt.has(Sym::neg) || stmt.has(Sym::never) || stmt.has(Sym::avoid))
+  // "whenever a, go to b right after, and at no other time", "..., and only then": b
+  // exactly right after a.
+  bool otherwise = false, only_then = false;
+  for (std::size_t k = 0; k < stmt.items.size(); ++k) {
+    const Sym s = stmt.items[k].sym;
+    if (s == Sym::only && k + 1 < stmt.items.size() && stmt.items[k + 1].sym == Sym::then)
+      only_then = true;
+    if (s != Sym::neg && s != Sym::never) continue;
+    for (std::size_t j = k + 1; j < stmt.items.size() && j <= k + 3; ++j) {
+      const std::string& w = stmt.items[j].text;
+      otherwise = otherwise || w == "otherwise" || w == "else" ||
+                  w.find("other time") != std::string::npos ||
+                  ((w == "other" || w == "any other") && j + 1 < stmt.items.size() &&
+                   (stmt.items[j + 1].sym == Sym::times || stmt.items[j + 1].text == "moment" ||
+                    stmt.items[j + 1].text == "step" || stmt.items[j + 1].text == "point"));
+    }
+  }
+  const bool next_step = imm || c.response == Construction::Response::next;
+  if ((otherwise || only_then) && next_step && c.responses.size() == 1)
+    c.response = Construction::Response::iff_next;
+  else if (negated)
     c.response = Construction::Response::avoid_after;
   else if (imm)
     c.response = Construction::Response::next;

@@ -78,6 +78,90 @@ inline void resolve_once(std::vector<Item>& items) {
   }
 }
 
+/// "head to b; on the way, stay out of c", "avoid a on your way to d": in a sentence with a
+/// prohibition, "on the way" is a release (`until`: the place gone to, named after it or
+/// before); in one without, a new conjunct.
+inline void resolve_on_the_way(std::vector<Item>& items) {
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const std::string& t = items[k].text;
+    if (items[k].sym != Sym::but_ ||
+        (t.find(" way") == std::string::npos && t.rfind("en route", 0) != 0))
+      continue;
+    std::size_t from = k, to = k;
+    while (from > 0 && items[from - 1].sym != Sym::stop) --from;
+    while (to < items.size() && items[to].sym != Sym::stop) ++to;
+    const bool prohibition =
+        std::any_of(items.begin() + static_cast<std::ptrdiff_t>(from),
+                    items.begin() + static_cast<std::ptrdiff_t>(to), [](const Item& i) {
+                      return i.sym == Sym::neg || i.sym == Sym::never || i.sym == Sym::avoid;
+                    });
+    if (prohibition) items[k].sym = Sym::until;
+  }
+}
+
+/// A subordinate clause that names its place by a pronoun: "go to h, and once you have been
+/// there, go to d" (then: the place named before, then d); "visit d if you like, but if you
+/// do, avoid c" (the trigger is the place named before).
+inline void resolve_pronoun_clauses(std::vector<Item>& items) {
+  auto pro_word = [](const std::string& w) {
+    return w == "there" || w == "it" || w == "that" || w == "so" || w == "this" || w == "them";
+  };
+  std::string last_prop;
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    if (items[k].sym == Sym::prop) last_prop = items[k].prop;
+    const Sym s = items[k].sym;
+    if (last_prop.empty() ||
+        (s != Sym::once_conj && s != Sym::after && s != Sym::if_ && s != Sym::whenever))
+      continue;
+    // The clause: light words up to a pronoun, or up to a comma or the end of a sentence.
+    std::size_t end = k + 1;
+    std::optional<std::size_t> pronoun;
+    bool does = false;
+    while (end < items.size() && end <= k + 6) {
+      const Item& i = items[end];
+      if (i.sym == Sym::comma || i.sym == Sym::stop || i.sym == Sym::prop) break;
+      if (!is_light(i.sym) && i.sym != Sym::visit && i.sym != Sym::revisit) break;
+      does = does || i.text == "do" || i.text == "does" || i.text == "did";
+      if (pro_word(i.text) && i.sym != Sym::modal) {
+        pronoun = end;
+        break;
+      }
+      ++end;
+    }
+    const bool closed =
+        pronoun || (end < items.size() && items[end].sym == Sym::comma && end > k + 1);
+    if (!closed) continue;
+    const std::size_t last = pronoun ? *pronoun : end - 1;
+    // A place must follow the clause (what happens then).
+    bool place_after = false;
+    for (std::size_t j = last + 1; j < items.size() && items[j].sym != Sym::stop; ++j)
+      place_after = place_after || items[j].sym == Sym::prop;
+    if (!place_after) continue;
+    if (s == Sym::once_conj || s == Sym::after) {
+      // Only a clause that starts a clause of its own: "go to b after you have been there"
+      // names b's release, not a step.
+      std::optional<Sym> prev;
+      for (std::size_t j = k; j-- > 0 && !prev;)
+        if (!is_light(items[j].sym)) prev = items[j].sym;
+      if (prev && *prev != Sym::comma && *prev != Sym::and_ && *prev != Sym::stop) continue;
+      if (!pronoun && !does && last == k) continue;
+      items[k].sym = Sym::then;
+      for (std::size_t j = k + 1; j <= last; ++j) items[j].sym = Sym::filler;
+      continue;
+    }
+    // "if you do", "every time you go there": the trigger is the place named before.
+    if (!does && !pronoun) continue;
+    Item place;
+    place.sym = Sym::prop;
+    place.prop = last_prop;
+    place.text = last_prop;
+    place.column = items[k].column;
+    for (std::size_t j = k + 1; j <= last; ++j) items[j].sym = Sym::filler;
+    items.insert(items.begin() + static_cast<std::ptrdiff_t>(k + 1), place);
+    ++k;
+  }
+}
+
 /// "is", "are", "be", ...: a prohibition after one is said of the clause before it.
 inline bool is_copula(std::string_view w) {
   return w == "is" || w == "are" || w == "be" || w == "was" || w == "were" || w == "being";
@@ -196,9 +280,16 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
           break;
         }
       if (has_prop && next && *next == Sym::then) continue;
-      // "go to a, then... b": a sentence does not end on a connective.
+      // "go to a, then... b": a sentence does not end on a connective (an adverb of time
+      // ends one: "each time a, b next; b only right after a").
       const auto lh = last_heavy();
-      if (lh && next && *next == Sym::prop &&
+      std::string lh_text;
+      for (std::size_t j = cur.size(); j-- > 0 && lh_text.empty();)
+        if (!is_light(cur[j].sym)) lh_text = cur[j].text;
+      const bool adverb = lh_text == "next" || lh_text == "the next" || lh_text == "later" ||
+                          lh_text == "afterwards" || lh_text == "afterward" ||
+                          lh_text == "thereafter" || lh_text == "subsequently";
+      if (lh && next && *next == Sym::prop && !adverb &&
           (*lh == Sym::then || *lh == Sym::and_ || *lh == Sym::or_))
         continue;
       flush();
@@ -271,6 +362,20 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
         return !is_light(i.sym) && i.sym != Sym::prop && i.sym != Sym::and_ &&
                i.sym != Sym::comma && i.sym != Sym::or_;
       });
+      // "every a is followed at once by b, and each b comes right after an a": a rule about
+      // every visit of a place starts a new statement.
+      if (next && *next == Sym::each && has_prop && cur_has_verb) {
+        std::size_t e = k + 1;
+        while (e < items.size() && items[e].sym != Sym::each) ++e;
+        std::size_t p = e + 1;
+        while (p < items.size() && (items[p].sym == Sym::article || items[p].sym == Sym::filler))
+          ++p;
+        if (p < items.size() && items[p].sym == Sym::prop &&
+            (items[e].text == "each" || items[e].text == "every")) {
+          flush();
+          continue;
+        }
+      }
       // "visit b after a, every time": a trailing time word belongs to the clause.
       bool time_tail = next && (*next == Sym::whenever || *next == Sym::always);
       for (std::size_t j = k + 1; j < items.size() && time_tail; ++j) {
