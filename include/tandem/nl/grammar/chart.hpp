@@ -462,8 +462,14 @@ inline void build(const std::vector<Deriv>& ds, std::int32_t id, const std::vect
 }
 
 /// The limits the rounds try: above the least cost of any parse for the cheapest parse, then
-/// above the cheapest parse's cost for `max_parses` of them; the last of each is none.
-inline constexpr double cheapest_slack[] = {2.0, 6.0, 15.0};
+/// above the cheapest parse's cost for `max_parses` of them; the last of each is none. The
+/// least cost counts no rule weight but the root's, so the cheapest parse lies about 0.3 a
+/// word above it (up to 31 on the development sentences): the slacks double up to 80 before
+/// the round with no limit, which keeps every derivation and cost a long sentence most of its
+/// time (the development sets' derivations: navigation 10.7 to 7.2 million, household
+/// commands and preferences 1.76 to 1.52 million; the same parses, a round is exact for any
+/// limit).
+inline constexpr double cheapest_slack[] = {4.0, 10.0, 20.0, 40.0, 80.0};
 inline constexpr double parses_slack[] = {0.6, 2.5, 8.0};
 
 }  // namespace chart_detail

@@ -2,7 +2,8 @@
 #pragma once
 /// \file The lexical indexes of the command reader (reader.hpp): the lexicon's own phrases,
 /// built once, and a vocabulary's phrases with every word they use, cached per thread for the
-/// last few vocabularies read, by revision and content (`vocabulary_index`).
+/// last few vocabularies read, by revision and content (`vocabulary_index`); and the word
+/// sets the reader asks of every word (`filler_word`, `household_noun`), built once.
 
 #include <algorithm>
 #include <array>
@@ -14,6 +15,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -77,6 +79,32 @@ inline const PhraseIndex& lexicon_index() {
     return ix;
   }();
   return index;
+}
+
+/// Whether `w` is a word of `filler_words` ("please", "just"): a hash set built once (the
+/// reader asks it of every word).
+inline bool filler_word(std::string_view w) {
+  static const std::unordered_set<std::string_view> words = [] {
+    std::unordered_set<std::string_view> out;
+    for (auto f : detail::vocabulary::alternatives(filler_words)) out.insert(f);
+    return out;
+  }();
+  return words.count(w) != 0;
+}
+
+/// Whether `w` is a household place or object noun of the lexicon ("hallway", "mug") or the
+/// plural of one: a hash set built once (the plurals are made once, not per word read).
+inline bool household_noun(std::string_view w) {
+  static const std::unordered_set<std::string> words = [] {
+    std::unordered_set<std::string> out;
+    for (auto list : {detail::household::place_nouns, detail::household::object_nouns})
+      for (auto n : detail::vocabulary::alternatives(list)) {
+        out.emplace(n);
+        out.insert(detail::plural(n));
+      }
+    return out;
+  }();
+  return words.count(std::string(w)) != 0;
 }
 
 /// The vocabulary's phrases as lexical items, its place nouns ("room", "rooms" for
