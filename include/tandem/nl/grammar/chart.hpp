@@ -226,7 +226,7 @@ class Chart {
   std::vector<Slot>& slots_;
   std::vector<double>& best_;
   SlotIndex& slot_of_;
-  std::vector<std::vector<Entry>>& agenda_;
+  std::vector<Agenda>& agenda_;
   std::vector<std::vector<std::int32_t>>& scanning_;
   std::vector<double>& before_;
   std::vector<double>& after_;
@@ -286,7 +286,7 @@ inline void Chart::push(Deriv d) {
                               " partial parses); say it in shorter sentences");
   d.slot = slot;
   ds_.push_back(d);
-  heap_push(agenda_[d.pos], {d.cost, static_cast<std::int32_t>(ds_.size() - 1)});
+  agenda_[d.pos].push({d.cost, static_cast<std::int32_t>(ds_.size() - 1)});
 }
 
 // Predicts at `k`, in the order of the table, the rules that may be waited for there and can
@@ -360,7 +360,7 @@ inline std::vector<std::int32_t> Chart::run(double limit, std::size_t max_parses
   for (std::size_t k = 0; k <= n_; ++k) {
     predict(k);
     while (!agenda_[k].empty()) {
-      const std::int32_t id = heap_pop(agenda_[k]).id;
+      const std::int32_t id = agenda_[k].pop().id;
       const Deriv d = ds_[static_cast<std::size_t>(id)];
       std::size_t& count = slots_[d.slot].finalised;
       if (count >= k_) continue;

@@ -153,6 +153,45 @@ inline Entry heap_pop(std::vector<Entry>& h) {
   return top;
 }
 
+/// The agenda of one position: its entries in buckets by cost (`width` wide; the last holds
+/// every dearer one), a 4-ary heap in each. Entries come out cheapest first, ties by id, as
+/// from one heap, but each pop sifts through a bucket's heap only (a long sentence's position
+/// holds thousands of entries, a bucket a few dozen).
+class Agenda {
+ public:
+  static constexpr double width = 0.125;
+  static constexpr std::size_t buckets = 512;
+  bool empty() const { return count_ == 0; }
+  void push(Entry x) {
+    const std::size_t b = bucket(x.cost);
+    if (b >= heaps_.size()) heaps_.resize(b + 1);
+    heap_push(heaps_[b], x);
+    first_ = std::min(first_, b);
+    used_ = std::max(used_, b + 1);
+    ++count_;
+  }
+  /// The cheapest entry; the agenda must not be empty.
+  Entry pop() {
+    while (heaps_[first_].empty()) ++first_;
+    --count_;
+    return heap_pop(heaps_[first_]);
+  }
+  void clear() {
+    for (std::size_t b = std::min(first_, used_); b < used_; ++b) heaps_[b].clear();
+    first_ = buckets;
+    used_ = 0;
+    count_ = 0;
+  }
+
+ private:
+  static std::size_t bucket(double cost) {
+    const double at = cost / width;
+    return at < static_cast<double>(buckets - 1) ? static_cast<std::size_t>(at) : buckets - 1;
+  }
+  std::vector<std::vector<Entry>> heaps_;
+  std::size_t first_ = buckets, used_ = 0, count_ = 0;
+};
+
 /// A step of a parse with one derivation an item: the item it makes (`head`), from the item
 /// before it and its completed child (or none: an edge or a skip), at a cost. The steps give
 /// each item the least cost of completing it to a parse (its outside cost).
@@ -178,7 +217,7 @@ struct Workspace {
   std::vector<Slot> slots;
   std::vector<double> best;  // max_parses costs per slot
   SlotIndex slot_of;
-  std::vector<std::vector<Entry>> agenda;
+  std::vector<Agenda> agenda;
   // Per position and nonterminal: its list of waiting items in `waiters` (or -1); the
   // lists, `waiters_used` of them in use (the rest keep their memory); per position: scanners.
   std::vector<std::int32_t> waiting;
