@@ -497,12 +497,19 @@ TEST_CASE("Vocabulary index: a few vocabularies cached per thread, a changed one
     CHECK(places_named("go to the garage", office) == Names{"garage"});
   }
   CHECK(vocabulary_index_cache().builds == built + 2);
+  // The same names made into a vocabulary again (names given with each request) share the
+  // index by its content; a vocabulary of other names does not.
+  const Vocabulary office_again = Vocabulary::from_names({"garage", "desk_a", "book"});
+  CHECK(places_named("go to the garage", office_again) == Names{"garage"});
+  CHECK(places_named("go to the kitchen", Vocabulary::from_names({"kitchen", "room1"})) ==
+        Names{"kitchen"});
+  CHECK(vocabulary_index_cache().builds == built + 3);
   // A changed vocabulary is read with its new words at once, and a copy shares its index.
   home.add_phrases("kitchen", {"the galley"});
   CHECK(places_named("go to the galley", home) == Names{"kitchen"});
   const Vocabulary copy = home;
   CHECK(places_named("go to the galley", copy) == Names{"kitchen"});
-  CHECK(vocabulary_index_cache().builds == built + 3);
+  CHECK(vocabulary_index_cache().builds == built + 4);
   // A vocabulary moved from keeps its revision but not its entries: it names no place (an
   // index kept by revision alone would still read the kitchen in it).
   const Vocabulary moved = std::move(home);

@@ -2,7 +2,7 @@
 #pragma once
 /// \file The lexical indexes of the command reader (reader.hpp): the lexicon's own phrases,
 /// built once, and a vocabulary's phrases with every word they use, cached per thread for the
-/// last few vocabularies read, by revision and content (`vocabulary_index`); and the word
+/// last few vocabularies read, by revision or by content (`vocabulary_index`); and the word
 /// sets the reader asks of every word (`filler_word`, `household_noun`), built once.
 
 #include <algorithm>
@@ -220,14 +220,46 @@ inline VocabularyKey vocabulary_key(const Vocabulary& vocabulary) noexcept {
   return {vocabulary.revision(), h};
 }
 
+/// What `build_vocabulary_index` reads of an entry, and nothing else: two vocabularies with
+/// the same of it, in the same order, have the same index.
+struct IndexedEntry {
+  std::string name, verb, place, thing;
+  EntryKind kind = EntryKind::place;
+  std::vector<std::string> phrases;
+  bool operator==(const VocabularyEntry& e) const {
+    return name == e.name && kind == e.kind && verb == e.verb && place == e.place &&
+           thing == e.thing && phrases == e.phrases;
+  }
+};
+
+inline std::vector<IndexedEntry> indexed_content(const Vocabulary& vocabulary) {
+  std::vector<IndexedEntry> out;
+  out.reserve(vocabulary.size());
+  for (const auto& e : vocabulary.entries())
+    out.push_back({e.name, e.verb, e.place, e.thing, e.kind, e.phrases});
+  return out;
+}
+
+inline bool same_content(const std::vector<IndexedEntry>& content, const Vocabulary& vocabulary) {
+  if (content.size() != vocabulary.size()) return false;
+  for (std::size_t i = 0; i < content.size(); ++i)
+    if (!(content[i] == vocabulary.entries()[i])) return false;
+  return true;
+}
+
 /// The indexes of the last few vocabularies a thread read, the least recently read one
-/// replaced by a new one (a run that alternates worlds builds each world's index once).
+/// replaced by a new one (a run that alternates worlds builds each world's index once). A
+/// slot is found by its key, or else by its content: a vocabulary made again from the same
+/// names (a list of names given with each request, `Vocabulary`'s implicit constructor; the
+/// older reader's own vocabulary of the names) shares the index, which takes longer to build
+/// (about 0.7 ms for the household world) than a sentence to read.
 struct VocabularyIndexCache {
   static constexpr std::size_t capacity = 8;
   struct Slot {
     VocabularyKey key;
     std::uint64_t used = 0;  ///< when it was last read (0: empty)
     std::unique_ptr<const VocabularyIndex> index;
+    std::vector<IndexedEntry> content;  ///< what the index was built of
   };
   std::array<Slot, capacity> slots;
   std::uint64_t clock = 0;
@@ -240,7 +272,7 @@ inline VocabularyIndexCache& vocabulary_index_cache() {
 }
 
 /// The index of `vocabulary`, from this thread's cache (`VocabularyIndexCache`), built when
-/// the cache has none for its key. The reference stays valid until this thread has read
+/// the cache has none for its key nor for its content. The reference stays valid until this thread has read
 /// `VocabularyIndexCache::capacity` other vocabularies.
 inline const VocabularyIndex& vocabulary_index(const Vocabulary& vocabulary) {
   VocabularyIndexCache& cache = vocabulary_index_cache();
@@ -253,7 +285,15 @@ inline const VocabularyIndex& vocabulary_index(const Vocabulary& vocabulary) {
     }
     if (slot.used < oldest->used) oldest = &slot;
   }
+  for (auto& slot : cache.slots)
+    if (slot.used != 0 && slot.key.fingerprint == key.fingerprint &&
+        same_content(slot.content, vocabulary)) {
+      slot.key = key;  // the vocabulary read last is found by its key next
+      slot.used = ++cache.clock;
+      return *slot.index;
+    }
   oldest->index = std::make_unique<const VocabularyIndex>(build_vocabulary_index(vocabulary));
+  oldest->content = indexed_content(vocabulary);
   oldest->key = key;
   oldest->used = ++cache.clock;
   ++cache.builds;
