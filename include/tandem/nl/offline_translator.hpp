@@ -91,6 +91,7 @@ class OfflineTranslator {
   static std::string named_tasks(std::string_view text, const Vocabulary& vocabulary);
   static bool plain_route(const grammar::Reading& r);
   static bool filler_only(const grammar::Reading& r);
+  static bool has_kind(const Vocabulary& vocabulary, EntryKind kind);
   static void answered_by(OfflineReading& out, std::string_view text, std::string reader,
                           std::string_view step);
 };
@@ -144,6 +145,12 @@ inline void OfflineTranslator::check_text(std::string_view text) {
                                    column(i) + ") is too large to be a count or a name");
     }
   }
+}
+
+/// Whether the vocabulary has an entry of `kind` (without making the list of its names).
+inline bool OfflineTranslator::has_kind(const Vocabulary& vocabulary, EntryKind kind) {
+  return std::any_of(vocabulary.entries().begin(), vocabulary.entries().end(),
+                     [kind](const VocabularyEntry& e) { return e.kind == kind; });
 }
 
 /// A reading of visits alone, in sequence or in any order, with only filler skipped ("go to
@@ -276,9 +283,8 @@ inline OfflineReading OfflineTranslator::read(std::string_view text, TextKind ki
                                               const Vocabulary& vocabulary) const {
   check_text(text);
   OfflineReading out;
-  const std::vector<std::string> names = vocabulary.names();
   if (kind == TextKind::preference) {
-    if (!vocabulary.names(EntryKind::task).empty()) {
+    if (has_kind(vocabulary, EntryKind::task)) {
       // A vocabulary of tasks: the preference grammar reads who does which, or refuses and
       // names the word (a verdict on a place or an object is refused where names are
       // resolved: a preference says who does a task).
@@ -290,7 +296,7 @@ inline OfflineReading OfflineTranslator::read(std::string_view text, TextKind ki
       return out;
     }
     // Letters and places only (the navigation benchmarks' "a", "b"): the older reader.
-    out.formula = detail::translate_preference(named_tasks(text, vocabulary), names);
+    out.formula = detail::translate_preference(named_tasks(text, vocabulary), vocabulary.names());
     answered_by(out, text, "preferences", "older-reader:preferences");
     return out;
   }
@@ -303,7 +309,7 @@ inline OfflineReading OfflineTranslator::read(std::string_view text, TextKind ki
     return out;
   };
   if (vocabulary.empty()) {
-    out.formula = detail::translate_command(text, names);
+    out.formula = detail::translate_command(text, vocabulary.names());
     answered_by(out, text, "constructions", "older-reader:constructions");
     return out;
   }
@@ -322,7 +328,7 @@ inline OfflineReading OfflineTranslator::read(std::string_view text, TextKind ki
     // A task or an object named, or a verb of the vocabulary's tasks, or a verb of carrying
     // when it has objects: the grammar's refusal stands.
     const grammar::Lexed lx = grammar::lex_command(text, vocabulary);
-    const bool objects = !vocabulary.names(EntryKind::object).empty();
+    const bool objects = has_kind(vocabulary, EntryKind::object);
     for (std::size_t i = 0; i < lx.edges.size(); ++i) {
       using grammar::Term;
       const auto t = static_cast<Term>(lx.edges[i].term);
@@ -337,7 +343,7 @@ inline OfflineReading OfflineTranslator::read(std::string_view text, TextKind ki
   }
   ltl::Formula older;
   try {
-    older = detail::translate_command(text, names);
+    older = detail::translate_command(text, vocabulary.names());
   } catch (const TranslationError&) {
     if (readings && filler_only(readings->best)) return from_grammar(std::move(*readings));
     throw;
@@ -348,7 +354,7 @@ inline OfflineReading OfflineTranslator::read(std::string_view text, TextKind ki
   // do there." is F kitchen to the grammar and G !kitchen to the older reader: refused, not
   // guessed.
   const bool household =
-      !vocabulary.names(EntryKind::task).empty() || !vocabulary.names(EntryKind::object).empty();
+      has_kind(vocabulary, EntryKind::task) || has_kind(vocabulary, EntryKind::object);
   if (household && readings && older != readings->best.formula) {
     std::string skipped;
     for (const auto& w : readings->best.skipped)
