@@ -13,6 +13,10 @@
 /// over them. Times are processor time of the process (`std::clock`), the wall time of the
 /// first pass beside them; the slowest are ranked by processor time. A refused sentence is
 /// timed like an answered one. Only development sets are read (never a held-out one).
+///
+/// Last, one table of every set against the anchor, issue 12's goal of 1 ms a sentence: the
+/// share of sentences read in under 1 ms (target 100 %), the mean, the 99th percentile and the
+/// slowest, first reading and repeat.
 
 #include <algorithm>
 #include <chrono>
@@ -84,7 +88,28 @@ Time time_one(const tandem::nl::OfflineTranslator& offline, const Sentence& s, i
           page_faults() - faults};
 }
 
-void report(const char* name, const std::vector<Sentence>& set, int passes, std::size_t slowest) {
+/// One set's times against the anchor (1 ms), for the closing table.
+struct Latency {
+  std::string set, reading;
+  std::size_t sentences = 0, under = 0;  ///< under: read in less than 1 ms
+  double mean = 0, p99 = 0, max = 0;     ///< ms
+};
+
+Latency latency(std::string set, std::string reading, const std::vector<double>& us) {
+  Latency l{std::move(set), std::move(reading), us.size()};
+  double sum = 0;
+  for (double x : us) {
+    sum += x;
+    l.under += x < 1000 ? 1U : 0U;
+  }
+  l.mean = us.empty() ? 0 : sum / static_cast<double>(us.size()) / 1000;
+  l.p99 = quantile(us, 0.99) / 1000;
+  l.max = us.empty() ? 0 : *std::max_element(us.begin(), us.end()) / 1000;
+  return l;
+}
+
+void report(const char* name, const char* short_name, const std::vector<Sentence>& set, int passes,
+            std::size_t slowest, std::vector<Latency>& table) {
   if (set.empty()) return;
   const tandem::nl::OfflineTranslator offline;
   int refused = 0;
@@ -120,6 +145,8 @@ void report(const char* name, const std::vector<Sentence>& set, int passes, std:
   line("first", first);
   line("first, wall", first_wall);
   if (passes > 1) line("repeat", repeat);
+  table.push_back(latency(short_name, "first", first));
+  if (passes > 1) table.push_back(latency(short_name, "repeat", repeat));
   std::vector<std::size_t> order(set.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(),
@@ -188,21 +215,35 @@ int main(int argc, char** argv) {
       }
       return out;
     };
+    std::vector<Latency> table;
     if (only == "all" || only == "commands")
-      report("household commands (household_commands_dev.tsv)",
-             household("household_commands_dev.tsv", TextKind::command), passes, slowest);
+      report("household commands (household_commands_dev.tsv)", "commands",
+             household("household_commands_dev.tsv", TextKind::command), passes, slowest, table);
     if (only == "all" || only == "preferences")
-      report("household preferences (household_preferences_dev.tsv)",
-             household("household_preferences_dev.tsv", TextKind::preference), passes, slowest);
+      report("household preferences (household_preferences_dev.tsv)", "preferences",
+             household("household_preferences_dev.tsv", TextKind::preference), passes, slowest,
+             table);
     if (only == "all" || only == "navigation") {
       const Vocabulary letters = Vocabulary::from_names({"a", "b", "c", "d", "h"});
       std::vector<Sentence> nav;
       const auto rows = tandem::testing::read_paraphrase_set(dir + "/paraphrases_dev.tsv");
       if (!rows) throw tandem::testing::HouseholdSetError(dir + "/paraphrases_dev.tsv is missing");
       for (const auto& r : *rows) nav.push_back({r.text, &letters, TextKind::command});
-      report("navigation paraphrases (paraphrases_dev.tsv, vocabulary a b c d h)", nav, passes,
-             slowest);
+      report("navigation paraphrases (paraphrases_dev.tsv, vocabulary a b c d h)", "navigation",
+             nav, passes, slowest, table);
     }
+    std::printf(
+        "\nper-sentence latency against the anchor, 1 ms a sentence (issue 12; target: 100 %% "
+        "under it), processor time\n");
+    std::printf("  %-12s %-7s %9s %11s %9s %9s %9s\n", "set", "reading", "sentences", "under 1 ms",
+                "mean ms", "p99 ms", "max ms");
+    for (const Latency& l : table)
+      std::printf("  %-12s %-7s %9zu %9.1f %% %9.3f %9.3f %9.3f\n", l.set.c_str(),
+                  l.reading.c_str(), l.sentences,
+                  l.sentences == 0
+                      ? 0.0
+                      : 100.0 * static_cast<double>(l.under) / static_cast<double>(l.sentences),
+                  l.mean, l.p99, l.max);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_translate_speed: %s\n", e.what());
     return 1;
