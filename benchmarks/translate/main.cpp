@@ -8,9 +8,10 @@
 /// Then the household sets of issue 12 (commands and preferences, development and held-out
 /// scored separately; `--household DIR` reads them from DIR instead of tests/nl/data), and
 /// the own paraphrase sets of tests/nl/data (development and held-out halves) per
-/// pattern; `--show-dev-errors N` prints the first N wrong sentences of the development half,
-/// and `--dev-only` scores no held-out set at all (for a development loop: the held-out scores
-/// are for measuring, never a guide).
+/// pattern. A held-out set prints its aggregate only (rows right, refused, wrong), never a
+/// breakdown by pattern or construction. `--show-dev-errors N` prints the first N wrong
+/// sentences of the development half, and `--dev-only` scores no held-out set at all (for a
+/// development loop: the held-out scores are for measuring, never a guide).
 /// `--confusion` adds, per pattern, what the wrong answers mean: which pattern's form over
 /// the row's places they are equivalent to (or stronger/weaker/incomparable); about a minute.
 ///
@@ -567,10 +568,20 @@ int run_commands(T& translator, Equal& equal, const std::vector<Row>& rows, std:
   return 0;
 }
 
+/// How a held-out set is printed: its aggregate only (rows right, refused and wrong), never a
+/// breakdown by pattern or construction, so that no one reads its rows by accident.
+inline void print_held_out(std::size_t rows, std::size_t right, std::size_t refused) {
+  std::printf("  held out: %zu rows, right %zu (%.1f %%), refused %zu, wrong %zu\n", rows, right,
+              rows == 0 ? 0.0 : 100.0 * static_cast<double>(right) / static_cast<double>(rows),
+              refused, rows - right - refused);
+}
+
 /// Own paraphrase sets (pattern <TAB> sentence <TAB> formula): accuracy per pattern by the
 /// same equivalence; `show` prints the wrong ones of a set (our own sentences, not the data).
+/// A held-out set (`held_out`) prints its aggregate only (`print_held_out`).
 template <class T, class Equal>
-void run_paraphrases(T& translator, Equal& equal, const std::string& path, std::size_t show) {
+void run_paraphrases(T& translator, Equal& equal, const std::string& path, std::size_t show,
+                     bool held_out = false) {
   const auto rows = tandem::testing::read_paraphrase_set(path);
   if (!rows) {
     std::cout << "\nparaphrases: no set at " << path << " (skipped)\n";
@@ -579,7 +590,7 @@ void run_paraphrases(T& translator, Equal& equal, const std::string& path, std::
   const std::vector<std::string> vocab = {"a", "b", "c", "d", "h"};
   std::map<std::string, Tally> by_pattern;
   Tally total;
-  std::size_t shown = 0;
+  std::size_t shown = 0, refused = 0;
   for (const auto& [pattern, text, expected] : *rows) {
     auto want = tandem::ltl::try_parse(expected);
     if (!want) throw tandem::Error(path + ": unreadable formula '" + expected + "'");
@@ -591,6 +602,7 @@ void run_paraphrases(T& translator, Equal& equal, const std::string& path, std::
       ok = equal(f, *want.formula);
     } catch (const tandem::nl::TranslationError& e) {
       got += ": " + e.reason();
+      ++refused;
     }
     by_pattern[pattern].add(ok);
     total.add(ok);
@@ -601,6 +613,10 @@ void run_paraphrases(T& translator, Equal& equal, const std::string& path, std::
     }
   }
   std::cout << "\nOwn paraphrases (" << path << "), scored by meaning:\n";
+  if (held_out) {
+    print_held_out(total.total, total.right, refused);
+    return;
+  }
   std::printf("  %-28s %6s %8s\n", "pattern", "rows", "right");
   for (const auto& [p, t] : by_pattern)
     std::printf("  %-28s %6zu %8s\n", p.c_str(), t.total, t.pct().c_str());
@@ -656,10 +672,11 @@ void run_preferences(T& translator, const std::string& path, std::size_t show) {
 /// set's rows are id, world, writer, sentence, gold, alt, status, construction. A row is right
 /// when the answer means the gold or the accepted second reading (DFA equivalence); excluded
 /// rows are not scored. Prints accuracy per construction, and the time per sentence (mean and
-/// slowest, in microseconds of wall time). `show` prints the wrong rows (development sets only).
+/// slowest, in microseconds of wall time). `show` prints the wrong rows (development sets only);
+/// a held-out set (`held_out`) prints its aggregate and its time only (`print_held_out`).
 template <class Equal>
 void run_household(Equal& equal, const std::string& dir, const std::string& file,
-                   tandem::nl::TextKind kind, std::size_t show) {
+                   tandem::nl::TextKind kind, std::size_t show, bool held_out = false) {
   auto cols = [](const std::string& line) {
     std::vector<std::string> c;
     std::stringstream ss(line);
@@ -685,7 +702,7 @@ void run_household(Equal& equal, const std::string& dir, const std::string& file
   const tandem::nl::OfflineTranslator offline;
   std::map<std::string, Tally> by_construction;
   Tally total;
-  std::size_t shown = 0;
+  std::size_t shown = 0, refused = 0;
   double total_us = 0, max_us = 0;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
@@ -714,6 +731,7 @@ void run_household(Equal& equal, const std::string& dir, const std::string& file
       total_us += us;
       max_us = std::max(max_us, us);
       got += ": " + e.reason();
+      ++refused;
     }
     by_construction[c[7]].add(ok);
     total.add(ok);
@@ -725,10 +743,14 @@ void run_household(Equal& equal, const std::string& dir, const std::string& file
   }
   std::cout << "\nHousehold " << to_string(kind) << "s (" << dir << "/" << file
             << "), scored by meaning:\n";
-  std::printf("  %-28s %6s %8s\n", "construction", "rows", "right");
-  for (const auto& [p, t] : by_construction)
-    std::printf("  %-28s %6zu %8s\n", p.c_str(), t.total, t.pct().c_str());
-  std::printf("  %-28s %6zu %8s\n", "all", total.total, total.pct().c_str());
+  if (held_out) {
+    print_held_out(total.total, total.right, refused);
+  } else {
+    std::printf("  %-28s %6s %8s\n", "construction", "rows", "right");
+    for (const auto& [p, t] : by_construction)
+      std::printf("  %-28s %6zu %8s\n", p.c_str(), t.total, t.pct().c_str());
+    std::printf("  %-28s %6zu %8s\n", "all", total.total, total.pct().c_str());
+  }
   std::printf("  time per sentence: mean %.0f us, slowest %.0f us (goal < 1000 us)\n",
               total.total == 0 ? 0.0 : total_us / static_cast<double>(total.total), max_us);
 }
@@ -847,7 +869,7 @@ int main(int argc, char** argv) {
   {
     DfaEquivalence eq;
     run_paraphrases(offline, eq, para_dev, show_dev);
-    if (!dev_only) run_paraphrases(offline, eq, para_heldout, 0);  // held out: scores only
+    if (!dev_only) run_paraphrases(offline, eq, para_heldout, 0, true);  // aggregate only
   }
   run_preferences(offline, prefs, show);
   {
@@ -855,10 +877,11 @@ int main(int argc, char** argv) {
     using tandem::nl::TextKind;
     run_household(eq, household, "household_commands_dev.tsv", TextKind::command, show_dev);
     if (!dev_only)
-      run_household(eq, household, "household_commands_heldout.tsv", TextKind::command, 0);
+      run_household(eq, household, "household_commands_heldout.tsv", TextKind::command, 0, true);
     run_household(eq, household, "household_preferences_dev.tsv", TextKind::preference, show_dev);
     if (!dev_only)
-      run_household(eq, household, "household_preferences_heldout.tsv", TextKind::preference, 0);
+      run_household(eq, household, "household_preferences_heldout.tsv", TextKind::preference, 0,
+                    true);
   }
   return 0;
 }
