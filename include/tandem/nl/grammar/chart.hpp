@@ -226,7 +226,7 @@ class Chart {
   std::vector<Slot>& slots_;
   std::vector<double>& best_;
   SlotIndex& slot_of_;
-  std::vector<std::vector<Entry>>& agenda_;
+  std::vector<Agenda>& agenda_;
   std::vector<std::vector<std::int32_t>>& scanning_;
   std::vector<double>& before_;
   std::vector<double>& after_;
@@ -286,7 +286,7 @@ inline void Chart::push(Deriv d) {
                               " partial parses); say it in shorter sentences");
   d.slot = slot;
   ds_.push_back(d);
-  heap_push(agenda_[d.pos], {d.cost, static_cast<std::int32_t>(ds_.size() - 1)});
+  agenda_[d.pos].push({d.cost, static_cast<std::int32_t>(ds_.size() - 1)});
 }
 
 // Predicts at `k`, in the order of the table, the rules that may be waited for there and can
@@ -360,7 +360,7 @@ inline std::vector<std::int32_t> Chart::run(double limit, std::size_t max_parses
   for (std::size_t k = 0; k <= n_; ++k) {
     predict(k);
     while (!agenda_[k].empty()) {
-      const std::int32_t id = heap_pop(agenda_[k]).id;
+      const std::int32_t id = agenda_[k].pop().id;
       const Deriv d = ds_[static_cast<std::size_t>(id)];
       std::size_t& count = slots_[d.slot].finalised;
       if (count >= k_) continue;
@@ -462,8 +462,14 @@ inline void build(const std::vector<Deriv>& ds, std::int32_t id, const std::vect
 }
 
 /// The limits the rounds try: above the least cost of any parse for the cheapest parse, then
-/// above the cheapest parse's cost for `max_parses` of them; the last of each is none.
-inline constexpr double cheapest_slack[] = {2.0, 6.0, 15.0};
+/// above the cheapest parse's cost for `max_parses` of them; the last of each is none. The
+/// least cost counts no rule weight but the root's, so the cheapest parse lies about 0.3 a
+/// word above it (up to 31 on the development sentences): the slacks double up to 80 before
+/// the round with no limit, which keeps every derivation and cost a long sentence most of its
+/// time (the development sets' derivations: navigation 10.7 to 7.2 million, household
+/// commands and preferences 1.76 to 1.52 million; the same parses, a round is exact for any
+/// limit).
+inline constexpr double cheapest_slack[] = {4.0, 10.0, 20.0, 40.0, 80.0};
 inline constexpr double parses_slack[] = {0.6, 2.5, 8.0};
 
 }  // namespace chart_detail
