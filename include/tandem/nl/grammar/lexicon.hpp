@@ -17,14 +17,15 @@
 #include <string_view>
 
 #include <tandem/nl/grammar/lexicon_framing.hpp>
+#include <tandem/nl/grammar/lexicon_keep_out.hpp>
 #include <tandem/nl/grammar/lexicon_references.hpp>
 #include <tandem/nl/grammar/terms.hpp>
 
 namespace tandem::nl::grammar {
 
 /// The words of actions (going, carrying, doing) and of how clauses go together (joining,
-/// order, conditions, keeping out). A phrase of several words is read as one token when the
-/// whole phrase is there (the longest one wins).
+/// order, conditions); the words of keeping out follow (`keep_out_words`). A phrase of
+/// several words is read as one token when the whole phrase is there (the longest one wins).
 inline constexpr FunctionWord clause_words[] = {
     // Going somewhere.
     {"go to", Term::go, true},
@@ -459,174 +460,30 @@ inline constexpr FunctionWord clause_words[] = {
     {"each time", Term::whenever},
     {"any time", Term::whenever},
     {"anytime", Term::whenever},
-    {"avoid", Term::avoid, true},
-    {"stay out of", Term::avoid, true},
-    {"keep out of", Term::avoid, true},
-    {"stay away from", Term::avoid, true},
-    {"keep away from", Term::avoid, true},
-    {"steer clear of", Term::avoid, true},
-    {"stay out", Term::avoid, true},
-    {"keep out", Term::avoid, true},
-    {"stay outta", Term::avoid},
-    {"keep outta", Term::avoid},
-    {"stay well away from", Term::avoid, true},
-    {"keep well away from", Term::avoid, true},
-    {"keep clear of", Term::avoid, true},
-    {"stay clear of", Term::avoid, true},
-    {"keep well clear of", Term::avoid, true},
-    {"stay well clear of", Term::avoid, true},
-    {"steer well clear of", Term::avoid, true},
-    // Said of a place ("room 3 is off limits").
-    {"off limits", Term::off_limits},
-    {"out of bounds", Term::off_limits},
-    {"a no go area", Term::off_limits},
-    {"a no go zone", Term::off_limits},
-    {"no go", Term::off_limits},
-    {"never", Term::never},
-    {"do not", Term::never},
-    {"does not", Term::never},
-    {"must not", Term::never},
-    {"should not", Term::never},
-    {"never ever", Term::never},
-    {"may not", Term::never},
-    {"can not", Term::never},
-    {"will not", Term::never},
-    {"hold off on", Term::never},
-    {"hold off", Term::never},
-    {"none of you may", Term::never},
-    {"none of you should", Term::never},
-    {"none of you", Term::never},
-    {"no one", Term::never},
-    {"nobody", Term::never},
-    {"no robot", Term::never},
-    {"not", Term::not_},
-    {"no", Term::not_},
-    {"enter", Term::enter, true},
-    {"go into", Term::enter, true},
-    {"go in", Term::enter, true},
-    {"set foot in", Term::enter, true},
-    {"set foot on", Term::enter, true},
-    {"go through", Term::enter, true},
-    {"go near", Term::enter, true},
-    {"step into", Term::enter, true},
-    {"step onto", Term::enter, true},
-    {"walk through", Term::enter, true},
-    {"pass through", Term::enter, true},
-    {"cross", Term::enter, true},
-    {"pass", Term::enter, true},
-    {"pass thru", Term::enter, true},
-    {"walk thru", Term::enter, true},
-    {"cut through", Term::enter, true},
-    {"go via", Term::enter, true},
-    {"until", Term::until},
-    {"till", Term::until},
-    {"wait until", Term::until},
-    {"wait till", Term::until},
-    {"while u", Term::until},
-    // "keep out of the hall while you do the laundry": kept out until it is done.
-    {"while you", Term::until},
-    {"while you are", Term::until},
-    {"whilst you", Term::until},
-    {"whilst you are", Term::until},
-    {"while you are at it", Term::filler},
-    {"whilst you are at it", Term::filler},
-    {"avoiding", Term::avoiding},
-    {"while avoiding", Term::avoiding},
-    {"without entering", Term::avoiding},
-    {"without going into", Term::avoiding},
-    {"without going in", Term::avoiding},
-    {"without going through", Term::avoiding},
-    {"without going thru", Term::avoiding},
-    {"without going onto", Term::avoiding},
-    {"without going on", Term::avoiding},
-    {"without going out onto", Term::avoiding},
-    {"without going to", Term::avoiding},
-    {"without going near", Term::avoiding},
-    {"without setting foot in", Term::avoiding},
-    {"without setting foot on", Term::avoiding},
-    {"without ever entering", Term::avoiding},
-    {"without ever going into", Term::avoiding},
-    {"without ever going to", Term::avoiding},
-    {"without ever going onto", Term::avoiding},
-    {"without ever setting foot in", Term::avoiding},
-    {"without visiting", Term::avoiding},
-    {"without passing through", Term::avoiding},
-    {"without passing thru", Term::avoiding},
-    {"without passing", Term::avoiding},
-    {"without crossing", Term::avoiding},
-    {"without cutting through", Term::avoiding},
-    {"without walking through", Term::avoiding},
-    {"without going via", Term::avoiding},
-    {"without ever going through", Term::avoiding},
-    {"without ever going thru", Term::avoiding},
-    {"without ever passing through", Term::avoiding},
-    {"without ever crossing", Term::avoiding},
-    {"staying out of", Term::avoiding},
-    {"keeping out of", Term::avoiding},
-    {"staying away from", Term::avoiding},
-    {"keeping away from", Term::avoiding},
-    {"taking care to avoid", Term::avoiding},
-    {"being careful to avoid", Term::avoiding},
-    {"making sure to avoid", Term::avoiding},
-    {"making sure you avoid", Term::avoiding},
-    // "go to desk B but not through the hall": kept out of on the way there (`avoiding`).
-    {"but not through", Term::avoiding},
-    {"but not thru", Term::avoiding},
-    {"but not via", Term::avoiding},
-    {"but not passing", Term::avoiding},
-    {"but not passing through", Term::avoiding},
-    {"not passing through", Term::avoiding},
-    {"not through", Term::avoiding},
-    {"not thru", Term::avoiding},
-    {"on the way", Term::on_the_way},
-    {"along the way", Term::on_the_way},
-    {"on your way", Term::on_the_way},
-    {"en route", Term::on_the_way},
-    {"while you are on your way", Term::on_the_way},
-    {"while you are on the way", Term::on_the_way},
-    {"while on your way", Term::on_the_way},
-    {"whilst on your way", Term::on_the_way},
-    {"at any time", Term::ever},
-    {"at any point", Term::ever},
-    {"at any stage", Term::ever},
-    {"at all", Term::ever},
-    {"not at all", Term::ever},
-    {"not at any point", Term::ever},
-    {"not at any time", Term::ever},
-    {"not even once", Term::ever},
-    {"not even for a second", Term::ever},
-    {"not even for a minute", Term::ever},
-    {"not once", Term::ever},
-    {"ever", Term::ever},
-    {"whatsoever", Term::ever},
-    {"under any circumstances", Term::ever},
-    {"before , during or after", Term::ever},
-    {"for the whole time", Term::ever},
-    {"the whole time", Term::ever},
-    {"at no point", Term::ever},
-    {", never", Term::ever},
-    {"not before , not during , not after", Term::ever},
-    {"not before , during or after", Term::ever},
 };
 
 namespace lexicon_detail {
 
-/// The words of `a`, then those of `b`, in their order.
-template <std::size_t A, std::size_t B>
-constexpr std::array<FunctionWord, A + B> concatenated(const FunctionWord (&a)[A],
-                                                       const FunctionWord (&b)[B]) {
-  std::array<FunctionWord, A + B> out{};
+/// The words of `a`, then those of `b`, then those of `c`, in their order.
+template <std::size_t A, std::size_t B, std::size_t C>
+constexpr std::array<FunctionWord, A + B + C> concatenated(const FunctionWord (&a)[A],
+                                                           const FunctionWord (&b)[B],
+                                                           const FunctionWord (&c)[C]) {
+  std::array<FunctionWord, A + B + C> out{};
   for (std::size_t i = 0; i < A; ++i) out[i] = a[i];
   for (std::size_t i = 0; i < B; ++i) out[A + i] = b[i];
+  for (std::size_t i = 0; i < C; ++i) out[A + B + i] = c[i];
   return out;
 }
 
 }  // namespace lexicon_detail
 
-/// The function words of commands: `clause_words`, then `reference_words`
-/// (`lexicon_references.hpp`). The words of permission, of the person's own part and of
-/// framing are `framing_words` (`lexicon_framing.hpp`), read after these.
-inline constexpr auto function_words = lexicon_detail::concatenated(clause_words, reference_words);
+/// The function words of commands: `clause_words`, then `keep_out_words`
+/// (`lexicon_keep_out.hpp`), then `reference_words` (`lexicon_references.hpp`). The words of
+/// permission, of the person's own part and of framing are `framing_words`
+/// (`lexicon_framing.hpp`), read after these.
+inline constexpr auto function_words =
+    lexicon_detail::concatenated(clause_words, keep_out_words, reference_words);
 
 /// Words skipped at a small cost: they carry no meaning for the grammar.
 inline constexpr std::string_view filler_words =

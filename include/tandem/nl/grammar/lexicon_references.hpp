@@ -3,8 +3,9 @@
 /// \file The command lexicon's words of counts and repetition ("twice", "at least",
 /// "again"), of references and quantifiers ("it", "that room", "every", "all of them"), and
 /// of a list's parts ("except", "the same for", "last", "first", "the rest"). Read after the
-/// words of actions and order (`clause_words`, `lexicon.hpp`), in this order: together
-/// they are `function_words`.
+/// words of actions and order (`clause_words`, `lexicon.hpp`) and of keeping out
+/// (`keep_out_words`, `lexicon_keep_out.hpp`), in this order: together they are
+/// `function_words`.
 
 #include <string_view>
 

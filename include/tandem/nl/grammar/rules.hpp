@@ -10,13 +10,14 @@
 /// ("all four rooms except room 2"). A task verb takes `many` only: one task at one place
 /// is the vocabulary's own phrase ("vacuum room 1"), so it has one parse. A rule's
 /// weight says how much less likely its reading is; the parser picks the cheapest parse.
-/// The symbols, values and actions are in `nl/grammar/actions.hpp` and
-/// `nl/grammar/actions_order.hpp`.
+/// The symbols, values and actions are in `nl/grammar/actions.hpp`,
+/// `nl/grammar/actions_numbers.hpp` and `nl/grammar/actions_order.hpp`.
 
 #include <utility>
 #include <vector>
 
 #include <tandem/nl/grammar/actions.hpp>
+#include <tandem/nl/grammar/actions_numbers.hpp>
 #include <tandem/nl/grammar/actions_order.hpp>
 #include <tandem/nl/grammar/chart.hpp>
 
