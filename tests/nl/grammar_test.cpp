@@ -581,7 +581,7 @@ TEST_CASE("Grammar: the own household development commands", "[nl][grammar][hous
         return Vocabulary::from_names(names[c[1]]);
       });
   INFO(s.right << " of " << s.rows << " right, " << s.refused << " refused");
-  CHECK(s.rows >= 568);
+  CHECK(s.rows >= 575);
   CHECK(s.right * 10 >= s.rows * 9);
 }
 
@@ -670,6 +670,12 @@ TEST_CASE("Grammar: the third review's wrong answers, by construction",
                  .best.formula,
              f("F(vacuum_room1 & F mop_room1 & F mop_room2) & "
                "F(vacuum_room2 & F mop_room1 & F mop_room2)")));
+  // A step that ends one sequence and starts another is one step: one chain (was the dishes
+  // read as coming after themselves).
+  CHECK(same(tandem::nl::grammar::read_command(
+                 "After laundry, do the dishes, after dishes, the trash.", household())
+                 .best.formula,
+             f("F(laundry & F(dishes & F trash))")));
   // "just the once" is a bound no rule reads: refused, not `F c`.
   CHECK_THROWS_AS(
       tandem::nl::grammar::read_command("Go to the kitchen, but just the once.", household()),

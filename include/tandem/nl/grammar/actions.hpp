@@ -159,6 +159,14 @@ Value join_reversed(std::vector<Value>& k, const ActionContext& cx) {
   std::vector<Value> r;
   for (std::size_t i = k.size(); i-- > 0;)
     if (k[i].has_meaning) r.push_back(std::move(k[i]));
+  // "do the dishes, after dishes" read as the dishes after themselves: no such order.
+  if (r.size() == 2) {
+    const Goal* a = r[0].meaning.goal();
+    const Goal* b = r[1].meaning.goal();
+    if (a != nullptr && b != nullptr && a->ref == Reference::name && b->ref == Reference::name &&
+        a->name == b->name)
+      throw Refusal{a->name + " is said to come after itself", r[0].word};
+  }
   Value v = join<S>(r, cx);
   v.word = k.front().word;
   return v;

@@ -27,6 +27,8 @@
 /// 7. `order_first`: "do A first" said beside other clauses puts A before each of them (as
 ///    "A before B": `!b U a`); in a sequence it is where it is said.
 /// 8. `hoist_keep_outs`: a keep-out said inside a step of a sequence holds the whole time.
+/// 9. `chain_steps`: two sequences that share a step (the end of one, the start of the other)
+///    are one chain.
 ///
 /// Each pass throws `Refusal` (with the word it is about) when the text gives it nothing to
 /// resolve with. Passes 1, 2 and 2b, which resolve references and quantifiers, are in
@@ -434,6 +436,38 @@ inline void hoist_keep_outs(Meaning& m) {
   for (auto& h : hoisted) m.compound()->parts.push_back(std::move(h));
 }
 
+/// Pass 9: "after the laundry, do the dishes; after the dishes, the trash": a step that ends
+/// one sequence and starts another is one step, so the two are one chain (`F(l & F(d & F t))`,
+/// not `F(l & F d) & F(d & F t)`); a delivery's own sequence is no such step.
+inline void chain_steps(Meaning& m) {
+  Compound* c = m.compound();
+  if (c == nullptr) return;
+  for (auto& p : c->parts) chain_steps(p);
+  if (c->shape != Shape::all) return;
+  bool merged = true;
+  while (merged) {
+    merged = false;
+    for (std::size_t i = 0; i < c->parts.size() && !merged; ++i)
+      for (std::size_t j = 0; j < c->parts.size() && !merged; ++j) {
+        if (i == j || !c->parts[i].is(Shape::sequence) || !c->parts[j].is(Shape::sequence))
+          continue;
+        Compound& a = *c->parts[i].compound();
+        Compound& b = *c->parts[j].compound();
+        if (a.delivery || b.delivery) continue;
+        const Goal* last = a.parts.back().goal();
+        const Goal* first = b.parts.front().goal();
+        if (last == nullptr || first == nullptr || last->name != first->name) continue;
+        for (std::size_t k = 1; k < b.parts.size(); ++k) a.parts.push_back(std::move(b.parts[k]));
+        c->parts.erase(c->parts.begin() + static_cast<std::ptrdiff_t>(j));
+        merged = true;
+      }
+  }
+  if (c->parts.size() == 1) {
+    Meaning only = std::move(c->parts.front());
+    m = std::move(only);
+  }
+}
+
 /// Every pass, in order; returns the goals of the person's own part (`set_aside_own_part`).
 inline std::vector<std::string> resolve_discourse(Meaning& m, const Vocabulary& v) {
   resolve_mentions(m, v);
@@ -448,6 +482,7 @@ inline std::vector<std::string> resolve_discourse(Meaning& m, const Vocabulary& 
   order_last(m);
   order_first(m, v);
   hoist_keep_outs(m);
+  chain_steps(m);
   return own;
 }
 
