@@ -81,8 +81,8 @@ TEST_CASE("Offline: the writers' paraphrase sets stay above their marks",
 TEST_CASE("Offline: a fresh writer's navigation sentences and nl-nav's own stay above their marks",
           "[nl][offline]") {
   // navigation_review6_dev.tsv: 300 sentences of a writer who saw only the patterns' meanings
-  // (222 right before any change for them: 74.0 %); paraphrases_navdev.tsv: sentences written
-  // for the constructions added with them (so that each fix is more than its first sentence).
+  // (222 right before any change for them, 74.0 %; 257 now); paraphrases_navdev.tsv: sentences
+  // written for the constructions added with them (each fix is more than its first sentence).
   const auto review = score("navigation_review6_dev.tsv");
   const auto own = score("paraphrases_navdev.tsv");
   INFO("review6 " << review.at("").rate() << ", navdev " << own.at("").rate());
@@ -92,7 +92,7 @@ TEST_CASE("Offline: a fresh writer's navigation sentences and nl-nav's own stay 
   }
   REQUIRE(review.at("").total == 300);
   REQUIRE(own.at("").total > 90);
-  CHECK(review.at("").rate() >= 0.80);
+  CHECK(review.at("").rate() >= 0.84);
   CHECK(own.at("").rate() >= 0.95);
 }
 

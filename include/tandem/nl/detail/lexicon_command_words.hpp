@@ -61,6 +61,24 @@ inline void add_motion_words(Lexicon& l) {
       "not necessarily in order|not necessarily in the given order|without break|"
       "without interruption|without pause|without a pause",
       S::filler);
+  // "keep checking on a", "keep an eye on b": a visit (no condition "on").
+  l.many(
+      "check on|checking on|check in on|checking in on|keep an eye on|keeping an eye on|"
+      "look in on|looking in on|watch over|watching over|keep watch over|keep tabs on",
+      S::visit);
+  l.add("just the once", {S::only, S::number}, 1);
+  l.add("only the once", {S::only, S::number}, 1);
+  l.add("more then", {S::more_than});
+  l.add("less then", {S::fewer_than});
+  l.add("fewer then", {S::fewer_than});
+  l.add("everytime", {S::whenever});
+  // "a now and b next are either both true or both false": an equivalence.
+  l.many(
+      "is equivalent to|are equivalent|is the same as|are either both true or both false|"
+      "either both true or both false|both true or both false|always go together|"
+      "go together|goes together|happen together",
+      S::iff);
+  l.many("one step later|a step later|one step afterwards|one moment later", S::immediately);
   // "b never occurs other than right after a": an exception (read_reaction).
   l.many("except|except for|apart from|save for|other than", S::filler);
   // "the same goes for c": the statement before, said of other places.

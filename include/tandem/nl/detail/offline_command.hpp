@@ -41,9 +41,10 @@
 /// `offline_construction.hpp`; the passes before statements are read ("once", "never stop",
 /// "in any order", the split) in `offline_statements.hpp`; a statement's queries in
 /// `offline_statement.hpp`, its readers in `offline_read_reaction.hpp` (conditions, reactions,
-/// waits) and `offline_read_visit.hpp` (counts, avoidance, sequences); composition in
-/// `offline_compose.hpp`. This header reads each statement, qualifies the statements that
-/// name no place by the places named in the others, and composes the command.
+/// waits) and `offline_read_visit.hpp` (counts, avoidance, sequences), tried in the table's
+/// order by `offline_read.hpp`; composition in `offline_compose.hpp`. This header reads each
+/// statement, qualifies the statements that name no place by the places named in the others,
+/// and composes the command.
 
 #include <algorithm>
 #include <cstddef>
@@ -57,6 +58,7 @@
 #include <tandem/nl/detail/lexicon.hpp>
 #include <tandem/nl/detail/offline_compose.hpp>
 #include <tandem/nl/detail/offline_construction.hpp>
+#include <tandem/nl/detail/offline_read.hpp>
 #include <tandem/nl/detail/offline_read_reaction.hpp>
 #include <tandem/nl/detail/offline_read_visit.hpp>
 #include <tandem/nl/detail/offline_statement.hpp>
@@ -67,44 +69,6 @@
 #include <tandem/nl/vocabulary.hpp>
 
 namespace tandem::nl::detail {
-
-/// The reading of one statement: the first construction that reads it (the table above).
-inline std::vector<Construction> read_statement(const std::vector<Item>& items) {
-  const Statement stmt(items);
-  if (stmt.props.empty()) return {};
-  if (auto c = read_count(stmt)) return *c;
-  if (auto c = read_negative_condition(stmt)) return {*c};
-  // "once you reach a, stay there until b": the stay, not a reaction.
-  if (stmt.has(Sym::stay) && (stmt.has(Sym::until) || stmt.has(Sym::before)))
-    if (auto c = read_wait(stmt)) return {*c};
-  if (auto c = read_reaction(stmt)) return {*c};
-  if (auto c = read_wait(stmt)) return {*c};
-  if (auto c = read_avoid_until(stmt)) return *c;
-  if (auto c = read_avoid(stmt)) return *c;
-  if (stmt.has(Sym::repeat) || stmt.has(Sym::always)) {
-    Construction c;
-    c.kind = Construction::Kind::patrol;
-    c.chain = {stmt.props};
-    return {c};
-  }
-  if (auto c = read_sequence(stmt)) return {*c};
-  Construction c;
-  c.kind = Construction::Kind::visit;
-  c.chain = {stmt.props};
-  c.disjunctive = stmt.has(Sym::or_) && !stmt.has(Sym::and_);
-  return {c};
-}
-
-/// A place the text leaves implicit ("stay there", "..., but not more than 3 times"), read
-/// as if named at `column`.
-inline Item place_item(const std::string& name, std::size_t column) {
-  Item it;
-  it.sym = Sym::prop;
-  it.prop = name;
-  it.text = name;
-  it.column = column;
-  return it;
-}
 
 /// In a household vocabulary (one with tasks or objects), a command that keeps out of a place
 /// "on the way" or returns to a place ("..., then come back to room 1") is the grammar's
@@ -129,10 +93,10 @@ inline std::optional<ltl::Formula> household_route(std::string_view text,
   return grammar::read_command(text, cached).best.formula;
 }
 
-/// Translates a command (see the file comment).
-inline ltl::Formula translate_command(std::string_view text,
-                                      const std::vector<std::string>& vocabulary) {
-  if (auto routed = household_route(text, vocabulary)) return *routed;
+/// Translates a command by the constructions (see the file comment), with no household
+/// routing.
+inline ltl::Formula translate_constructions(std::string_view text,
+                                            const std::vector<std::string>& vocabulary) {
   std::vector<Item> items = lex_text(text, vocabulary, command_lexicon());
   // A count builds a formula of its size (and an automaton of about as many states): large
   // counts are refused, not built for seconds.
@@ -202,6 +166,32 @@ inline ltl::Formula translate_command(std::string_view text,
           break;
         }
       }
+    // "go to b, but stay out of it until you have reached c", "do not go there until a": the
+    // place kept out of, named by a pronoun, is the one named before.
+    if (negated && props.size() == 1 && !last_prop.empty() && last_prop != props[0]) {
+      std::optional<std::size_t> negp, until, pronoun;
+      for (std::size_t k = 0; k < stmt.size(); ++k) {
+        const Sym t = stmt[k].sym;
+        const std::string& w = stmt[k].text;
+        if (!negp && (t == Sym::neg || t == Sym::never || t == Sym::avoid)) {
+          negp = k;
+          // "do not go there": the pronoun is in the phrase.
+          if (t == Sym::avoid && w.size() > 6 && w.compare(w.size() - 6, 6, " there") == 0)
+            pronoun = k + 1;
+          continue;
+        }
+        if (negp && !until && (t == Sym::until || t == Sym::before)) until = k;
+        if (negp && !until && !pronoun && (w == "it" || w == "there" || w == "one")) pronoun = k;
+      }
+      if (pronoun && until && stmt_has_prop_after(stmt, *until)) {
+        const Item place = place_item(last_prop, stmt[*negp].column);
+        if (*pronoun == *negp + 1 && stmt[*negp].sym == Sym::avoid)
+          stmt.insert(stmt.begin() + static_cast<std::ptrdiff_t>(*pronoun), place);
+        else
+          stmt[*pronoun] = place;
+        props.insert(props.begin(), last_prop);
+      }
+    }
     // "stay at a and do not leave before b", "go to a and stay there until b": the place
     // held is the one named before.
     if (props.size() == 1 && ((negated && has(Sym::leave)) || has(Sym::stay)) &&
@@ -334,7 +324,8 @@ inline ltl::Formula translate_command(std::string_view text,
         std::any_of(stmt.begin(), stmt.end(), [](const Item& i) {
           return i.sym == Sym::at_least || i.sym == Sym::at_most || i.sym == Sym::exactly ||
                  i.sym == Sym::more_than || i.sym == Sym::fewer_than || i.sym == Sym::times ||
-                 (i.sym == Sym::number && (i.text == "twice" || i.text == "thrice"));
+                 (i.sym == Sym::number && (i.text == "twice" || i.text == "thrice" ||
+                                           i.text.find("the once") != std::string::npos));
         })) {
       const Item place = place_item(named[0], stmt.empty() ? 0 : stmt.front().column);
       std::vector<Item> counted = stmt;
@@ -568,6 +559,14 @@ inline ltl::Formula translate_command(std::string_view text,
                                                   : "no place or task of the vocabulary (" +
                                                         vocabulary_list(vocabulary) + ") is named");
   return compose(all);
+}
+
+/// Translates a command (see the file comment): a household route to the grammar, else the
+/// constructions.
+inline ltl::Formula translate_command(std::string_view text,
+                                      const std::vector<std::string>& vocabulary) {
+  if (auto routed = household_route(text, vocabulary)) return *routed;
+  return translate_constructions(text, vocabulary);
 }
 
 }  // namespace tandem::nl::detail

@@ -75,7 +75,12 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
       const bool bare = !object || (object_at && *object_at > k + 2) || *object == stmt.props[0];
       if (negated && bare) return std::nullopt;
     }
-  auto trig = stmt.find(Sym::whenever);
+  // The first trigger word with a place after it ("if you go to h, never enter a at any
+  // time after that": the condition, not "any time").
+  std::optional<std::size_t> trig;
+  for (Sym s : {Sym::whenever, Sym::once_conj, Sym::if_})
+    if (auto k = stmt.find(s); !trig && k && stmt.prop_after(*k + 1)) trig = k;
+  if (!trig) trig = stmt.find(Sym::whenever);
   if (!trig) trig = stmt.find(Sym::once_conj);
   if (!trig) trig = stmt.find(Sym::if_);
   const bool imm = stmt.has(Sym::immediately);
@@ -138,6 +143,24 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
         return only_right_after(*earlier, *later);
       break;
     }
+  // "no b without a just before it": b only right after a; "no a without b right after
+  // it": b right after every a.
+  if (negated && imm && stmt.props.size() == 2)
+    for (std::size_t k = 1; k + 1 < stmt.items.size(); ++k) {
+      if (stmt.items[k].sym != Sym::neg || stmt.items[k].text != "without") continue;
+      const auto first = stmt.prop_before(k);
+      const auto second = stmt.prop_after(k + 1);
+      if (!first || !second || *first == *second || !stmt.find(Sym::immediately, k)) break;
+      if (stmt.find(Sym::before, k)) return only_right_after(*second, *first);
+      if (stmt.find(Sym::after, k)) {
+        c.a = *first;
+        c.b = *second;
+        c.response = Construction::Response::next;
+        c.responses = {c.b};
+        return c;
+      }
+      break;
+    }
   // "you may only be at b if you were at a just before": b only right after a.
   if (trig && stmt.items[*trig].sym == Sym::if_ && imm && stmt.props.size() == 2) {
     const auto only = stmt.find(Sym::only);
@@ -191,9 +214,18 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
                          t == "obligates" || t == "necessitates" || t == "demands" ||
                          t == "forces" || t == "obliges" || t == "commits you to";
     // "a visit to a must be followed by a visit to b": a rule about every visit.
-    bool modal_before = false;
-    for (std::size_t k = 0; k < *then_pos; ++k)
+    // (said of the following, in the passive: "should visit c followed later by a" is a
+    // sequence)
+    bool modal_before = false, passive = false;
+    for (std::size_t k = 0; k < *then_pos; ++k) {
       modal_before = modal_before || stmt.items[k].sym == Sym::modal;
+      passive =
+          passive || (k + 3 >= *then_pos && (is_copula(stmt.items[k].text) ||
+                                             stmt.items[k].text.find(" be") != std::string::npos));
+    }
+    passive = passive || t.find(" be ") != std::string::npos || t.rfind("be ", 0) == 0 ||
+              t.rfind("is ", 0) == 0;
+    modal_before = modal_before && passive;
     modal_before = modal_before || t.rfind("must ", 0) == 0 || t.rfind("should ", 0) == 0 ||
                    t.rfind("has to ", 0) == 0 || t.rfind("have to ", 0) == 0;
     const bool every = stmt.has(Sym::always) || stmt.has(Sym::each) || stmt.has(Sym::whenever) ||
@@ -294,6 +326,8 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
   }
   if (!trig) return std::nullopt;
   auto t = stmt.prop_after(*trig + 1);
+  // "being at a now and at b next are either both true or both false": both places before.
+  if (!t && iff && stmt.props.size() == 2) t = stmt.props[0];
   if (!t) return std::nullopt;
   c.a = *t;
   for (const auto& p : stmt.props)

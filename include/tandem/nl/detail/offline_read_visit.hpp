@@ -314,6 +314,7 @@ inline std::optional<std::vector<Construction>> read_count(const Statement& stmt
   int max = -1;
   bool found = false;
   bool once = false;
+  std::optional<std::size_t> marker;  // where the count is said
   for (std::size_t k = 0; k < stmt.items.size() && !found; ++k) {
     const Sym s = stmt.items[k].sym;
     auto number_after = [&](std::size_t from) -> std::optional<int> {
@@ -338,6 +339,7 @@ inline std::optional<std::vector<Construction>> read_count(const Statement& stmt
       auto n = number_after(k + 1);
       if (!n) continue;
       found = true;
+      marker = k;
       if (s == Sym::at_least && stmt.items[k].text.find("more than") != std::string::npos) {
         (negated ? max : min) = negated ? *n - 1 : *n;  // "more than once": at least 2
         break;
@@ -378,6 +380,18 @@ inline std::optional<std::vector<Construction>> read_count(const Statement& stmt
     }
   }
   if (!found) return std::nullopt;
+  // "at least twice but no more than three times": the other bound, said next (of the
+  // same place).
+  for (std::size_t k = marker ? *marker + 1 : stmt.items.size(); k < stmt.items.size(); ++k) {
+    const Sym s = stmt.items[k].sym;
+    if (s == Sym::prop) break;
+    if ((s != Sym::at_most || max >= 0) && (s != Sym::at_least || min >= 0)) continue;
+    for (std::size_t j = k + 1; j < stmt.items.size() && j < k + 3; ++j)
+      if (stmt.items[j].sym == Sym::number) {
+        (s == Sym::at_most ? max : min) = stmt.items[j].value;
+        break;
+      }
+  }
   // "a can be visited three times but not more": a permission of up to three.
   if (min == max && min > 0 && stmt.has_permission() && !stmt.has(Sym::exactly)) min = -1;
   std::vector<Construction> out;

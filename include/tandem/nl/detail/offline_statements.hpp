@@ -331,7 +331,11 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
         for (++j; j < items.size(); ++j) {
           const Sym t = items[j].sym;
           if (t == Sym::modal || t == Sym::filler) continue;
-          subject_clause = t == Sym::neg || t == Sym::never || t == Sym::avoid || t == Sym::only;
+          // (or a rule about it: "..., and a is always followed at once by b")
+          subject_clause =
+              t == Sym::neg || t == Sym::never || t == Sym::avoid || t == Sym::only ||
+              (t == Sym::always && j + 1 < items.size() &&
+               (items[j + 1].sym == Sym::then || items[j + 1].sym == Sym::immediately));
           break;
         }
       }
@@ -430,8 +434,13 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
       return !is_light(i.sym) && i.sym != Sym::prop && i.sym != Sym::and_ && i.sym != Sym::comma &&
              i.sym != Sym::or_;
     });
+    // ("no b without a just before it", "never be at a without b right after it": one clause)
+    const bool no_without =
+        it.text == "without" && std::any_of(cur.begin(), cur.end(), [](const Item& i) {
+          return i.sym == Sym::neg || i.sym == Sym::never;
+        });
     if ((it.sym == Sym::neg || it.sym == Sym::never || it.sym == Sym::avoid) && has_prop &&
-        has_verb) {
+        has_verb && !no_without) {
       const auto lh = last_heavy();
       if (lh && *lh == Sym::prop) {
         if (pending_sub) {
