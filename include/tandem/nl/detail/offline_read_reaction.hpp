@@ -121,13 +121,20 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
     const auto earlier = rel ? stmt.prop_after(*rel + 1) : std::nullopt;
     if (later && earlier && *later != *earlier) return only_right_after(*earlier, *later);
   }
-  // "never be at b unless you just came from a": b only right after a.
+  // "never be at b unless you just came from a": b only right after a; "no moment at b
+  // unless the moment right after it is at a": a right after every b.
   if (negated && stmt.props.size() == 2)
     if (auto u = stmt.find(Sym::until)) {
       const auto released = stmt.prop_after(*u + 1);
       const auto held = stmt.prop_before(*u);
-      if (stmt.find(Sym::immediately, *u) && released && held && *released != *held)
-        return only_right_after(*released, *held);
+      if (stmt.find(Sym::immediately, *u) && released && held && *released != *held) {
+        if (!stmt.find(Sym::after, *u)) return only_right_after(*released, *held);
+        c.a = *held;
+        c.b = *released;
+        c.response = Construction::Response::next;
+        c.responses = {c.b};
+        return c;
+      }
     }
   // "b never occurs other than right after a", "b is off limits except right after a".
   if (negated && imm && stmt.props.size() == 2)
@@ -152,7 +159,12 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
       const auto second = stmt.prop_after(k + 1);
       if (!first || !second || *first == *second || !stmt.find(Sym::immediately, k)) break;
       if (stmt.find(Sym::before, k)) return only_right_after(*second, *first);
-      if (stmt.find(Sym::after, k)) {
+      // "never be at a without being at b at the very next step": right after, too.
+      bool next_word = false;
+      for (std::size_t j = k + 1; j < stmt.items.size(); ++j)
+        next_word = next_word || (stmt.items[j].sym == Sym::immediately &&
+                                  stmt.items[j].text.find("next") != std::string::npos);
+      if (stmt.find(Sym::after, k) || next_word) {
         c.a = *first;
         c.b = *second;
         c.response = Construction::Response::next;
