@@ -75,7 +75,12 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
       const bool bare = !object || (object_at && *object_at > k + 2) || *object == stmt.props[0];
       if (negated && bare) return std::nullopt;
     }
-  auto trig = stmt.find(Sym::whenever);
+  // The first trigger word with a place after it ("if you go to h, never enter a at any
+  // time after that": the condition, not "any time").
+  std::optional<std::size_t> trig;
+  for (Sym s : {Sym::whenever, Sym::once_conj, Sym::if_})
+    if (auto k = stmt.find(s); !trig && k && stmt.prop_after(*k + 1)) trig = k;
+  if (!trig) trig = stmt.find(Sym::whenever);
   if (!trig) trig = stmt.find(Sym::once_conj);
   if (!trig) trig = stmt.find(Sym::if_);
   const bool imm = stmt.has(Sym::immediately);
@@ -116,13 +121,20 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
     const auto earlier = rel ? stmt.prop_after(*rel + 1) : std::nullopt;
     if (later && earlier && *later != *earlier) return only_right_after(*earlier, *later);
   }
-  // "never be at b unless you just came from a": b only right after a.
+  // "never be at b unless you just came from a": b only right after a; "no moment at b
+  // unless the moment right after it is at a": a right after every b.
   if (negated && stmt.props.size() == 2)
     if (auto u = stmt.find(Sym::until)) {
       const auto released = stmt.prop_after(*u + 1);
       const auto held = stmt.prop_before(*u);
-      if (stmt.find(Sym::immediately, *u) && released && held && *released != *held)
-        return only_right_after(*released, *held);
+      if (stmt.find(Sym::immediately, *u) && released && held && *released != *held) {
+        if (!stmt.find(Sym::after, *u)) return only_right_after(*released, *held);
+        c.a = *held;
+        c.b = *released;
+        c.response = Construction::Response::next;
+        c.responses = {c.b};
+        return c;
+      }
     }
   // "b never occurs other than right after a", "b is off limits except right after a".
   if (negated && imm && stmt.props.size() == 2)
@@ -136,6 +148,29 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
       const auto earlier = after ? stmt.prop_after(*after + 1) : std::nullopt;
       if (stmt.find(Sym::immediately, k) && later && earlier && *later != *earlier)
         return only_right_after(*earlier, *later);
+      break;
+    }
+  // "no b without a just before it": b only right after a; "no a without b right after
+  // it": b right after every a.
+  if (negated && imm && stmt.props.size() == 2)
+    for (std::size_t k = 1; k + 1 < stmt.items.size(); ++k) {
+      if (stmt.items[k].sym != Sym::neg || stmt.items[k].text != "without") continue;
+      const auto first = stmt.prop_before(k);
+      const auto second = stmt.prop_after(k + 1);
+      if (!first || !second || *first == *second || !stmt.find(Sym::immediately, k)) break;
+      if (stmt.find(Sym::before, k)) return only_right_after(*second, *first);
+      // "never be at a without being at b at the very next step": right after, too.
+      bool next_word = false;
+      for (std::size_t j = k + 1; j < stmt.items.size(); ++j)
+        next_word = next_word || (stmt.items[j].sym == Sym::immediately &&
+                                  stmt.items[j].text.find("next") != std::string::npos);
+      if (stmt.find(Sym::after, k) || next_word) {
+        c.a = *first;
+        c.b = *second;
+        c.response = Construction::Response::next;
+        c.responses = {c.b};
+        return c;
+      }
       break;
     }
   // "you may only be at b if you were at a just before": b only right after a.
@@ -191,9 +226,18 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
                          t == "obligates" || t == "necessitates" || t == "demands" ||
                          t == "forces" || t == "obliges" || t == "commits you to";
     // "a visit to a must be followed by a visit to b": a rule about every visit.
-    bool modal_before = false;
-    for (std::size_t k = 0; k < *then_pos; ++k)
+    // (said of the following, in the passive: "should visit c followed later by a" is a
+    // sequence)
+    bool modal_before = false, passive = false;
+    for (std::size_t k = 0; k < *then_pos; ++k) {
       modal_before = modal_before || stmt.items[k].sym == Sym::modal;
+      passive =
+          passive || (k + 3 >= *then_pos && (is_copula(stmt.items[k].text) ||
+                                             stmt.items[k].text.find(" be") != std::string::npos));
+    }
+    passive = passive || t.find(" be ") != std::string::npos || t.rfind("be ", 0) == 0 ||
+              t.rfind("is ", 0) == 0;
+    modal_before = modal_before && passive;
     modal_before = modal_before || t.rfind("must ", 0) == 0 || t.rfind("should ", 0) == 0 ||
                    t.rfind("has to ", 0) == 0 || t.rfind("have to ", 0) == 0;
     const bool every = stmt.has(Sym::always) || stmt.has(Sym::each) || stmt.has(Sym::whenever) ||
@@ -294,6 +338,8 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
   }
   if (!trig) return std::nullopt;
   auto t = stmt.prop_after(*trig + 1);
+  // "being at a now and at b next are either both true or both false": both places before.
+  if (!t && iff && stmt.props.size() == 2) t = stmt.props[0];
   if (!t) return std::nullopt;
   c.a = *t;
   for (const auto& p : stmt.props)
