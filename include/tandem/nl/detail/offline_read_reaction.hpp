@@ -75,7 +75,12 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
       const bool bare = !object || (object_at && *object_at > k + 2) || *object == stmt.props[0];
       if (negated && bare) return std::nullopt;
     }
-  auto trig = stmt.find(Sym::whenever);
+  // The first trigger word with a place after it ("if you go to h, never enter a at any
+  // time after that": the condition, not "any time").
+  std::optional<std::size_t> trig;
+  for (Sym s : {Sym::whenever, Sym::once_conj, Sym::if_})
+    if (auto k = stmt.find(s); !trig && k && stmt.prop_after(*k + 1)) trig = k;
+  if (!trig) trig = stmt.find(Sym::whenever);
   if (!trig) trig = stmt.find(Sym::once_conj);
   if (!trig) trig = stmt.find(Sym::if_);
   const bool imm = stmt.has(Sym::immediately);
@@ -98,6 +103,72 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
             (stmt.items[k].text == "every" || stmt.items[k].text == "each") &&
             stmt.props.size() >= 2 && stmt.items[k + 1].prop == stmt.props[0])))
         trig = k;
+  }
+  const bool negated = stmt.has(Sym::neg) || stmt.has(Sym::never) || stmt.has(Sym::avoid);
+  auto only_right_after = [&c](const std::string& earlier, const std::string& later) {
+    c.a = earlier;
+    c.b = later;
+    c.response = Construction::Response::before_next;
+    c.responses = {c.b};
+    return c;
+  };
+  // "each b comes right after an a", "every b is immediately preceded by a": every b comes
+  // right after an a.
+  if (trig && stmt.items[*trig].sym == Sym::each && imm) {
+    std::optional<std::size_t> rel = stmt.find(Sym::after, *trig + 1);
+    if (!rel) rel = stmt.find(Sym::preceded, *trig + 1);
+    const auto later = stmt.prop_after(*trig + 1);
+    const auto earlier = rel ? stmt.prop_after(*rel + 1) : std::nullopt;
+    if (later && earlier && *later != *earlier) return only_right_after(*earlier, *later);
+  }
+  // "never be at b unless you just came from a": b only right after a.
+  if (negated && stmt.props.size() == 2)
+    if (auto u = stmt.find(Sym::until)) {
+      const auto released = stmt.prop_after(*u + 1);
+      const auto held = stmt.prop_before(*u);
+      if (stmt.find(Sym::immediately, *u) && released && held && *released != *held)
+        return only_right_after(*released, *held);
+    }
+  // "b never occurs other than right after a", "b is off limits except right after a".
+  if (negated && imm && stmt.props.size() == 2)
+    for (std::size_t k = 0; k + 1 < stmt.items.size(); ++k) {
+      const std::string& w = stmt.items[k].text;
+      const bool except = w == "except" || w == "except for" || w == "apart from" ||
+                          w == "save for" || w == "other than";
+      if (!except) continue;
+      const auto after = stmt.find(Sym::after, k);
+      const auto later = stmt.prop_before(k);
+      const auto earlier = after ? stmt.prop_after(*after + 1) : std::nullopt;
+      if (stmt.find(Sym::immediately, k) && later && earlier && *later != *earlier)
+        return only_right_after(*earlier, *later);
+      break;
+    }
+  // "no b without a just before it": b only right after a; "no a without b right after
+  // it": b right after every a.
+  if (negated && imm && stmt.props.size() == 2)
+    for (std::size_t k = 1; k + 1 < stmt.items.size(); ++k) {
+      if (stmt.items[k].sym != Sym::neg || stmt.items[k].text != "without") continue;
+      const auto first = stmt.prop_before(k);
+      const auto second = stmt.prop_after(k + 1);
+      if (!first || !second || *first == *second || !stmt.find(Sym::immediately, k)) break;
+      if (stmt.find(Sym::before, k)) return only_right_after(*second, *first);
+      if (stmt.find(Sym::after, k)) {
+        c.a = *first;
+        c.b = *second;
+        c.response = Construction::Response::next;
+        c.responses = {c.b};
+        return c;
+      }
+      break;
+    }
+  // "you may only be at b if you were at a just before": b only right after a.
+  if (trig && stmt.items[*trig].sym == Sym::if_ && imm && stmt.props.size() == 2) {
+    const auto only = stmt.find(Sym::only);
+    const auto later = stmt.prop_before(*trig);
+    const auto earlier = stmt.prop_after(*trig + 1);
+    if (only && *only < *trig && stmt.find(Sym::before, *trig) && later && earlier &&
+        *later != *earlier)
+      return only_right_after(*earlier, *later);
   }
   auto preceded = stmt.find(Sym::preceded);
   auto then_pos = stmt.find(Sym::then);
@@ -143,9 +214,18 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
                          t == "obligates" || t == "necessitates" || t == "demands" ||
                          t == "forces" || t == "obliges" || t == "commits you to";
     // "a visit to a must be followed by a visit to b": a rule about every visit.
-    bool modal_before = false;
-    for (std::size_t k = 0; k < *then_pos; ++k)
+    // (said of the following, in the passive: "should visit c followed later by a" is a
+    // sequence)
+    bool modal_before = false, passive = false;
+    for (std::size_t k = 0; k < *then_pos; ++k) {
       modal_before = modal_before || stmt.items[k].sym == Sym::modal;
+      passive =
+          passive || (k + 3 >= *then_pos && (is_copula(stmt.items[k].text) ||
+                                             stmt.items[k].text.find(" be") != std::string::npos));
+    }
+    passive = passive || t.find(" be ") != std::string::npos || t.rfind("be ", 0) == 0 ||
+              t.rfind("is ", 0) == 0;
+    modal_before = modal_before && passive;
     modal_before = modal_before || t.rfind("must ", 0) == 0 || t.rfind("should ", 0) == 0 ||
                    t.rfind("has to ", 0) == 0 || t.rfind("have to ", 0) == 0;
     const bool every = stmt.has(Sym::always) || stmt.has(Sym::each) || stmt.has(Sym::whenever) ||
@@ -246,6 +326,8 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
   }
   if (!trig) return std::nullopt;
   auto t = stmt.prop_after(*trig + 1);
+  // "being at a now and at b next are either both true or both false": both places before.
+  if (!t && iff && stmt.props.size() == 2) t = stmt.props[0];
   if (!t) return std::nullopt;
   c.a = *t;
   for (const auto& p : stmt.props)
@@ -311,7 +393,27 @@ inline std::optional<Construction> read_reaction(const Statement& stmt) {
     for (const auto& it : stmt.items)
       if (it.sym == Sym::then && (it.text == "next" || it.text == "the next"))
         c.response = Construction::Response::next;
-  if (stmt.has(Sym::neg) || stmt.has(Sym::never) || stmt.has(Sym::avoid))
+  // "whenever a, go to b right after, and at no other time", "..., and only then": b
+  // exactly right after a.
+  bool otherwise = false, only_then = false;
+  for (std::size_t k = 0; k < stmt.items.size(); ++k) {
+    const Sym s = stmt.items[k].sym;
+    if (s == Sym::only && k + 1 < stmt.items.size() && stmt.items[k + 1].sym == Sym::then)
+      only_then = true;
+    if (s != Sym::neg && s != Sym::never) continue;
+    for (std::size_t j = k + 1; j < stmt.items.size() && j <= k + 3; ++j) {
+      const std::string& w = stmt.items[j].text;
+      otherwise = otherwise || w == "otherwise" || w == "else" ||
+                  w.find("other time") != std::string::npos ||
+                  ((w == "other" || w == "any other") && j + 1 < stmt.items.size() &&
+                   (stmt.items[j + 1].sym == Sym::times || stmt.items[j + 1].text == "moment" ||
+                    stmt.items[j + 1].text == "step" || stmt.items[j + 1].text == "point"));
+    }
+  }
+  const bool next_step = imm || c.response == Construction::Response::next;
+  if ((otherwise || only_then) && next_step && c.responses.size() == 1)
+    c.response = Construction::Response::iff_next;
+  else if (negated)
     c.response = Construction::Response::avoid_after;
   else if (imm)
     c.response = Construction::Response::next;

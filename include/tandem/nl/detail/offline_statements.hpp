@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// \file The offline command grammar's passes over a command's items before they are read:
-/// "once" and "never stop" resolved, and the command split into statements.
+/// "once", "never stop" and free order nouns ("in any order") resolved, and the command
+/// split into statements.
 
 #include <algorithm>
 #include <cstddef>
@@ -74,6 +75,90 @@ inline void resolve_once(std::vector<Item>& items) {
         next && (*next == Sym::you || *next == Sym::visit || *next == Sym::revisit ||
                  *next == Sym::prop || *next == Sym::stay || *next == Sym::article);
     if (clause_follows || !(count_context || ends)) items[k].sym = Sym::once_conj;
+  }
+}
+
+/// "head to b; on the way, stay out of c", "avoid a on your way to d": in a sentence with a
+/// prohibition, "on the way" is a release (`until`: the place gone to, named after it or
+/// before); in one without, a new conjunct.
+inline void resolve_on_the_way(std::vector<Item>& items) {
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const std::string& t = items[k].text;
+    if (items[k].sym != Sym::but_ ||
+        (t.find(" way") == std::string::npos && t.rfind("en route", 0) != 0))
+      continue;
+    std::size_t from = k, to = k;
+    while (from > 0 && items[from - 1].sym != Sym::stop) --from;
+    while (to < items.size() && items[to].sym != Sym::stop) ++to;
+    const bool prohibition =
+        std::any_of(items.begin() + static_cast<std::ptrdiff_t>(from),
+                    items.begin() + static_cast<std::ptrdiff_t>(to), [](const Item& i) {
+                      return i.sym == Sym::neg || i.sym == Sym::never || i.sym == Sym::avoid;
+                    });
+    if (prohibition) items[k].sym = Sym::until;
+  }
+}
+
+/// A subordinate clause that names its place by a pronoun: "go to h, and once you have been
+/// there, go to d" (then: the place named before, then d); "visit d if you like, but if you
+/// do, avoid c" (the trigger is the place named before).
+inline void resolve_pronoun_clauses(std::vector<Item>& items) {
+  auto pro_word = [](const std::string& w) {
+    return w == "there" || w == "it" || w == "that" || w == "so" || w == "this" || w == "them";
+  };
+  std::string last_prop;
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    if (items[k].sym == Sym::prop) last_prop = items[k].prop;
+    const Sym s = items[k].sym;
+    if (last_prop.empty() ||
+        (s != Sym::once_conj && s != Sym::after && s != Sym::if_ && s != Sym::whenever))
+      continue;
+    // The clause: light words up to a pronoun, or up to a comma or the end of a sentence.
+    std::size_t end = k + 1;
+    std::optional<std::size_t> pronoun;
+    bool does = false;
+    while (end < items.size() && end <= k + 6) {
+      const Item& i = items[end];
+      if (i.sym == Sym::comma || i.sym == Sym::stop || i.sym == Sym::prop) break;
+      if (!is_light(i.sym) && i.sym != Sym::visit && i.sym != Sym::revisit) break;
+      does = does || i.text == "do" || i.text == "does" || i.text == "did";
+      if (pro_word(i.text) && i.sym != Sym::modal) {
+        pronoun = end;
+        break;
+      }
+      ++end;
+    }
+    const bool closed =
+        pronoun || (end < items.size() && items[end].sym == Sym::comma && end > k + 1);
+    if (!closed) continue;
+    const std::size_t last = pronoun ? *pronoun : end - 1;
+    // A place must follow the clause (what happens then).
+    bool place_after = false;
+    for (std::size_t j = last + 1; j < items.size() && items[j].sym != Sym::stop; ++j)
+      place_after = place_after || items[j].sym == Sym::prop;
+    if (!place_after) continue;
+    if (s == Sym::once_conj || s == Sym::after) {
+      // Only a clause that starts a clause of its own: "go to b after you have been there"
+      // names b's release, not a step.
+      std::optional<Sym> prev;
+      for (std::size_t j = k; j-- > 0 && !prev;)
+        if (!is_light(items[j].sym)) prev = items[j].sym;
+      if (prev && *prev != Sym::comma && *prev != Sym::and_ && *prev != Sym::stop) continue;
+      if (!pronoun && !does && last == k) continue;
+      items[k].sym = Sym::then;
+      for (std::size_t j = k + 1; j <= last; ++j) items[j].sym = Sym::filler;
+      continue;
+    }
+    // "if you do", "every time you go there": the trigger is the place named before.
+    if (!does && !pronoun) continue;
+    Item place;
+    place.sym = Sym::prop;
+    place.prop = last_prop;
+    place.text = last_prop;
+    place.column = items[k].column;
+    for (std::size_t j = k + 1; j <= last; ++j) items[j].sym = Sym::filler;
+    items.insert(items.begin() + static_cast<std::ptrdiff_t>(k + 1), place);
+    ++k;
   }
 }
 
@@ -195,9 +280,16 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
           break;
         }
       if (has_prop && next && *next == Sym::then) continue;
-      // "go to a, then... b": a sentence does not end on a connective.
+      // "go to a, then... b": a sentence does not end on a connective (an adverb of time
+      // ends one: "each time a, b next; b only right after a").
       const auto lh = last_heavy();
-      if (lh && next && *next == Sym::prop &&
+      std::string lh_text;
+      for (std::size_t j = cur.size(); j-- > 0 && lh_text.empty();)
+        if (!is_light(cur[j].sym)) lh_text = cur[j].text;
+      const bool adverb = lh_text == "next" || lh_text == "the next" || lh_text == "later" ||
+                          lh_text == "afterwards" || lh_text == "afterward" ||
+                          lh_text == "thereafter" || lh_text == "subsequently";
+      if (lh && next && *next == Sym::prop && !adverb &&
           (*lh == Sym::then || *lh == Sym::and_ || *lh == Sym::or_))
         continue;
       flush();
@@ -239,7 +331,11 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
         for (++j; j < items.size(); ++j) {
           const Sym t = items[j].sym;
           if (t == Sym::modal || t == Sym::filler) continue;
-          subject_clause = t == Sym::neg || t == Sym::never || t == Sym::avoid || t == Sym::only;
+          // (or a rule about it: "..., and a is always followed at once by b")
+          subject_clause =
+              t == Sym::neg || t == Sym::never || t == Sym::avoid || t == Sym::only ||
+              (t == Sym::always && j + 1 < items.size() &&
+               (items[j + 1].sym == Sym::then || items[j + 1].sym == Sym::immediately));
           break;
         }
       }
@@ -270,6 +366,20 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
         return !is_light(i.sym) && i.sym != Sym::prop && i.sym != Sym::and_ &&
                i.sym != Sym::comma && i.sym != Sym::or_;
       });
+      // "every a is followed at once by b, and each b comes right after an a": a rule about
+      // every visit of a place starts a new statement.
+      if (next && *next == Sym::each && has_prop && cur_has_verb) {
+        std::size_t e = k + 1;
+        while (e < items.size() && items[e].sym != Sym::each) ++e;
+        std::size_t p = e + 1;
+        while (p < items.size() && (items[p].sym == Sym::article || items[p].sym == Sym::filler))
+          ++p;
+        if (p < items.size() && items[p].sym == Sym::prop &&
+            (items[e].text == "each" || items[e].text == "every")) {
+          flush();
+          continue;
+        }
+      }
       // "visit b after a, every time": a trailing time word belongs to the clause.
       bool time_tail = next && (*next == Sym::whenever || *next == Sym::always);
       for (std::size_t j = k + 1; j < items.size() && time_tail; ++j) {
@@ -324,8 +434,13 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
       return !is_light(i.sym) && i.sym != Sym::prop && i.sym != Sym::and_ && i.sym != Sym::comma &&
              i.sym != Sym::or_;
     });
+    // ("no b without a just before it", "never be at a without b right after it": one clause)
+    const bool no_without =
+        it.text == "without" && std::any_of(cur.begin(), cur.end(), [](const Item& i) {
+          return i.sym == Sym::neg || i.sym == Sym::never;
+        });
     if ((it.sym == Sym::neg || it.sym == Sym::never || it.sym == Sym::avoid) && has_prop &&
-        has_verb) {
+        has_verb && !no_without) {
       const auto lh = last_heavy();
       if (lh && *lh == Sym::prop) {
         if (pending_sub) {
@@ -377,6 +492,65 @@ inline std::vector<std::vector<Item>> split_statements(const std::vector<Item>& 
   }
   flush();
   return out;
+}
+
+/// Reads an order noun ("order", "sequence") that is negated or left free ("in any given
+/// order", "regardless of the order", "the order is up to you") as no order at all.
+inline void resolve_free_order(std::vector<Item>& items) {
+  auto is_free_word = [](const std::string& t) {
+    return t == "any" || t == "no" || t == "whatever" || t == "whichever" || t == "random" ||
+           t == "regardless" || t == "irrespective" || t == "matter" || t == "free" ||
+           t == "arbitrary" || t == "disregarding" || t == "ignoring" || t == "without" ||
+           t == "unimportant" || t == "irrelevant" || t == "choice" || t == "choosing" ||
+           t == "flexible" || t == "up" || t == "prefer" || t == "like" || t == "want" ||
+           t == "wish" || t == "important" || t == "matters" || t == "either" || t == "not" ||
+           t == "doesn't" || t == "unordered" || t == "up to you" || t == "is up to you";
+  };
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    if (items[k].sym != Sym::in_order) continue;
+    const std::string& t = items[k].text;
+    auto ends = [&t](std::string_view w) {
+      return t.size() >= w.size() && t.compare(t.size() - w.size(), w.size(), w) == 0;
+    };
+    const bool article = t.rfind("the ", 0) == 0 || t.rfind("this ", 0) == 0 ||
+                         t.rfind("that ", 0) == 0 || t.find(' ') == std::string::npos;
+    const bool noun = (article && (ends("order") || ends("sequence"))) || t == "succession" ||
+                      t == "sequential" || t == "ordered" || t == "sequential order";
+    if (!noun) continue;
+    // "the order matters", "order is important": words of weight that free the order only
+    // with a negation ("does not matter", "is not important").
+    auto weighty = [](const std::string& w) {
+      return w.find("matter") != std::string::npos || w.find("important") != std::string::npos;
+    };
+    auto negative = [](const std::string& w) {
+      return w == "not" || w == "no" || w.rfind("not ", 0) == 0 ||
+             w.find(" not ") != std::string::npos || w.rfind("no ", 0) == 0 ||
+             w.find("unimportant") != std::string::npos;
+    };
+    bool free = false;
+    bool weighed = false, negation = false;
+    for (std::size_t j = k >= 4 ? k - 4 : 0; j < k && !free; ++j) {
+      if (items[j].sym == Sym::prop || items[j].sym == Sym::stop) free = false;
+      negation = negation || items[j].sym == Sym::neg || negative(items[j].text);
+      if (weighty(items[j].text)) {
+        weighed = true;
+        continue;
+      }
+      free = items[j].sym != Sym::prop && is_free_word(items[j].text) && items[j].text != "not";
+    }
+    for (std::size_t j = k + 1; j < items.size() && j <= k + 4 && !free; ++j) {
+      if (items[j].sym == Sym::prop || items[j].sym == Sym::stop || items[j].sym == Sym::comma)
+        break;
+      negation = negation || items[j].sym == Sym::neg || negative(items[j].text);
+      if (weighty(items[j].text)) {
+        weighed = true;
+        continue;
+      }
+      free = is_free_word(items[j].text) || items[j].sym == Sym::neg;
+    }
+    if (weighed && negation) free = true;
+    if (free) items[k].sym = Sym::filler;
+  }
 }
 
 }  // namespace tandem::nl::detail
