@@ -46,14 +46,8 @@ Lexed lex_command(std::string_view text, const Vocabulary& vocabulary);
 
 namespace reader_detail {
 
-inline bool is_filler(const std::string& w) {
-  static const auto fillers = [] {
-    std::vector<std::string> out;
-    for (auto f : detail::vocabulary::alternatives(filler_words)) out.emplace_back(f);
-    return out;
-  }();
-  return std::find(fillers.begin(), fillers.end(), w) != fillers.end();
-}
+/// A word of `filler_words` ("please", "just"; a hash set, `filler_word`).
+inline bool is_filler(const std::string& w) { return filler_word(w); }
 
 /// A word of English (WordNet's common words and their inflections, the older reader's
 /// lexicon, the household nouns, number and count words): never read as a misspelling of
@@ -65,9 +59,7 @@ inline bool is_real_word(const std::string& w) {
   if (detail::command_lexicon().known_words.count(w) != 0 ||
       detail::preference_lexicon().known_words.count(w) != 0)
     return true;
-  for (auto list : {detail::household::place_nouns, detail::household::object_nouns})
-    for (auto n : detail::vocabulary::alternatives(list))
-      if (n == w || detail::plural(n) == w) return true;
+  if (household_noun(w)) return true;
   for (auto n : detail::household::number_words)
     if (n == w) return true;
   return false;
