@@ -313,10 +313,13 @@ inline OfflineReading OfflineTranslator::read(std::string_view text, TextKind ki
     answered_by(out, text, "constructions", "older-reader:constructions");
     return out;
   }
+  // The command is lexed once: the grammar, the check of its refusal and the route below read
+  // the same edges.
+  const grammar::Lexed lx = grammar::lex_command(text, vocabulary);
   std::optional<grammar::CommandReadings> readings;
   std::optional<TranslationError> refusal;
   try {
-    readings = grammar::read_command(text, vocabulary);
+    readings = grammar::read_command(lx, text, vocabulary);
   } catch (const grammar::FirmRefusal&) {
     throw;
   } catch (const TranslationError& e) {
@@ -327,7 +330,6 @@ inline OfflineReading OfflineTranslator::read(std::string_view text, TextKind ki
   if (refusal) {
     // A task or an object named, or a verb of the vocabulary's tasks, or a verb of carrying
     // when it has objects: the grammar's refusal stands.
-    const grammar::Lexed lx = grammar::lex_command(text, vocabulary);
     const bool objects = has_kind(vocabulary, EntryKind::object);
     for (std::size_t i = 0; i < lx.edges.size(); ++i) {
       using grammar::Term;
@@ -341,9 +343,22 @@ inline OfflineReading OfflineTranslator::read(std::string_view text, TextKind ki
         throw *refusal;
     }
   }
+  const bool household =
+      has_kind(vocabulary, EntryKind::task) || has_kind(vocabulary, EntryKind::object);
+  // In a household vocabulary, a command that keeps out of a place "on the way" or returns to
+  // a place is the grammar's, its reading or its refusal (the older reader reads "on the way"
+  // as for ever and drops a return): `detail::household_route`, over this vocabulary and this
+  // lexing instead of a vocabulary made again from the names and a second reading.
+  const bool routed =
+      household && std::any_of(lx.edges.begin(), lx.edges.end(), [](const grammar::LexEdge& e) {
+        return e.term == static_cast<int>(grammar::Term::on_the_way) ||
+               e.term == static_cast<int>(grammar::Term::go_back);
+      });
   ltl::Formula older;
   try {
-    older = detail::translate_command(text, vocabulary.names());
+    if (routed && !readings) throw *refusal;
+    older =
+        routed ? readings->best.formula : detail::translate_constructions(text, vocabulary.names());
   } catch (const TranslationError&) {
     if (readings && filler_only(readings->best)) return from_grammar(std::move(*readings));
     throw;
@@ -353,8 +368,6 @@ inline OfflineReading OfflineTranslator::read(std::string_view text, TextKind ki
   // same formula. "Would one of you go to the kitchen, please? There is nothing you need to
   // do there." is F kitchen to the grammar and G !kitchen to the older reader: refused, not
   // guessed.
-  const bool household =
-      has_kind(vocabulary, EntryKind::task) || has_kind(vocabulary, EntryKind::object);
   if (household && readings && older != readings->best.formula) {
     std::string skipped;
     for (const auto& w : readings->best.skipped)
