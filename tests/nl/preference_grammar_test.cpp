@@ -143,6 +143,10 @@ const std::vector<Row> rule_rows = {
     {"claim: T is mine", "the dishes are my job", "!dishes"},
     {"claim: T is mine (the tasks just named)", "the dishes? mine", "!dishes"},
     {"claim: T, I do", "the dishes I will do myself", "!dishes"},
+    {"tasks: or", "Please don't touch the dishes or the laundry.", "!dishes & !laundry"},
+    {"places: or", "dont mop room 1 or room 2 pls", "!mop_room1 & !mop_room2"},
+    {"claim: T is mine to <verb>", "The plants are mine to water.", "!water_plants"},
+    {"hand over: T is yours to <verb>", "Room 2 is yours to mop.", "mop_room2"},
     {"item: <place> (the verb of a task said beside)", "Room 4, you mop it please.", "mop_room4"},
     {"topic: tasks for me", "mop room 3 and vacuum room 4 for me", "mop_room3 & vacuum_room4"},
     {"excepted: the <verb>ing",
@@ -270,14 +274,17 @@ Scored score(const std::string& text, const Vocabulary& v, const std::string& go
   }
 }
 
-/// The sentences of preference_constructions.tsv the grammar reads right (of 244).
-constexpr int constructions_right = 237;
+/// The sentences of preference_constructions.tsv the grammar reads right (of 310).
+constexpr int constructions_right = 303;
 
 /// The sentences of review2_preferences_dev.tsv the grammar reads right (of 75).
 constexpr int review2_right = 75;
 
 /// The sentences of review3_preferences_dev.tsv the grammar reads right (of 100).
-constexpr int review3_right = 91;
+constexpr int review3_right = 96;
+
+/// The sentences of review5_preferences_dev.tsv the grammar reads right (of 120).
+constexpr int review5_right = 108;
 
 }  // namespace
 
@@ -324,6 +331,12 @@ TEST_CASE("Preference grammar: polarity follows who does the task, never the wor
   CHECK(preference("I'll leave vacuuming room 1 to you and do the mopping of room 1 myself.") ==
         f("vacuum_room1 & !mop_room1"));
   CHECK(preference("I'm not letting you near the washing-up.") == f("!dishes"));
+  // "rather than": the clause after it is what is not wanted.
+  CHECK(preference("I'd prefer to vacuum room 3 myself rather than have a robot do it.") ==
+        f("!vacuum_room3"));
+  // A verb said for the tasks just named is what is done, at their places.
+  CHECK(preference("I'll do the vacuuming in room 2, you do the mopping there.") ==
+        f("!vacuum_room2 & mop_room2"));
 }
 
 TEST_CASE("Preference grammar: the second review's constructions", "[nl][pref]") {
@@ -425,6 +438,14 @@ TEST_CASE("Preference grammar: bad input is refused with the word and its column
   CHECK_THROWS_WITH(preference("I'll do the kitchen.",
                                Vocabulary(std::vector<std::string>{"kitchen", "trash", "dishes"})),
                     Catch::Contains("task"));
+  // A choice of tasks ("or") said of who does them: nobody chose (each refused is fine).
+  CHECK_THROWS_WITH(preference("I'll do the dishes or the laundry."),
+                    Catch::Contains("choice") && Catch::Contains("column 1"));
+  CHECK_THROWS_AS(preference("You do the dishes or the laundry, I don't mind."), TranslationError);
+  // A number no construction reads could be a room: refused, never dropped.
+  CHECK_THROWS_WITH(preference("I will mop rooms 3 through 1."),
+                    Catch::Contains("number") && Catch::Contains("\"1\""));
+  CHECK_THROWS_WITH(preference("I'll mop room 1 and 2 9 times"), Catch::Contains("number"));
   CHECK_THROWS_AS(preference("G !dishes"), TranslationError);
   CHECK_THROWS_AS(preference(""), TranslationError);
   CHECK_THROWS_AS(preference(std::string(3000, 'a')), TranslationError);
@@ -538,6 +559,13 @@ TEST_CASE("Preference grammar: the third review's preferences, scored by meaning
   // tests/nl/data/review3_preferences_dev.tsv: a fresh writer's 100 preferences over world H
   // (85 right, 11 refused, 4 wrong before they were development data).
   score_review("review3_preferences_dev.tsv", 100, review3_right);
+}
+
+TEST_CASE("Preference grammar: the fifth review's preferences, scored by meaning",
+          "[nl][pref][review5]") {
+  // tests/nl/data/review5_preferences_dev.tsv: a fresh writer set of 120 preferences over
+  // world H in six personas (91 right, 24 refused, 5 wrong before they were development data).
+  score_review("review5_preferences_dev.tsv", 120, review5_right);
 }
 
 TEST_CASE("Preference grammar: the lexer keeps every word of the preference lexicon as it is",

@@ -52,6 +52,7 @@ struct Clause {
   bool subject_me = false;  ///< the person is its subject, said or elided
   bool elided = false;      ///< its subject is the clause's before ("... and do B myself")
   bool imperative = false;  ///< said to the robots without a subject ("do B")
+  bool unwanted = false;    ///< after "rather than": what is not wanted, turned round
   std::vector<std::pair<std::size_t, std::string>> verbs;  ///< a verb said for the tasks, by word
   std::vector<TaskItem> tasks;
   std::vector<TaskItem> except;
@@ -71,6 +72,7 @@ struct PValue {
   bool contrast = false;  ///< a boundary of clauses that contrasts them ("but")
   bool object = false;    ///< the object form of a person ("me")
   bool verbal = false;
+  bool choice = false;  ///< tasks joined by "or"
   std::size_t word = 0;
   std::optional<std::pair<std::string, std::size_t>> error;  ///< a refusal and its word
 };

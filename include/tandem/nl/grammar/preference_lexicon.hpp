@@ -74,6 +74,7 @@ enum class PTerm : std::uint8_t {
   no_way,      ///< no way, no chance, not a chance (a refusal put first: "no way am I ...")
   split,       ///< split, share, divide up (the tasks of a verb, divided by the clauses after)
   through,     ///< through, to (a range of numbers: "rooms 1 through 3")
+  rather,      ///< rather than, instead of (a boundary: the clause after is what is not wanted)
   // Made by the preference lexer of the ones above.
   me_end,      ///< a word of the person that ends its clause ("Trash: me.")
   you_end,     ///< a word of the robots that ends its clause ("Plants: you.")
@@ -104,6 +105,7 @@ inline constexpr PreferenceWord preference_words[] = {
     {"by myself", PTerm::myself}, {"ourselves", PTerm::myself}, {"for myself", PTerm::myself},
     {"all by myself", PTerm::myself}, {"on our own", PTerm::myself},
     {"mine", PTerm::mine}, {"my job", PTerm::mine}, {"my task", PTerm::mine},
+    {"my work", PTerm::mine}, {"my duty", PTerm::mine},
     {"my own job", PTerm::mine}, {"my own task", PTerm::mine}, {"my thing", PTerm::mine},
     {"my responsibility", PTerm::mine}, {"my chore", PTerm::mine}, {"my own", PTerm::mine},
     {"on me", PTerm::mine}, {"my department", PTerm::mine}, {"ours", PTerm::mine},
@@ -130,6 +132,7 @@ inline constexpr PreferenceWord preference_words[] = {
     {"no one but me", PTerm::nobody}, {"nobody except me", PTerm::nobody},
     {"no one except me", PTerm::nobody}, {"no robot but me", PTerm::nobody}, {"none of the robots", PTerm::nobody},
     {"yours", PTerm::yours}, {"urs", PTerm::yours}, {"your job", PTerm::yours},
+    {"your work", PTerm::yours}, {"your duty", PTerm::yours},
     {"your task", PTerm::yours}, {"your thing", PTerm::yours}, {"your chore", PTerm::yours},
     {"your responsibility", PTerm::yours}, {"ur job", PTerm::yours}, {"ur task", PTerm::yours},
     {"your department", PTerm::yours}, {"your own", PTerm::yours}, {"all yours", PTerm::yours},
@@ -151,12 +154,15 @@ inline constexpr PreferenceWord preference_words[] = {
     {"over to u", PTerm::to_you}, {"over to the robots", PTerm::to_you},
     // Being and doing.
     {"is", PTerm::be}, {"are", PTerm::be}, {"am", PTerm::be}, {"was", PTerm::be},
+    {"stays", PTerm::be}, {"stay", PTerm::be}, {"remains", PTerm::be}, {"remain", PTerm::be},
     {"will be", PTerm::be}, {"would be", PTerm::be}, {"are both", PTerm::be},
     {"are all", PTerm::be}, {"is all", PTerm::be}, {"are each", PTerm::be},
     {"has been", PTerm::be}, {"have been", PTerm::be}, {"is now", PTerm::be},
     {"are now", PTerm::be}, {"is still", PTerm::be}, {"should be", PTerm::be},
     {"do", PTerm::do_}, {"does", PTerm::do_}, {"doing", PTerm::do_}, {"did", PTerm::do_},
     {"handle", PTerm::do_}, {"handling", PTerm::do_}, {"handles", PTerm::do_},
+    {"look after", PTerm::do_}, {"looking after", PTerm::do_}, {"see to", PTerm::do_},
+    {"seeing to", PTerm::do_},
     {"take care of", PTerm::do_}, {"taking care of", PTerm::do_},
     {"takes care of", PTerm::do_}, {"deal with", PTerm::do_}, {"dealing with", PTerm::do_},
     {"focus on", PTerm::do_}, {"focusing on", PTerm::do_}, {"work on", PTerm::do_},
@@ -195,6 +201,9 @@ inline constexpr PreferenceWord preference_words[] = {
     {"too tired to", PTerm::dislike}, {"too tired for", PTerm::dislike},
     {"too busy to", PTerm::dislike}, {"too busy for", PTerm::dislike},
     {"too busy", PTerm::dislike}, {"exhausted", PTerm::dislike}, {"tired", PTerm::dislike},
+    {"sick", PTerm::dislike}, {"ill", PTerm::dislike}, {"unwell", PTerm::dislike},
+    {"poorly", PTerm::dislike}, {"not well", PTerm::dislike}, {"sick of", PTerm::dislike},
+    {"not feeling well", PTerm::dislike}, {"under the weather", PTerm::dislike},
     {"tired of", PTerm::dislike}, {"so tired", PTerm::dislike}, {"too tired", PTerm::dislike}, {"shattered", PTerm::dislike},
     {"worn out", PTerm::dislike}, {"swamped", PTerm::dislike}, {"overwhelmed", PTerm::dislike},
     {"not good at", PTerm::dislike}, {"bad at", PTerm::dislike}, {"terrible at", PTerm::dislike},
@@ -242,6 +251,12 @@ inline constexpr PreferenceWord preference_words[] = {
     {"let me", PTerm::let_me}, {"allow me", PTerm::let_me}, {"let us", PTerm::let_me},
     {"lemme", PTerm::let_me}, {"letting me", PTerm::let_me},
     {"letting you", PTerm::let_you}, {"letting u", PTerm::let_you},
+    {"permit you", PTerm::let_you}, {"permit the robots", PTerm::let_you},
+    {"permit a robot", PTerm::let_you}, {"permit any of you", PTerm::let_you},
+    {"have the robots", PTerm::let_you}, {"having the robots", PTerm::let_you},
+    {"have a robot", PTerm::let_you}, {"having a robot", PTerm::let_you},
+    {"have one of you", PTerm::let_you}, {"having one of you", PTerm::let_you},
+    {"have you robots", PTerm::let_you}, {"having you robots", PTerm::let_you},
     {"letting the robots", PTerm::let_you}, {"letting a robot", PTerm::let_you},
     {"letting one of you", PTerm::let_you}, {"letting any of you", PTerm::let_you},
     {"let you", PTerm::let_you}, {"let u", PTerm::let_you}, {"allow you", PTerm::let_you},
@@ -280,6 +295,8 @@ inline constexpr PreferenceWord preference_words[] = {
     // Asking.
     {"please", PTerm::request}, {"pls", PTerm::request}, {"plz", PTerm::request},
     {"kindly", PTerm::request}, {"would you mind", PTerm::request},
+    {"could i trouble you to", PTerm::request}, {"may i trouble you to", PTerm::request},
+    {"could i ask you to", PTerm::request}, {"may i ask you to", PTerm::request},
     {"do you mind", PTerm::request}, {"would one of you mind", PTerm::request},
     {"would any of you mind", PTerm::request}, {"would you robots mind", PTerm::request},
     {"be grateful if", PTerm::request}, {"grateful if", PTerm::request},
@@ -338,7 +355,8 @@ inline constexpr PreferenceWord preference_words[] = {
     {"besides", PTerm::except}, {"excluding", PTerm::except}, {"save for", PTerm::except},
     {"with the exception of", PTerm::except}, {"not including", PTerm::except},
     {"but", PTerm::except}, {"except that", PTerm::except},
-    {"but", PTerm::conj, -1, false, true}, {"so", PTerm::conj}, {"because", PTerm::conj}, {"as", PTerm::conj},
+    {"but", PTerm::conj, -1, false, true},
+    {"rather than", PTerm::rather}, {"instead of", PTerm::rather}, {"so", PTerm::conj}, {"because", PTerm::conj}, {"as", PTerm::conj},
     {"though", PTerm::conj, -1, false, true}, {"although", PTerm::conj, -1, false, true}, {"while", PTerm::conj},
     {"whereas", PTerm::conj}, {"since", PTerm::conj}, {"and so", PTerm::conj},
     {"then", PTerm::conj}, {"however", PTerm::conj, -1, false, true}, {"meanwhile", PTerm::conj},
@@ -388,7 +406,9 @@ inline constexpr std::string_view preference_filler_phrases =
     "one of those days|be a darling|be a dear|that is all|ever so|so much|for once|"
     "i would be ever so grateful|i would be grateful|that would be great thanks|"
     "is fine by me|is fine with me|is ok by me|is ok with me|is okay by me|is okay with me|"
-    "fine by me|fine with me|ok by me|ok with me|okay by me|okay with me";
+    "fine by me|fine with me|ok by me|ok with me|okay by me|okay with me|"
+    "if it is not too much to ask|if it is not too much trouble|i think it best that|"
+    "i think it best if|it is best that|it is best if|it would be best if|it would be best that";
 
 /// The cost of skipping a word: filler, a known word the parse did not use, a word of the
 /// person or the robots (a subject left out can turn a reading round), a negation (it

@@ -123,6 +123,8 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       // the list before it (preference_reader.hpp's resolve).
       if (kids.size() == 3 && !kids.back().clauses.empty()) {
         kids.back().clauses.front().contrast = kids[1].contrast;
+        // "I'd prefer to do it myself rather than have a robot do it"
+        kids.back().clauses.front().unwanted = has_term(t.kids[1], lx, PTerm::rather);
         kids.back().clauses.front().relative = has_term(t.kids[1], lx, PTerm::which);
       }
       // "I'll leave A to you and do B myself": after "and", a clause of the person's says
@@ -147,6 +149,7 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
           if (i.kind != TaskItem::Kind::named) return fail("a reference in a list", i.word);
       out.items = kids.front().items;
       out.items.insert(out.items.end(), kids.back().items.begin(), kids.back().items.end());
+      out.choice = kids.front().choice || kids.back().choice || has_term(t, lx, PTerm::or_);
       return out;
     case PAction::item_task:
       return kids.front();
@@ -197,6 +200,7 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
           i.names.push_back(task);
         }
       out.items.push_back(i);
+      out.choice = places.choice;
       return out;
     }
     case PAction::item_verb_ref: {
@@ -223,6 +227,7 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       out.items.back().places = places_of(kids.front());
       return out;
     case PAction::places_more:
+      out.choice = kids.front().choice || has_term(t, lx, PTerm::or_);
       out.places = kids.front().places;
       out.place_words = kids.front().place_words;
       if (out.places.empty()) {
@@ -268,6 +273,7 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       TaskItem i;
       i.word = t.from;
       i.quantified = true;
+      i.verbal = kids.front().verbal;  // "vacuum every room" (an imperative)
       const std::string& verb = kids.front().text;
       for (const auto& e : vocabulary.entries())
         if (e.kind == EntryKind::task && e.verb == verb && !e.place.empty())
@@ -369,8 +375,11 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
     }
     case PAction::clause_topic: {
       Clause c;
-      for (std::size_t k = 0; k < kids.size(); ++k)
-        if (t.kids[k].rule >= 0) c.tasks = kids[k].items;
+      for (std::size_t k = 0; k < kids.size(); ++k) {
+        if (t.kids[k].rule < 0) continue;
+        if (kids[k].choice) return fail("a choice of tasks (\"or\"): say which", t.from);
+        c.tasks = kids[k].items;
+      }
       c.word = t.from;
       out.clauses.push_back(std::move(c));
       return out;
@@ -391,14 +400,30 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       c.elided = rule.elided;
       c.imperative = rule.imperative;
       c.word = t.from;
+      bool choice = false;
       for (std::size_t k = 0; k < kids.size(); ++k) {
-        if (t.kids[k].rule >= 0) c.tasks = kids[k].items;
+        if (t.kids[k].rule >= 0) {
+          c.tasks = kids[k].items;
+          choice = kids[k].choice;
+        }
         // "which I will mop myself", "rooms 1 and 2 I'll vacuum": the verb said for the tasks
         else if (lx.edges[static_cast<std::size_t>(t.kids[k].edge)].term ==
                  static_cast<int>(PTerm::task_verb))
           c.verbs.emplace_back(t.kids[k].from, kids[k].text);
       }
       (void)of_term;
+      // Tasks joined by "or" are each refused ("don't vacuum room 3 or mop it", "I hate
+      // dusting or mopping"); said of who does them, they are a choice nobody made.
+      if (choice && !has_term(t, lx, PTerm::neg) && !has_term(t, lx, PTerm::nobody) &&
+          !has_term(t, lx, PTerm::keep_away) && !has_term(t, lx, PTerm::dislike))
+        return fail("a choice of tasks (\"or\"): say which", t.from);
+      // "the plants are mine to water": the verb said beside the tasks is theirs.
+      if (!rule.elliptic && !c.verbs.empty())
+        for (const auto& i : c.tasks)
+          for (const auto& n : i.names)
+            if (const auto* e = vocabulary.find(n);
+                e != nullptr && e->verb != c.verbs.front().second)
+              return fail("a verb that is not the task's", c.verbs.front().first);
       // A clause does not run over the end of a sentence, nor over a comma after who does
       // the tasks or after a negation ("never has been, so you ...": two clauses).
       for (std::size_t s : t.skipped) {
@@ -422,6 +447,7 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       return out;
     }
     case PAction::clause_except: {
+      if (kids.back().choice) return fail("a choice of tasks (\"or\"): say which", t.from);
       out.clauses = kids.front().clauses;
       if (out.clauses.empty() || !out.clauses.back().except.empty())
         return fail("an exception of nothing", t.from);

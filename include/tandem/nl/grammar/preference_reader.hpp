@@ -268,6 +268,21 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
         continue;
       }
       main = last_group;
+      // "the plants, those I'll water", "I'll vacuum room 2, you do the mopping there": a verb
+      // said for the tasks just named is what is done: those of it, or its task at their
+      // places (the tasks as named when none fits).
+      if (!c.verbs.empty()) {
+        std::vector<std::string> done;
+        for (const auto& m : main) {
+          const auto* e = vocabulary.find(m);
+          std::string task = e != nullptr && e->verb == c.verbs.front().second ? m : "";
+          if (task.empty() && e != nullptr && !e->place.empty())
+            task = task_at(vocabulary, c.verbs.front().second, e->place);
+          if (!task.empty() && std::find(done.begin(), done.end(), task) == done.end())
+            done.push_back(task);
+        }
+        if (!done.empty()) main = done;
+      }
     } else {
       main = names_of(c.tasks, false, {});
     }
@@ -284,7 +299,7 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
       // "neither of those is for you": the clause turned round.
       const bool turned =
           std::any_of(c.tasks.begin(), c.tasks.end(), [](const TaskItem& i) { return i.negated; });
-      const bool robot = turned ? !*c.robot : *c.robot;
+      const bool robot = turned != c.unwanted ? !*c.robot : *c.robot;
       // "You handle the trash, the laundry and the dishes, but leave the dishes to me": after
       // a contrast, some of the list of the clause before, turned round, are its exception.
       const bool exception = c.contrast && except.empty() && !kept.empty() &&

@@ -179,6 +179,7 @@ inline constexpr Pattern patterns[] = {
     {"claim: I do not mind doing T", "me neg dislike do? T", false},
     {"claim: I do not need help with T", "me? neg help_with T", false},
     {"claim: T is mine", "T be? mine", false},
+    {"claim: T is mine to <verb>", "T be? mine verb", false},
     {"claim: T, I do", "T me do", false},
     {"claim: T: me", "T me_end", false},
     {"claim: it is me who does T", "it be me do? T", false},
@@ -217,6 +218,7 @@ inline constexpr Pattern patterns[] = {
     {"hand over: please do T", "request you? do? T for_me?", true},
     {"hand over: do T (an imperative)", "do T for_me?", true, 0.5, true},
     {"hand over: T is yours", "T be? yours", true},
+    {"hand over: T is yours to <verb>", "T be? yours verb", true},
     {"hand over: T, you do", "T you request? do", true},
     {"hand over: T: you", "T you_end", true},
     {"hand over: I would like you to do T", "me like you do? T", true},
@@ -277,7 +279,7 @@ inline std::vector<PreferenceRule> build_rules() {
       PAction::text_next);
   add("text: clauses side by side", PNt::text, {nt(PNt::text), nt(PNt::clause)}, 0.4,
       PAction::text_next);
-  for (PTerm s : {PTerm::comma, PTerm::stop, PTerm::conj, PTerm::and_, PTerm::which})
+  for (PTerm s : {PTerm::comma, PTerm::stop, PTerm::conj, PTerm::and_, PTerm::which, PTerm::rather})
     add("sep", PNt::sep, {t(s)}, 0, PAction::pass);
   add("sep: and so", PNt::sep, {t(PTerm::comma), t(PTerm::conj)}, 0, PAction::pass_last);
   add("sep: , and", PNt::sep, {t(PTerm::comma), t(PTerm::and_)}, 0, PAction::pass);
@@ -287,6 +289,10 @@ inline std::vector<PreferenceRule> build_rules() {
   add("tasks: and", PNt::tasks, {nt(PNt::tasks), t(PTerm::and_), nt(PNt::item)}, 0,
       PAction::tasks_more);
   add("tasks: ,", PNt::tasks, {nt(PNt::tasks), t(PTerm::comma), nt(PNt::item)}, 0.1,
+      PAction::tasks_more);
+  // "don't vacuum room 3 or mop it": a choice only where a clause says no to each (checked
+  // by preference_meaning.hpp).
+  add("tasks: or", PNt::tasks, {nt(PNt::tasks), t(PTerm::or_), nt(PNt::item)}, 0.1,
       PAction::tasks_more);
   add("tasks: , and", PNt::tasks, {nt(PNt::tasks), t(PTerm::comma), t(PTerm::and_), nt(PNt::item)},
       0, PAction::tasks_more);
@@ -333,6 +339,8 @@ inline std::vector<PreferenceRule> build_rules() {
   add("excepted: the <verb>ing", PNt::excepted, {t(PTerm::task_verb)}, 0.2, PAction::excepted_verb);
   add("places: one", PNt::places, {t(PTerm::place)}, 0, PAction::pass);
   add("places: and", PNt::places, {nt(PNt::places), t(PTerm::and_), t(PTerm::place)}, 0,
+      PAction::places_more);
+  add("places: or", PNt::places, {nt(PNt::places), t(PTerm::or_), t(PTerm::place)}, 0.1,
       PAction::places_more);
   add("places: ,", PNt::places, {nt(PNt::places), t(PTerm::comma), t(PTerm::place)}, 0.1,
       PAction::places_more);
