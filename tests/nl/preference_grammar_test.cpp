@@ -143,6 +143,14 @@ const std::vector<Row> rule_rows = {
     {"claim: T is mine", "the dishes are my job", "!dishes"},
     {"claim: T is mine (the tasks just named)", "the dishes? mine", "!dishes"},
     {"claim: T, I do", "the dishes I will do myself", "!dishes"},
+    {"tasks: A, B and C, all",
+     "You handle the dishes, the laundry and the trash, all except the trash, which I'll do.",
+     "dishes & laundry & !trash"},
+    {"item: the other rooms (the verb of a task said beside)",
+     "I do room 4's hoovering, u do the other rooms",
+     "!vacuum_room4 & vacuum_room1 & vacuum_room2 & vacuum_room3"},
+    {"item: <verb> the other rooms", "I'll mop room 1, you mop the other rooms.",
+     "!mop_room1 & mop_room2 & mop_room3 & mop_room4"},
     {"tasks: or", "Please don't touch the dishes or the laundry.", "!dishes & !laundry"},
     {"places: or", "dont mop room 1 or room 2 pls", "!mop_room1 & !mop_room2"},
     {"claim: T is mine to <verb>", "The plants are mine to water.", "!water_plants"},
@@ -274,17 +282,17 @@ Scored score(const std::string& text, const Vocabulary& v, const std::string& go
   }
 }
 
-/// The sentences of preference_constructions.tsv the grammar reads right (of 310).
-constexpr int constructions_right = 303;
+/// The sentences of preference_constructions.tsv the grammar reads right (of 326).
+constexpr int constructions_right = 319;
 
 /// The sentences of review2_preferences_dev.tsv the grammar reads right (of 75).
 constexpr int review2_right = 75;
 
 /// The sentences of review3_preferences_dev.tsv the grammar reads right (of 100).
-constexpr int review3_right = 96;
+constexpr int review3_right = 98;
 
 /// The sentences of review5_preferences_dev.tsv the grammar reads right (of 120).
-constexpr int review5_right = 108;
+constexpr int review5_right = 109;
 
 }  // namespace
 
@@ -334,6 +342,9 @@ TEST_CASE("Preference grammar: polarity follows who does the task, never the wor
   // "rather than": the clause after it is what is not wanted.
   CHECK(preference("I'd prefer to vacuum room 3 myself rather than have a robot do it.") ==
         f("!vacuum_room3"));
+  // A bare "not T" after a list corrects it.
+  CHECK(preference("You do the trash, the dishes and mop room 1 - not the dishes though.") ==
+        f("trash & mop_room1 & !dishes"));
   // A verb said for the tasks just named is what is done, at their places.
   CHECK(preference("I'll do the vacuuming in room 2, you do the mopping there.") ==
         f("!vacuum_room2 & mop_room2"));

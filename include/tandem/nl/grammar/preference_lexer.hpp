@@ -35,6 +35,7 @@ struct TaskItem {
   bool quantified = false;          ///< named: every one of `names` ("all the mopping")
   std::vector<std::string> places;  ///< place: the places
   int count = -1;                   ///< reference: "those two": 2
+  bool others = false;              ///< place: the places of the verb not named ("the other rooms")
   bool first = false;               ///< reference: "the first two": from the first named
   bool verbal = false;              ///< said as a verb phrase ("mop room 2")
   bool negated = false;             ///< reference: "neither": the clause turned round
@@ -53,6 +54,8 @@ struct Clause {
   bool elided = false;      ///< its subject is the clause's before ("... and do B myself")
   bool imperative = false;  ///< said to the robots without a subject ("do B")
   bool unwanted = false;    ///< after "rather than": what is not wanted, turned round
+  bool correction = false;  ///< only a negation of tasks ("not the dishes"): may correct the
+                            ///< clause before
   std::vector<std::pair<std::size_t, std::string>> verbs;  ///< a verb said for the tasks, by word
   std::vector<TaskItem> tasks;
   std::vector<TaskItem> except;

@@ -31,50 +31,51 @@ enum class PTerm : std::uint8_t {
   stop,          ///< . ; ! ?
   quantifier,    ///< all, all the, every, each
   // The preference lexicon's own.
-  except,      ///< except, apart from, other than, but (not)
-  conj,        ///< but, so, because, as, though, while: a boundary between clauses
-  me,          ///< I, we: the person as the subject
-  myself,      ///< myself, personally, on my own
-  you,         ///< you, the robots, a robot, one of you, any of you
-  nobody,      ///< no robot, none of you, neither of you
-  mine,        ///< mine, my job, my own task, on me
-  for_me,      ///< for me, with me (a favour asked: "could you do it for me"; no subject)
-  yours,       ///< yours, your job, for you, down to you, falls to you, the robots' job
-  be,          ///< is, are, am, will be
-  do_,         ///< do, handle, take care of, deal with, take, take on, claim, focus on
-  particle,    ///< over, on (take it over, take it on)
-  like,        ///< like, love, enjoy, want to, would like to, fancy, would rather
-  dislike,     ///< hate, dislike, struggle with, cannot face, refuse to, no time to, mind
-  too_hard,    ///< too hard for me, too much for me
-  help_with,   ///< help with, help me with, a hand with, need help with
-  neg,         ///< not, never, do not, no need to
-  neither,     ///< neither, neither of them (a reference, negated)
-  let_me,      ///< let me, allow me
-  leave,       ///< leave
-  to_me,       ///< to me
-  to_you,      ///< to you, over to you, to the robots
-  alone,       ///< alone
-  keep_away,   ///< keep away from, stay out of, hands off
-  touch,       ///< touch, worry about, bother with
-  hand_over,   ///< hand over, pass, give
-  in_charge,   ///< in charge of, responsible for
-  put,         ///< put, putting (you in charge)
-  have,        ///< have, have got
-  covered,     ///< covered, sorted, under control (I have X covered)
-  done,        ///< done, taken care of, handled (X is done: the person has it)
-  request,     ///< please, would you mind, it would be great if, I would be grateful if
-  reference,   ///< it, them, that, those two, both, either, each of them, all of them
-  everything,  ///< everything, all, the lot (the tasks listed before, or none)
-  rest,        ///< the rest, the other tasks, everything else (no task named)
-  which,       ///< which (a relative clause about the tasks just named)
-  of,          ///< of ("of A, B and C, ...", "the watering of them")
-  there_is,    ///< there is, there are (a list of tasks introduced)
-  let_you,     ///< let you, allow you, let the robots (the person lets the robots do a task)
-  likewise,    ///< likewise, the same for, same goes for (a clause again at other places)
-  no_way,      ///< no way, no chance, not a chance (a refusal put first: "no way am I ...")
-  split,       ///< split, share, divide up (the tasks of a verb, divided by the clauses after)
-  through,     ///< through, to (a range of numbers: "rooms 1 through 3")
-  rather,      ///< rather than, instead of (a boundary: the clause after is what is not wanted)
+  except,        ///< except, apart from, other than, but (not)
+  conj,          ///< but, so, because, as, though, while: a boundary between clauses
+  me,            ///< I, we: the person as the subject
+  myself,        ///< myself, personally, on my own
+  you,           ///< you, the robots, a robot, one of you, any of you
+  nobody,        ///< no robot, none of you, neither of you
+  mine,          ///< mine, my job, my own task, on me
+  for_me,        ///< for me, with me (a favour asked: "could you do it for me"; no subject)
+  yours,         ///< yours, your job, for you, down to you, falls to you, the robots' job
+  be,            ///< is, are, am, will be
+  do_,           ///< do, handle, take care of, deal with, take, take on, claim, focus on
+  particle,      ///< over, on (take it over, take it on)
+  like,          ///< like, love, enjoy, want to, would like to, fancy, would rather
+  dislike,       ///< hate, dislike, struggle with, cannot face, refuse to, no time to, mind
+  too_hard,      ///< too hard for me, too much for me
+  help_with,     ///< help with, help me with, a hand with, need help with
+  neg,           ///< not, never, do not, no need to
+  neither,       ///< neither, neither of them (a reference, negated)
+  let_me,        ///< let me, allow me
+  leave,         ///< leave
+  to_me,         ///< to me
+  to_you,        ///< to you, over to you, to the robots
+  alone,         ///< alone
+  keep_away,     ///< keep away from, stay out of, hands off
+  touch,         ///< touch, worry about, bother with
+  hand_over,     ///< hand over, pass, give
+  in_charge,     ///< in charge of, responsible for
+  put,           ///< put, putting (you in charge)
+  have,          ///< have, have got
+  covered,       ///< covered, sorted, under control (I have X covered)
+  done,          ///< done, taken care of, handled (X is done: the person has it)
+  request,       ///< please, would you mind, it would be great if, I would be grateful if
+  reference,     ///< it, them, that, those two, both, either, each of them, all of them
+  everything,    ///< everything, all, the lot (the tasks listed before, or none)
+  rest,          ///< the rest, the other tasks, everything else (no task named)
+  which,         ///< which (a relative clause about the tasks just named)
+  of,            ///< of ("of A, B and C, ...", "the watering of them")
+  there_is,      ///< there is, there are (a list of tasks introduced)
+  let_you,       ///< let you, allow you, let the robots (the person lets the robots do a task)
+  likewise,      ///< likewise, the same for, same goes for (a clause again at other places)
+  no_way,        ///< no way, no chance, not a chance (a refusal put first: "no way am I ...")
+  split,         ///< split, share, divide up (the tasks of a verb, divided by the clauses after)
+  through,       ///< through, to (a range of numbers: "rooms 1 through 3")
+  rather,        ///< rather than, instead of (a boundary: the clause after is what is not wanted)
+  other_places,  ///< the other rooms, the rest of the rooms (of the verb of a task said beside)
   // Made by the preference lexer of the ones above.
   me_end,      ///< a word of the person that ends its clause ("Trash: me.")
   you_end,     ///< a word of the robots that ends its clause ("Plants: you.")
@@ -346,6 +347,9 @@ inline constexpr PreferenceWord preference_words[] = {
     {"other responsibilities", PTerm::rest}, {"the other things", PTerm::rest},
     {"the rest of the tasks", PTerm::rest}, {"the rest of it", PTerm::rest},
     {"whatever is left", PTerm::rest}, {"the other ones", PTerm::rest},
+    {"the other rooms", PTerm::other_places}, {"all the other rooms", PTerm::other_places},
+    {"the rest of the rooms", PTerm::other_places}, {"the remaining rooms", PTerm::other_places},
+    {"every other room", PTerm::other_places}, {"the others rooms", PTerm::other_places},
     // Structure.
     {"which", PTerm::which}, {"which one", PTerm::which},
     {"of", PTerm::of},

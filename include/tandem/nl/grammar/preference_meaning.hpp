@@ -211,6 +211,14 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       out.items.push_back(std::move(i));
       return out;
     }
+    case PAction::item_other_places:
+      out.items.push_back(item_of(TaskItem::Kind::place, t.from));
+      out.items.back().others = true;
+      if (kids.size() == 2) {
+        out.items.back().verbs.push_back(kids.front().text);
+        out.items.back().verbal = kids.front().verbal;
+      }
+      return out;
     case PAction::excepted_verb: {
       // "except the mopping": every task of the verb, one phrase the list it excepts from
       // says which of (preference_reader.hpp's resolve).
@@ -399,6 +407,13 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       c.subject_me = rule.subject_me;
       c.elided = rule.elided;
       c.imperative = rule.imperative;
+      // "I've never trusted machines": a negation of a verb no lexicon knows is no clause of
+      // who does the tasks just named.
+      if (rule.elliptic && rule.rhs.back() == static_cast<int>(PTerm::neg) &&
+          t.to < lx.words.size() && lx.unknown[t.to])
+        return fail("a negation of a verb that is no task's", t.to);
+      c.correction =
+          rule.rhs == std::vector<int>{static_cast<int>(PTerm::neg), static_cast<int>(PNt::tasks)};
       c.word = t.from;
       bool choice = false;
       for (std::size_t k = 0; k < kids.size(); ++k) {

@@ -186,7 +186,20 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
           if (!in_except) {
             // "I'll vacuum rooms 1 and 2, you do 3 and 4": the verb of the nearest task said
             // before the places (or, with none before, after them), at each place.
-            const std::string verb = verb_near(i.word);
+            const std::string verb = i.verbs.empty() ? verb_near(i.word) : i.verbs.front();
+            if (i.others) {
+              // "I vacuum room 3, you do the other rooms": the verb's tasks not named yet.
+              std::size_t found = 0;
+              for (const auto& e : vocabulary.entries())
+                if (e.kind == EntryKind::task && !verb.empty() && e.verb == verb &&
+                    !e.place.empty() && std::find(flat.begin(), flat.end(), e.name) == flat.end() &&
+                    std::none_of(verdicts.begin(), verdicts.end(),
+                                 [&e](const auto& v) { return v.first == e.name; })) {
+                  push(e.name);
+                  ++found;
+                }
+              if (found == 0) refuse("no other place has a task of the verb said", i.word);
+            }
             for (const auto& p : i.places) {
               const std::string task = verb.empty() ? std::string() : task_at(vocabulary, verb, p);
               if (task.empty()) refuse("this is a place, not a task", i.word);
@@ -302,7 +315,8 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
       const bool robot = turned != c.unwanted ? !*c.robot : *c.robot;
       // "You handle the trash, the laundry and the dishes, but leave the dishes to me": after
       // a contrast, some of the list of the clause before, turned round, are its exception.
-      const bool exception = c.contrast && except.empty() && !kept.empty() &&
+      // (So is a bare "not the dishes" after the list: a correction.)
+      const bool exception = (c.contrast || c.correction) && except.empty() && !kept.empty() &&
                              kept.size() < previous.size() &&
                              std::all_of(kept.begin(), kept.end(), [&](const std::string& m) {
                                return std::find(previous.begin(), previous.end(),

@@ -58,40 +58,41 @@ enum class PNt : int {
 
 /// What a rule builds (the action, one per kind).
 enum class PAction : std::uint8_t {
-  text_first,        ///< text -> clause
-  text_next,         ///< text -> text [sep] clause
-  pass,              ///< a unit rule: the child's value
-  pass_last,         ///< the last child's value (", but": the conjunction)
-  tasks_more,        ///< tasks -> tasks (and|,) item
-  item_task,         ///< item -> task
-  item_ref,          ///< item -> reference
-  item_neither,      ///< item -> neither (a reference, the clause turned round)
-  item_all,          ///< item -> everything
-  item_rest,         ///< item -> rest
-  item_quant,        ///< item -> quantifier task_verb | quantifier task
-  item_verbal,       ///< item -> task_verb places | verbs places
-  item_verb_ref,     ///< item -> task_verb reference ("feed them")
-  item_place,        ///< item -> place (an exception: "except the study")
-  places_more,       ///< places -> places (and|,) place
-  places_rooms,      ///< places -> place_plural numbers ("rooms 1 and 2")
-  numbers_more,      ///< numbers -> numbers (and|,) number
-  numbers_range,     ///< numbers -> number through number
-  verbs_two,         ///< verbs -> task_verb and task_verb
-  clause_topic,      ///< clause -> tasks (no verdict: the clauses after say)
-  clause_who,        ///< clause -> one of the patterns of who does the tasks
-  clause_except,     ///< clause -> clause except tasks
-  tasks_apposition,  ///< tasks -> tasks , reference ("A and B, both of them": the list again)
-  item_compound,     ///< item -> a task with its verb or place said beside it, or places and a
-                     ///< verb ("the car wash", "the balcony flowers", "bedroom and study dusting")
-  item_quant_verb,   ///< item -> task_verb quantifier place_noun ("mop every room")
-  vocative,          ///< clause -> you , clause | clause , you ("robots, the watering is yours")
-  clause_likewise,   ///< clause -> likewise places ("likewise room 2": the clause before, there)
-  item_gap,          ///< item -> do places (the verb of a task said beside: "you do room 3")
-  item_places,       ///< item -> place_plural numbers (the same: "rooms 1 and 3 are mine")
-  item_one_place,    ///< item -> place (the same: "room 1 is for you", "room 4, you mop it")
-  clause_split,      ///< clause -> split task_verb ("let's split the mopping": a topic)
-  excepted_verb,     ///< excepted -> task_verb ("except the mopping": the tasks of the verb
-                     ///< in the list excepted from)
+  text_first,         ///< text -> clause
+  text_next,          ///< text -> text [sep] clause
+  pass,               ///< a unit rule: the child's value
+  pass_last,          ///< the last child's value (", but": the conjunction)
+  tasks_more,         ///< tasks -> tasks (and|,) item
+  item_task,          ///< item -> task
+  item_ref,           ///< item -> reference
+  item_neither,       ///< item -> neither (a reference, the clause turned round)
+  item_all,           ///< item -> everything
+  item_rest,          ///< item -> rest
+  item_quant,         ///< item -> quantifier task_verb | quantifier task
+  item_verbal,        ///< item -> task_verb places | verbs places
+  item_verb_ref,      ///< item -> task_verb reference ("feed them")
+  item_place,         ///< item -> place (an exception: "except the study")
+  places_more,        ///< places -> places (and|,) place
+  places_rooms,       ///< places -> place_plural numbers ("rooms 1 and 2")
+  numbers_more,       ///< numbers -> numbers (and|,) number
+  numbers_range,      ///< numbers -> number through number
+  verbs_two,          ///< verbs -> task_verb and task_verb
+  clause_topic,       ///< clause -> tasks (no verdict: the clauses after say)
+  clause_who,         ///< clause -> one of the patterns of who does the tasks
+  clause_except,      ///< clause -> clause except tasks
+  tasks_apposition,   ///< tasks -> tasks , reference ("A and B, both of them": the list again)
+  item_compound,      ///< item -> a task with its verb or place said beside it, or places and a
+                      ///< verb ("the car wash", "the balcony flowers", "bedroom and study dusting")
+  item_quant_verb,    ///< item -> task_verb quantifier place_noun ("mop every room")
+  vocative,           ///< clause -> you , clause | clause , you ("robots, the watering is yours")
+  clause_likewise,    ///< clause -> likewise places ("likewise room 2": the clause before, there)
+  item_gap,           ///< item -> do places (the verb of a task said beside: "you do room 3")
+  item_places,        ///< item -> place_plural numbers (the same: "rooms 1 and 3 are mine")
+  item_one_place,     ///< item -> place (the same: "room 1 is for you", "room 4, you mop it")
+  item_other_places,  ///< item -> other_places (the same at the places not named)
+  clause_split,       ///< clause -> split task_verb ("let's split the mopping": a topic)
+  excepted_verb,      ///< excepted -> task_verb ("except the mopping": the tasks of the verb
+                      ///< in the list excepted from)
 };
 
 /// One rule of the preference grammar.
@@ -298,6 +299,8 @@ inline std::vector<PreferenceRule> build_rules() {
       0, PAction::tasks_more);
   add("tasks: A and B, both of them", PNt::tasks,
       {nt(PNt::tasks), t(PTerm::comma), t(PTerm::reference)}, 0.1, PAction::tasks_apposition);
+  add("tasks: A, B and C, all", PNt::tasks, {nt(PNt::tasks), t(PTerm::comma), t(PTerm::everything)},
+      0.1, PAction::tasks_apposition);
   add("item: a task", PNt::item, {t(PTerm::task)}, 0, PAction::item_task);
   add("item: a reference", PNt::item, {t(PTerm::reference)}, 0.2, PAction::item_ref);
   add("item: everything", PNt::item, {t(PTerm::everything)}, 0.2, PAction::item_all);
@@ -381,6 +384,10 @@ inline std::vector<PreferenceRule> build_rules() {
       PAction::item_gap);
   add("item: rooms <numbers> (the verb of a task said beside)", PNt::item,
       {t(PTerm::place_plural), nt(PNt::numbers)}, 0.4, PAction::item_places);
+  add("item: the other rooms (the verb of a task said beside)", PNt::item, {t(PTerm::other_places)},
+      0.2, PAction::item_other_places);
+  add("item: <verb> the other rooms", PNt::item, {t(PTerm::task_verb), t(PTerm::other_places)}, 0.1,
+      PAction::item_other_places);
   add("item: <place> (the verb of a task said beside)", PNt::item, {t(PTerm::task_place)}, 0.5,
       PAction::item_one_place);
   for (const auto& p : patterns) {
