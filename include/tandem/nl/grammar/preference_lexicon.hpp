@@ -31,49 +31,51 @@ enum class PTerm : std::uint8_t {
   stop,          ///< . ; ! ?
   quantifier,    ///< all, all the, every, each
   // The preference lexicon's own.
-  except,      ///< except, apart from, other than, but (not)
-  conj,        ///< but, so, because, as, though, while: a boundary between clauses
-  me,          ///< I, we: the person as the subject
-  myself,      ///< myself, personally, on my own
-  you,         ///< you, the robots, a robot, one of you, any of you
-  nobody,      ///< no robot, none of you, neither of you
-  mine,        ///< mine, my job, my own task, on me
-  for_me,      ///< for me, with me (a favour asked: "could you do it for me"; no subject)
-  yours,       ///< yours, your job, for you, down to you, falls to you, the robots' job
-  be,          ///< is, are, am, will be
-  do_,         ///< do, handle, take care of, deal with, take, take on, claim, focus on
-  particle,    ///< over, on (take it over, take it on)
-  like,        ///< like, love, enjoy, want to, would like to, fancy, would rather
-  dislike,     ///< hate, dislike, struggle with, cannot face, refuse to, no time to, mind
-  too_hard,    ///< too hard for me, too much for me
-  help_with,   ///< help with, help me with, a hand with, need help with
-  neg,         ///< not, never, do not, no need to
-  neither,     ///< neither, neither of them (a reference, negated)
-  let_me,      ///< let me, allow me
-  leave,       ///< leave
-  to_me,       ///< to me
-  to_you,      ///< to you, over to you, to the robots
-  alone,       ///< alone
-  keep_away,   ///< keep away from, stay out of, hands off
-  touch,       ///< touch, worry about, bother with
-  hand_over,   ///< hand over, pass, give
-  in_charge,   ///< in charge of, responsible for
-  put,         ///< put, putting (you in charge)
-  have,        ///< have, have got
-  covered,     ///< covered, sorted, under control (I have X covered)
-  done,        ///< done, taken care of, handled (X is done: the person has it)
-  request,     ///< please, would you mind, it would be great if, I would be grateful if
-  reference,   ///< it, them, that, those two, both, either, each of them, all of them
-  everything,  ///< everything, all, the lot (the tasks listed before, or none)
-  rest,        ///< the rest, the other tasks, everything else (no task named)
-  which,       ///< which (a relative clause about the tasks just named)
-  of,          ///< of ("of A, B and C, ...", "the watering of them")
-  there_is,    ///< there is, there are (a list of tasks introduced)
-  let_you,     ///< let you, allow you, let the robots (the person lets the robots do a task)
-  likewise,    ///< likewise, the same for, same goes for (a clause again at other places)
-  no_way,      ///< no way, no chance, not a chance (a refusal put first: "no way am I ...")
-  split,       ///< split, share, divide up (the tasks of a verb, divided by the clauses after)
-  through,     ///< through, to (a range of numbers: "rooms 1 through 3")
+  except,        ///< except, apart from, other than, but (not)
+  conj,          ///< but, so, because, as, though, while: a boundary between clauses
+  me,            ///< I, we: the person as the subject
+  myself,        ///< myself, personally, on my own
+  you,           ///< you, the robots, a robot, one of you, any of you
+  nobody,        ///< no robot, none of you, neither of you
+  mine,          ///< mine, my job, my own task, on me
+  for_me,        ///< for me, with me (a favour asked: "could you do it for me"; no subject)
+  yours,         ///< yours, your job, for you, down to you, falls to you, the robots' job
+  be,            ///< is, are, am, will be
+  do_,           ///< do, handle, take care of, deal with, take, take on, claim, focus on
+  particle,      ///< over, on (take it over, take it on)
+  like,          ///< like, love, enjoy, want to, would like to, fancy, would rather
+  dislike,       ///< hate, dislike, struggle with, cannot face, refuse to, no time to, mind
+  too_hard,      ///< too hard for me, too much for me
+  help_with,     ///< help with, help me with, a hand with, need help with
+  neg,           ///< not, never, do not, no need to
+  neither,       ///< neither, neither of them (a reference, negated)
+  let_me,        ///< let me, allow me
+  leave,         ///< leave
+  to_me,         ///< to me
+  to_you,        ///< to you, over to you, to the robots
+  alone,         ///< alone
+  keep_away,     ///< keep away from, stay out of, hands off
+  touch,         ///< touch, worry about, bother with
+  hand_over,     ///< hand over, pass, give
+  in_charge,     ///< in charge of, responsible for
+  put,           ///< put, putting (you in charge)
+  have,          ///< have, have got
+  covered,       ///< covered, sorted, under control (I have X covered)
+  done,          ///< done, taken care of, handled (X is done: the person has it)
+  request,       ///< please, would you mind, it would be great if, I would be grateful if
+  reference,     ///< it, them, that, those two, both, either, each of them, all of them
+  everything,    ///< everything, all, the lot (the tasks listed before, or none)
+  rest,          ///< the rest, the other tasks, everything else (no task named)
+  which,         ///< which (a relative clause about the tasks just named)
+  of,            ///< of ("of A, B and C, ...", "the watering of them")
+  there_is,      ///< there is, there are (a list of tasks introduced)
+  let_you,       ///< let you, allow you, let the robots (the person lets the robots do a task)
+  likewise,      ///< likewise, the same for, same goes for (a clause again at other places)
+  no_way,        ///< no way, no chance, not a chance (a refusal put first: "no way am I ...")
+  split,         ///< split, share, divide up (the tasks of a verb, divided by the clauses after)
+  through,       ///< through, to (a range of numbers: "rooms 1 through 3")
+  rather,        ///< rather than, instead of (a boundary: the clause after is what is not wanted)
+  other_places,  ///< the other rooms, the rest of the rooms (of the verb of a task said beside)
   // Made by the preference lexer of the ones above.
   me_end,      ///< a word of the person that ends its clause ("Trash: me.")
   you_end,     ///< a word of the robots that ends its clause ("Plants: you.")
@@ -104,6 +106,7 @@ inline constexpr PreferenceWord preference_words[] = {
     {"by myself", PTerm::myself}, {"ourselves", PTerm::myself}, {"for myself", PTerm::myself},
     {"all by myself", PTerm::myself}, {"on our own", PTerm::myself},
     {"mine", PTerm::mine}, {"my job", PTerm::mine}, {"my task", PTerm::mine},
+    {"my work", PTerm::mine}, {"my duty", PTerm::mine},
     {"my own job", PTerm::mine}, {"my own task", PTerm::mine}, {"my thing", PTerm::mine},
     {"my responsibility", PTerm::mine}, {"my chore", PTerm::mine}, {"my own", PTerm::mine},
     {"on me", PTerm::mine}, {"my department", PTerm::mine}, {"ours", PTerm::mine},
@@ -130,6 +133,7 @@ inline constexpr PreferenceWord preference_words[] = {
     {"no one but me", PTerm::nobody}, {"nobody except me", PTerm::nobody},
     {"no one except me", PTerm::nobody}, {"no robot but me", PTerm::nobody}, {"none of the robots", PTerm::nobody},
     {"yours", PTerm::yours}, {"urs", PTerm::yours}, {"your job", PTerm::yours},
+    {"your work", PTerm::yours}, {"your duty", PTerm::yours},
     {"your task", PTerm::yours}, {"your thing", PTerm::yours}, {"your chore", PTerm::yours},
     {"your responsibility", PTerm::yours}, {"ur job", PTerm::yours}, {"ur task", PTerm::yours},
     {"your department", PTerm::yours}, {"your own", PTerm::yours}, {"all yours", PTerm::yours},
@@ -151,12 +155,15 @@ inline constexpr PreferenceWord preference_words[] = {
     {"over to u", PTerm::to_you}, {"over to the robots", PTerm::to_you},
     // Being and doing.
     {"is", PTerm::be}, {"are", PTerm::be}, {"am", PTerm::be}, {"was", PTerm::be},
+    {"stays", PTerm::be}, {"stay", PTerm::be}, {"remains", PTerm::be}, {"remain", PTerm::be},
     {"will be", PTerm::be}, {"would be", PTerm::be}, {"are both", PTerm::be},
     {"are all", PTerm::be}, {"is all", PTerm::be}, {"are each", PTerm::be},
     {"has been", PTerm::be}, {"have been", PTerm::be}, {"is now", PTerm::be},
     {"are now", PTerm::be}, {"is still", PTerm::be}, {"should be", PTerm::be},
     {"do", PTerm::do_}, {"does", PTerm::do_}, {"doing", PTerm::do_}, {"did", PTerm::do_},
     {"handle", PTerm::do_}, {"handling", PTerm::do_}, {"handles", PTerm::do_},
+    {"look after", PTerm::do_}, {"looking after", PTerm::do_}, {"see to", PTerm::do_},
+    {"seeing to", PTerm::do_},
     {"take care of", PTerm::do_}, {"taking care of", PTerm::do_},
     {"takes care of", PTerm::do_}, {"deal with", PTerm::do_}, {"dealing with", PTerm::do_},
     {"focus on", PTerm::do_}, {"focusing on", PTerm::do_}, {"work on", PTerm::do_},
@@ -195,6 +202,9 @@ inline constexpr PreferenceWord preference_words[] = {
     {"too tired to", PTerm::dislike}, {"too tired for", PTerm::dislike},
     {"too busy to", PTerm::dislike}, {"too busy for", PTerm::dislike},
     {"too busy", PTerm::dislike}, {"exhausted", PTerm::dislike}, {"tired", PTerm::dislike},
+    {"sick", PTerm::dislike}, {"ill", PTerm::dislike}, {"unwell", PTerm::dislike},
+    {"poorly", PTerm::dislike}, {"not well", PTerm::dislike}, {"sick of", PTerm::dislike},
+    {"not feeling well", PTerm::dislike}, {"under the weather", PTerm::dislike},
     {"tired of", PTerm::dislike}, {"so tired", PTerm::dislike}, {"too tired", PTerm::dislike}, {"shattered", PTerm::dislike},
     {"worn out", PTerm::dislike}, {"swamped", PTerm::dislike}, {"overwhelmed", PTerm::dislike},
     {"not good at", PTerm::dislike}, {"bad at", PTerm::dislike}, {"terrible at", PTerm::dislike},
@@ -242,6 +252,12 @@ inline constexpr PreferenceWord preference_words[] = {
     {"let me", PTerm::let_me}, {"allow me", PTerm::let_me}, {"let us", PTerm::let_me},
     {"lemme", PTerm::let_me}, {"letting me", PTerm::let_me},
     {"letting you", PTerm::let_you}, {"letting u", PTerm::let_you},
+    {"permit you", PTerm::let_you}, {"permit the robots", PTerm::let_you},
+    {"permit a robot", PTerm::let_you}, {"permit any of you", PTerm::let_you},
+    {"have the robots", PTerm::let_you}, {"having the robots", PTerm::let_you},
+    {"have a robot", PTerm::let_you}, {"having a robot", PTerm::let_you},
+    {"have one of you", PTerm::let_you}, {"having one of you", PTerm::let_you},
+    {"have you robots", PTerm::let_you}, {"having you robots", PTerm::let_you},
     {"letting the robots", PTerm::let_you}, {"letting a robot", PTerm::let_you},
     {"letting one of you", PTerm::let_you}, {"letting any of you", PTerm::let_you},
     {"let you", PTerm::let_you}, {"let u", PTerm::let_you}, {"allow you", PTerm::let_you},
@@ -280,6 +296,8 @@ inline constexpr PreferenceWord preference_words[] = {
     // Asking.
     {"please", PTerm::request}, {"pls", PTerm::request}, {"plz", PTerm::request},
     {"kindly", PTerm::request}, {"would you mind", PTerm::request},
+    {"could i trouble you to", PTerm::request}, {"may i trouble you to", PTerm::request},
+    {"could i ask you to", PTerm::request}, {"may i ask you to", PTerm::request},
     {"do you mind", PTerm::request}, {"would one of you mind", PTerm::request},
     {"would any of you mind", PTerm::request}, {"would you robots mind", PTerm::request},
     {"be grateful if", PTerm::request}, {"grateful if", PTerm::request},
@@ -329,6 +347,9 @@ inline constexpr PreferenceWord preference_words[] = {
     {"other responsibilities", PTerm::rest}, {"the other things", PTerm::rest},
     {"the rest of the tasks", PTerm::rest}, {"the rest of it", PTerm::rest},
     {"whatever is left", PTerm::rest}, {"the other ones", PTerm::rest},
+    {"the other rooms", PTerm::other_places}, {"all the other rooms", PTerm::other_places},
+    {"the rest of the rooms", PTerm::other_places}, {"the remaining rooms", PTerm::other_places},
+    {"every other room", PTerm::other_places}, {"the others rooms", PTerm::other_places},
     // Structure.
     {"which", PTerm::which}, {"which one", PTerm::which},
     {"of", PTerm::of},
@@ -338,7 +359,8 @@ inline constexpr PreferenceWord preference_words[] = {
     {"besides", PTerm::except}, {"excluding", PTerm::except}, {"save for", PTerm::except},
     {"with the exception of", PTerm::except}, {"not including", PTerm::except},
     {"but", PTerm::except}, {"except that", PTerm::except},
-    {"but", PTerm::conj, -1, false, true}, {"so", PTerm::conj}, {"because", PTerm::conj}, {"as", PTerm::conj},
+    {"but", PTerm::conj, -1, false, true},
+    {"rather than", PTerm::rather}, {"instead of", PTerm::rather}, {"so", PTerm::conj}, {"because", PTerm::conj}, {"as", PTerm::conj},
     {"though", PTerm::conj, -1, false, true}, {"although", PTerm::conj, -1, false, true}, {"while", PTerm::conj},
     {"whereas", PTerm::conj}, {"since", PTerm::conj}, {"and so", PTerm::conj},
     {"then", PTerm::conj}, {"however", PTerm::conj, -1, false, true}, {"meanwhile", PTerm::conj},
@@ -388,7 +410,9 @@ inline constexpr std::string_view preference_filler_phrases =
     "one of those days|be a darling|be a dear|that is all|ever so|so much|for once|"
     "i would be ever so grateful|i would be grateful|that would be great thanks|"
     "is fine by me|is fine with me|is ok by me|is ok with me|is okay by me|is okay with me|"
-    "fine by me|fine with me|ok by me|ok with me|okay by me|okay with me";
+    "fine by me|fine with me|ok by me|ok with me|okay by me|okay with me|"
+    "if it is not too much to ask|if it is not too much trouble|i think it best that|"
+    "i think it best if|it is best that|it is best if|it would be best if|it would be best that";
 
 /// The cost of skipping a word: filler, a known word the parse did not use, a word of the
 /// person or the robots (a subject left out can turn a reading round), a negation (it

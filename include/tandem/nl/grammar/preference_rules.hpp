@@ -58,40 +58,41 @@ enum class PNt : int {
 
 /// What a rule builds (the action, one per kind).
 enum class PAction : std::uint8_t {
-  text_first,        ///< text -> clause
-  text_next,         ///< text -> text [sep] clause
-  pass,              ///< a unit rule: the child's value
-  pass_last,         ///< the last child's value (", but": the conjunction)
-  tasks_more,        ///< tasks -> tasks (and|,) item
-  item_task,         ///< item -> task
-  item_ref,          ///< item -> reference
-  item_neither,      ///< item -> neither (a reference, the clause turned round)
-  item_all,          ///< item -> everything
-  item_rest,         ///< item -> rest
-  item_quant,        ///< item -> quantifier task_verb | quantifier task
-  item_verbal,       ///< item -> task_verb places | verbs places
-  item_verb_ref,     ///< item -> task_verb reference ("feed them")
-  item_place,        ///< item -> place (an exception: "except the study")
-  places_more,       ///< places -> places (and|,) place
-  places_rooms,      ///< places -> place_plural numbers ("rooms 1 and 2")
-  numbers_more,      ///< numbers -> numbers (and|,) number
-  numbers_range,     ///< numbers -> number through number
-  verbs_two,         ///< verbs -> task_verb and task_verb
-  clause_topic,      ///< clause -> tasks (no verdict: the clauses after say)
-  clause_who,        ///< clause -> one of the patterns of who does the tasks
-  clause_except,     ///< clause -> clause except tasks
-  tasks_apposition,  ///< tasks -> tasks , reference ("A and B, both of them": the list again)
-  item_compound,     ///< item -> a task with its verb or place said beside it, or places and a
-                     ///< verb ("the car wash", "the balcony flowers", "bedroom and study dusting")
-  item_quant_verb,   ///< item -> task_verb quantifier place_noun ("mop every room")
-  vocative,          ///< clause -> you , clause | clause , you ("robots, the watering is yours")
-  clause_likewise,   ///< clause -> likewise places ("likewise room 2": the clause before, there)
-  item_gap,          ///< item -> do places (the verb of a task said beside: "you do room 3")
-  item_places,       ///< item -> place_plural numbers (the same: "rooms 1 and 3 are mine")
-  item_one_place,    ///< item -> place (the same: "room 1 is for you", "room 4, you mop it")
-  clause_split,      ///< clause -> split task_verb ("let's split the mopping": a topic)
-  excepted_verb,     ///< excepted -> task_verb ("except the mopping": the tasks of the verb
-                     ///< in the list excepted from)
+  text_first,         ///< text -> clause
+  text_next,          ///< text -> text [sep] clause
+  pass,               ///< a unit rule: the child's value
+  pass_last,          ///< the last child's value (", but": the conjunction)
+  tasks_more,         ///< tasks -> tasks (and|,) item
+  item_task,          ///< item -> task
+  item_ref,           ///< item -> reference
+  item_neither,       ///< item -> neither (a reference, the clause turned round)
+  item_all,           ///< item -> everything
+  item_rest,          ///< item -> rest
+  item_quant,         ///< item -> quantifier task_verb | quantifier task
+  item_verbal,        ///< item -> task_verb places | verbs places
+  item_verb_ref,      ///< item -> task_verb reference ("feed them")
+  item_place,         ///< item -> place (an exception: "except the study")
+  places_more,        ///< places -> places (and|,) place
+  places_rooms,       ///< places -> place_plural numbers ("rooms 1 and 2")
+  numbers_more,       ///< numbers -> numbers (and|,) number
+  numbers_range,      ///< numbers -> number through number
+  verbs_two,          ///< verbs -> task_verb and task_verb
+  clause_topic,       ///< clause -> tasks (no verdict: the clauses after say)
+  clause_who,         ///< clause -> one of the patterns of who does the tasks
+  clause_except,      ///< clause -> clause except tasks
+  tasks_apposition,   ///< tasks -> tasks , reference ("A and B, both of them": the list again)
+  item_compound,      ///< item -> a task with its verb or place said beside it, or places and a
+                      ///< verb ("the car wash", "the balcony flowers", "bedroom and study dusting")
+  item_quant_verb,    ///< item -> task_verb quantifier place_noun ("mop every room")
+  vocative,           ///< clause -> you , clause | clause , you ("robots, the watering is yours")
+  clause_likewise,    ///< clause -> likewise places ("likewise room 2": the clause before, there)
+  item_gap,           ///< item -> do places (the verb of a task said beside: "you do room 3")
+  item_places,        ///< item -> place_plural numbers (the same: "rooms 1 and 3 are mine")
+  item_one_place,     ///< item -> place (the same: "room 1 is for you", "room 4, you mop it")
+  item_other_places,  ///< item -> other_places (the same at the places not named)
+  clause_split,       ///< clause -> split task_verb ("let's split the mopping": a topic)
+  excepted_verb,      ///< excepted -> task_verb ("except the mopping": the tasks of the verb
+                      ///< in the list excepted from)
 };
 
 /// One rule of the preference grammar.
@@ -179,6 +180,7 @@ inline constexpr Pattern patterns[] = {
     {"claim: I do not mind doing T", "me neg dislike do? T", false},
     {"claim: I do not need help with T", "me? neg help_with T", false},
     {"claim: T is mine", "T be? mine", false},
+    {"claim: T is mine to <verb>", "T be? mine verb", false},
     {"claim: T, I do", "T me do", false},
     {"claim: T: me", "T me_end", false},
     {"claim: it is me who does T", "it be me do? T", false},
@@ -217,6 +219,7 @@ inline constexpr Pattern patterns[] = {
     {"hand over: please do T", "request you? do? T for_me?", true},
     {"hand over: do T (an imperative)", "do T for_me?", true, 0.5, true},
     {"hand over: T is yours", "T be? yours", true},
+    {"hand over: T is yours to <verb>", "T be? yours verb", true},
     {"hand over: T, you do", "T you request? do", true},
     {"hand over: T: you", "T you_end", true},
     {"hand over: I would like you to do T", "me like you do? T", true},
@@ -277,7 +280,7 @@ inline std::vector<PreferenceRule> build_rules() {
       PAction::text_next);
   add("text: clauses side by side", PNt::text, {nt(PNt::text), nt(PNt::clause)}, 0.4,
       PAction::text_next);
-  for (PTerm s : {PTerm::comma, PTerm::stop, PTerm::conj, PTerm::and_, PTerm::which})
+  for (PTerm s : {PTerm::comma, PTerm::stop, PTerm::conj, PTerm::and_, PTerm::which, PTerm::rather})
     add("sep", PNt::sep, {t(s)}, 0, PAction::pass);
   add("sep: and so", PNt::sep, {t(PTerm::comma), t(PTerm::conj)}, 0, PAction::pass_last);
   add("sep: , and", PNt::sep, {t(PTerm::comma), t(PTerm::and_)}, 0, PAction::pass);
@@ -288,10 +291,16 @@ inline std::vector<PreferenceRule> build_rules() {
       PAction::tasks_more);
   add("tasks: ,", PNt::tasks, {nt(PNt::tasks), t(PTerm::comma), nt(PNt::item)}, 0.1,
       PAction::tasks_more);
+  // "don't vacuum room 3 or mop it": a choice only where a clause says no to each (checked
+  // by preference_meaning.hpp).
+  add("tasks: or", PNt::tasks, {nt(PNt::tasks), t(PTerm::or_), nt(PNt::item)}, 0.1,
+      PAction::tasks_more);
   add("tasks: , and", PNt::tasks, {nt(PNt::tasks), t(PTerm::comma), t(PTerm::and_), nt(PNt::item)},
       0, PAction::tasks_more);
   add("tasks: A and B, both of them", PNt::tasks,
       {nt(PNt::tasks), t(PTerm::comma), t(PTerm::reference)}, 0.1, PAction::tasks_apposition);
+  add("tasks: A, B and C, all", PNt::tasks, {nt(PNt::tasks), t(PTerm::comma), t(PTerm::everything)},
+      0.1, PAction::tasks_apposition);
   add("item: a task", PNt::item, {t(PTerm::task)}, 0, PAction::item_task);
   add("item: a reference", PNt::item, {t(PTerm::reference)}, 0.2, PAction::item_ref);
   add("item: everything", PNt::item, {t(PTerm::everything)}, 0.2, PAction::item_all);
@@ -334,6 +343,8 @@ inline std::vector<PreferenceRule> build_rules() {
   add("places: one", PNt::places, {t(PTerm::place)}, 0, PAction::pass);
   add("places: and", PNt::places, {nt(PNt::places), t(PTerm::and_), t(PTerm::place)}, 0,
       PAction::places_more);
+  add("places: or", PNt::places, {nt(PNt::places), t(PTerm::or_), t(PTerm::place)}, 0.1,
+      PAction::places_more);
   add("places: ,", PNt::places, {nt(PNt::places), t(PTerm::comma), t(PTerm::place)}, 0.1,
       PAction::places_more);
   add("places: rooms 1 and 2", PNt::places, {t(PTerm::place_plural), nt(PNt::numbers)}, 0,
@@ -373,6 +384,10 @@ inline std::vector<PreferenceRule> build_rules() {
       PAction::item_gap);
   add("item: rooms <numbers> (the verb of a task said beside)", PNt::item,
       {t(PTerm::place_plural), nt(PNt::numbers)}, 0.4, PAction::item_places);
+  add("item: the other rooms (the verb of a task said beside)", PNt::item, {t(PTerm::other_places)},
+      0.2, PAction::item_other_places);
+  add("item: <verb> the other rooms", PNt::item, {t(PTerm::task_verb), t(PTerm::other_places)}, 0.1,
+      PAction::item_other_places);
   add("item: <place> (the verb of a task said beside)", PNt::item, {t(PTerm::task_place)}, 0.5,
       PAction::item_one_place);
   for (const auto& p : patterns) {
