@@ -309,7 +309,7 @@ inline OfflineReading OfflineTranslator::read(std::string_view text, TextKind ki
     return out;
   };
   if (vocabulary.empty()) {
-    out.formula = detail::translate_command(text, vocabulary.names());
+    out.formula = detail::translate_constructions(text, {});
     answered_by(out, text, "constructions", "older-reader:constructions");
     return out;
   }
@@ -347,8 +347,7 @@ inline OfflineReading OfflineTranslator::read(std::string_view text, TextKind ki
       has_kind(vocabulary, EntryKind::task) || has_kind(vocabulary, EntryKind::object);
   // In a household vocabulary, a command that keeps out of a place "on the way" or returns to
   // a place is the grammar's, its reading or its refusal (the older reader reads "on the way"
-  // as for ever and drops a return): `detail::household_route`, over this vocabulary and this
-  // lexing instead of a vocabulary made again from the names and a second reading.
+  // as for ever and drops a return).
   const bool routed =
       household && std::any_of(lx.edges.begin(), lx.edges.end(), [](const grammar::LexEdge& e) {
         return e.term == static_cast<int>(grammar::Term::on_the_way) ||

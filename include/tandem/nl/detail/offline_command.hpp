@@ -64,37 +64,14 @@
 #include <tandem/nl/detail/offline_statement.hpp>
 #include <tandem/nl/detail/offline_statements.hpp>
 #include <tandem/nl/detail/offline_text.hpp>
-#include <tandem/nl/grammar/reader.hpp>
 #include <tandem/nl/translator.hpp>
 #include <tandem/nl/vocabulary.hpp>
 
 namespace tandem::nl::detail {
 
-/// In a household vocabulary (one with tasks or objects), a command that keeps out of a place
-/// "on the way" or returns to a place ("..., then come back to room 1") is the grammar's
-/// (nl/grammar/reader.hpp): its reading, or its refusal. This reader reads "on the way" as
-/// for ever and drops a return. Letters and places alone (the navigation sets) stay here.
-inline std::optional<ltl::Formula> household_route(std::string_view text,
-                                                   const std::vector<std::string>& names) {
-  thread_local std::vector<std::string> cached_names;
-  thread_local Vocabulary cached;
-  if (names != cached_names) {
-    cached = Vocabulary::from_names(names);
-    cached_names = names;
-  }
-  if (cached.names(EntryKind::task).empty() && cached.names(EntryKind::object).empty())
-    return std::nullopt;
-  const grammar::Lexed lx = grammar::lex_command(text, cached);
-  const bool marker = std::any_of(lx.edges.begin(), lx.edges.end(), [](const grammar::LexEdge& e) {
-    return e.term == static_cast<int>(grammar::Term::on_the_way) ||
-           e.term == static_cast<int>(grammar::Term::go_back);
-  });
-  if (!marker) return std::nullopt;
-  return grammar::read_command(text, cached).best.formula;
-}
-
-/// Translates a command by the constructions (see the file comment), with no household
-/// routing.
+/// Translates a command by the constructions (see the file comment). In a household
+/// vocabulary, `OfflineTranslator::read` gives the grammar the commands this reader reads
+/// wrong ("on the way" kept for ever, a return dropped) before it asks here.
 inline ltl::Formula translate_constructions(std::string_view text,
                                             const std::vector<std::string>& vocabulary) {
   std::vector<Item> items = lex_text(text, vocabulary, command_lexicon());
@@ -559,14 +536,6 @@ inline ltl::Formula translate_constructions(std::string_view text,
                                                   : "no place or task of the vocabulary (" +
                                                         vocabulary_list(vocabulary) + ") is named");
   return compose(all);
-}
-
-/// Translates a command (see the file comment): a household route to the grammar, else the
-/// constructions.
-inline ltl::Formula translate_command(std::string_view text,
-                                      const std::vector<std::string>& vocabulary) {
-  if (auto routed = household_route(text, vocabulary)) return *routed;
-  return translate_constructions(text, vocabulary);
 }
 
 }  // namespace tandem::nl::detail
