@@ -183,10 +183,7 @@ inline Value list_except(std::vector<Value>& k, const ActionContext& cx) {
     c->parts.erase(it);
   }
   if (c->parts.empty()) throw Refusal{"the exceptions leave no place", k.back().word};
-  if (c->parts.size() == 1) {
-    Meaning only = std::move(c->parts.front());
-    v.meaning = std::move(only);
-  }
+  unwrap_single(v.meaning);
   return v;
 }
 

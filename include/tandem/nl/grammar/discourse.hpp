@@ -148,10 +148,7 @@ inline void twice_in_a_row(Meaning& m) {
     c->parts.erase(c->parts.begin() + static_cast<std::ptrdiff_t>(i));
     --i;
   }
-  if (c->parts.size() == 1) {
-    Meaning only = std::move(c->parts.front());
-    m = std::move(only);
-  }
+  unwrap_single(m);
 }
 
 /// Pass 4a: "likewise for room 2" said last in the final step of a sequence ("vacuum room 1,
@@ -166,10 +163,7 @@ inline void lift_likewise(Meaning& m) {
   if (step.parts.size() < 2 || !step.parts.back().is(Shape::likewise)) return;
   Meaning likewise = std::move(step.parts.back());
   step.parts.pop_back();
-  if (step.parts.size() == 1) {
-    Meaning only = std::move(step.parts.front());
-    c->parts.back() = std::move(only);
-  }
+  unwrap_single(c->parts.back());
   Meaning sequence = std::move(m);
   m = Meaning(Shape::all, {std::move(sequence), std::move(likewise)});
 }
@@ -340,12 +334,8 @@ inline std::vector<std::string> set_aside_own_part(Meaning& m) {
       return false;
     }
     // A part left out of a list or a sequence: the rest keeps its shape (one part: itself).
-    if (kept.size() == 1 && (c->shape == Shape::all || c->shape == Shape::sequence)) {
-      Meaning only = std::move(kept.front());
-      x = std::move(only);
-    } else {
-      c->parts = std::move(kept);
-    }
+    c->parts = std::move(kept);
+    unwrap_single(x);
     return false;
   };
   if (drop(drop, m))
@@ -421,10 +411,7 @@ inline void hoist_keep_outs(Meaning& m) {
         kept.push_back(std::move(c->parts[i]));
     }
     c->parts = std::move(kept);
-    if (c->parts.size() == 1 && (c->shape == Shape::all || c->shape == Shape::sequence)) {
-      Meaning only = std::move(c->parts.front());
-      x = std::move(only);
-    }
+    unwrap_single(x);
     return false;
   };
   walk(walk, m, false);
@@ -462,10 +449,7 @@ inline void chain_steps(Meaning& m) {
         merged = true;
       }
   }
-  if (c->parts.size() == 1) {
-    Meaning only = std::move(c->parts.front());
-    m = std::move(only);
-  }
+  unwrap_single(m);
 }
 
 /// Every pass, in order; returns the goals of the person's own part (`set_aside_own_part`).

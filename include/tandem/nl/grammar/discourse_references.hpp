@@ -285,10 +285,7 @@ inline void distribute_each(Meaning& m, const Vocabulary& v) {
     c->parts[i] = Meaning(Shape::all, std::move(pairs));
     c->parts.erase(c->parts.begin() + static_cast<std::ptrdiff_t>(i) + 1);
   }
-  if (c->parts.size() == 1) {
-    Meaning only = std::move(c->parts.front());
-    m = std::move(only);
-  }
+  unwrap_single(m);
 }
 
 namespace discourse_detail {

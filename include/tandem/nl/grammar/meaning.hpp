@@ -127,6 +127,17 @@ struct Meaning {
   bool is(Shape s) const { return compound() != nullptr && compound()->shape == s; }
 };
 
+/// A list or a sequence of one part is that part: `m` becomes it (a pass that takes parts out
+/// of a list or a sequence leaves none of one part).
+inline void unwrap_single(Meaning& m) {
+  Compound* c = m.compound();
+  if (c == nullptr || c->parts.size() != 1 ||
+      (c->shape != Shape::all && c->shape != Shape::sequence))
+    return;
+  Meaning only = std::move(c->parts.front());
+  m = std::move(only);
+}
+
 /// Calls `f(goal)` on every goal of `m`, in the order said.
 template <class F>
 void for_each_goal(Meaning& m, F&& f) {

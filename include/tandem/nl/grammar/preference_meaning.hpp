@@ -412,8 +412,7 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
       if (rule.elliptic && rule.rhs.back() == static_cast<int>(PTerm::neg) &&
           t.to < lx.words.size() && lx.unknown[t.to])
         return fail("a negation of a verb that is no task's", t.to);
-      c.correction =
-          rule.rhs == std::vector<int>{static_cast<int>(PTerm::neg), static_cast<int>(PNt::tasks)};
+      c.correction = rule.correction;
       c.word = t.from;
       bool choice = false;
       for (std::size_t k = 0; k < kids.size(); ++k) {

@@ -108,6 +108,7 @@ struct PreferenceRule {
   bool subject_me = false;  ///< clause_who: the person is its subject ("I'll do T")
   bool elided = false;      ///< clause_who: its subject, the person, is the clause's before
                             ///< ("I'll leave A to you and do B myself")
+  bool correction = false;  ///< clause_who: a bare "not T", correcting the list before it
 };
 
 namespace preference_detail {
@@ -426,6 +427,7 @@ inline std::vector<PreferenceRule> build_rules() {
       if (r.elliptic && !says_who(rhs)) continue;
       r.rhs = rhs;
       r.subject_me = rhs.front() == t(PTerm::me);
+      r.correction = rhs == std::vector<int>{t(PTerm::neg), nt(PNt::tasks)};
       out.push_back(r);
       // The subject said once for two clauses ("I'll leave A to you and [I'll] do B myself"):
       // the clause without it, read only after "and" and a clause of the person
@@ -448,6 +450,7 @@ inline std::vector<PreferenceRule> build_rules() {
         e.name = std::string(p.name) + " (the tasks just named)";
         e.weight = 1.0;
         e.elliptic = true;
+        e.correction = false;
         // "which I will mop myself": a verb of the tasks in the place of them (the verb says
         // what is done, so "I" and a verb are a clause).
         e.rhs = rhs;
