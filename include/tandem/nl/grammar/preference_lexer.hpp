@@ -14,6 +14,8 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -281,9 +283,19 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
   // read as nothing else.
   std::vector<bool>& in_filler = lx.in_filler;
   in_filler.assign(n, false);
-  for (auto phrase : detail::vocabulary::alternatives(preference_filler_phrases)) {
-    const auto ws = reader_detail::phrase_words(phrase);
-    for (std::size_t i = 0; i < n; ++i)
+  // (The phrases split into words once, by their first word.)
+  static const auto filler_index = [] {
+    std::unordered_map<std::string, std::vector<std::vector<std::string>>> by_first;
+    for (auto phrase : detail::vocabulary::alternatives(preference_filler_phrases)) {
+      auto words = reader_detail::phrase_words(phrase);
+      if (!words.empty()) by_first[words.front()].push_back(std::move(words));
+    }
+    return by_first;
+  }();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto it = filler_index.find(lx.words[i].text);
+    if (it == filler_index.end()) continue;
+    for (const auto& ws : it->second)
       if (matches(ws, i))
         for (std::size_t k = i; k < i + ws.size(); ++k) {
           word_cost[k] = pskip_filler;
@@ -318,8 +330,8 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
     lx.values = std::move(values);
   }
   static const auto fillers = [] {
-    std::vector<std::string> out;
-    for (auto f : detail::vocabulary::alternatives(preference_fillers)) out.emplace_back(f);
+    std::unordered_set<std::string> out;
+    for (auto f : detail::vocabulary::alternatives(preference_fillers)) out.emplace(f);
     return out;
   }();
   lx.punctuation.assign(n, false);
@@ -327,7 +339,7 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
     const std::string& w = lx.words[i].text;
     lx.punctuation[i] =
         w.size() == 1 && std::string_view(",.;:!?-").find(w[0]) != std::string_view::npos;
-    const bool filler = std::find(fillers.begin(), fillers.end(), w) != fillers.end();
+    const bool filler = fillers.count(w) != 0;
     if (w.size() == 1 && std::string_view(",.;:!?-").find(w[0]) != std::string_view::npos)
       lx.skip[i] = std::string_view(".;!?").find(w[0]) != std::string_view::npos
                        ? pskip_stop
@@ -340,6 +352,10 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
       lx.skip[i] = pskip_known;
     if (filler) lx.unknown[i] = false;
   }
+  // The punctuation that ends the text is skipped by every parse alike (no rule reads it and
+  // no clause runs over it): at a sentence end's cost it would only put every parse further
+  // above the least cost the chart's limits start from, and cost it a round.
+  for (std::size_t i = n; i-- > 0 && lx.punctuation[i];) lx.skip[i] = pskip_punctuation;
   // A person said without a verb ends its clause ("Trash: me. Plants: you."): the word of
   // the person or the robots that only filler follows up to punctuation or the end (the
   // "I" of "the dishes, I'm out" begins a clause of its own).
