@@ -292,7 +292,7 @@ constexpr int review2_right = 75;
 constexpr int review3_right = 98;
 
 /// The sentences of review5_preferences_dev.tsv the grammar reads right (of 120).
-constexpr int review5_right = 109;
+constexpr int review5_right = 114;
 
 }  // namespace
 
@@ -464,19 +464,18 @@ TEST_CASE("Preference grammar: bad input is refused with the word and its column
 
 TEST_CASE("Preference grammar: a preference past the chart's budget is refused, saying why",
           "[nl][pref]") {
-  // Nine clauses that each say who does a task, 147 words: a round of the chart would keep
-  // about 100,000 derivations, past `preference_chart_budget`; the preference is refused as a
-  // whole (never read in part), and the reason says what to do. Two of the clauses are read.
-  const std::string clauses[] = {
-      "I'll do the dishes myself, honestly, and you robots do the laundry, ",
-      "so um well the trash is yours and I really hate watering the plants, ",
-      "oh and mopping room 1 is mine but vacuuming room 1, that is up to you, "};
+  // Twenty-four clauses that each say who does a task, 132 words: a round of the chart would
+  // keep about 100,000 derivations, past `preference_chart_budget`; the preference is refused
+  // as a whole (never read in part), and the reason says what to do. (The longest development
+  // preference keeps under 8,000 since the root alone skips words around its text.) Two of
+  // the clauses are read.
+  const std::string clauses = "you do the dishes, I do the laundry, and ";
   std::string text;
-  for (int i = 0; i < 9; ++i) text += clauses[i % 3];
+  for (int i = 0; i < 12; ++i) text += clauses;
   CHECK_THROWS_WITH(preference(text),
                     Catch::Contains("too long or too ambiguous for the grammar") &&
                         Catch::Contains("say it in shorter sentences"));
-  CHECK_NOTHROW(preference(clauses[0] + clauses[1]));
+  CHECK_NOTHROW(preference("you do the dishes, I do the laundry"));
 }
 
 TEST_CASE("Preference grammar: the constructions set, scored by meaning",

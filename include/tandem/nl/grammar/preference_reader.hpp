@@ -26,6 +26,7 @@
 #include <utility>
 #include <vector>
 
+#include <tandem/config.hpp>
 #include <tandem/ltl/formula.hpp>
 #include <tandem/nl/detail/offline_text.hpp>
 #include <tandem/nl/grammar/chart.hpp>
@@ -46,7 +47,8 @@ inline constexpr std::size_t preference_parses = 8;
 
 /// The derivations the chart may keep in one round for one preference; past it the preference
 /// is refused as too long or too ambiguous (tests/nl/chart_test.cpp checks the development
-/// sentences need at most half of it: 26,152 the longest, 1,861 on average).
+/// sentences need at most half of it parsed from `PNt::text`: 26,152 the longest; from the
+/// reader's root, `PNt::sentence`, the longest keeps 7,895).
 inline constexpr std::size_t preference_chart_budget = 60000;
 
 /// One reading of a preference.
@@ -392,6 +394,19 @@ inline std::optional<std::string> unread(const ParseTree& tree, const PLexed& lx
   return std::nullopt;
 }
 
+/// The parse of the text under the root's rule (`preference_chart_rules()`), as the text's
+/// node: it spans the sentence, and the words the root skipped are its own.
+inline ParseTree unwrap(ParseTree root) {
+  TANDEM_ASSERT(root.kids.size() == 1 && root.kids.front().rule >= 0);
+  ParseTree text = std::move(root.kids.front());
+  text.from = root.from;
+  text.to = root.to;
+  text.cost = root.cost;
+  text.skipped.insert(text.skipped.end(), root.skipped.begin(), root.skipped.end());
+  std::sort(text.skipped.begin(), text.skipped.end());
+  return text;
+}
+
 /// The formula of one parse; throws `TranslationError`.
 inline PreferenceReading reading_of(const ParseTree& tree, const PLexed& lx,
                                     const Vocabulary& vocabulary, const std::string& text) {
@@ -441,8 +456,9 @@ inline PreferenceReadings read_preference(std::string_view text, const Vocabular
   std::vector<ParseTree> trees;
   try {
     trees = parse_chart(preference_chart_rules(), static_cast<int>(PTerm::count_),
-                        static_cast<int>(PNt::text), lx.edges, lx.skip, preference_parses,
+                        static_cast<int>(PNt::sentence), lx.edges, lx.skip, preference_parses,
                         preference_chart_budget);
+    for (auto& tree : trees) tree = unwrap(std::move(tree));
   } catch (const ChartBudgetExceeded& e) {
     throw TranslationError(whole, e.what());
   }

@@ -54,6 +54,7 @@ enum class PNt : int {
   verbs,
   sep,
   excepted,
+  sentence,  ///< the root the reader parses: a text, with words before and after it skipped
 };
 
 /// What a rule builds (the action, one per kind).
@@ -476,12 +477,19 @@ inline const std::vector<PreferenceRule>& preference_rules() {
   return rules;
 }
 
-/// The rules as the chart parser takes them.
+/// The rules as the chart parser takes them: `preference_rules()`, in their order, and last
+/// the root's one rule, `sentence -> text`. Only the root may skip words before its first
+/// child and after its last, so a text of several clauses has each skipped word in one place
+/// (a text that were the root could skip a word between two clauses inside itself or in the
+/// text around it: the same parse twice, at the same cost, taking two of the reader's
+/// `preference_parses` and doubling the chart's work). The reader takes the root's node
+/// away (`preference_detail::unwrap`): a reading's text spans the sentence, as before.
 inline const std::vector<ChartRule>& preference_chart_rules() {
   static const std::vector<ChartRule> rules = [] {
     std::vector<ChartRule> out;
     for (const auto& r : preference_rules())
       out.push_back({static_cast<int>(r.lhs), r.rhs, r.weight});
+    out.push_back({static_cast<int>(PNt::sentence), {static_cast<int>(PNt::text)}, 0});
     check_rules(out, static_cast<int>(PTerm::count_));
     return out;
   }();
