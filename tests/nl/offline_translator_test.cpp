@@ -146,6 +146,83 @@ TEST_CASE("Offline: in a household, places read while words were skipped are not
   CHECK(same_language(command("go to the kitchen, please", house), f("F kitchen")));
 }
 
+TEST_CASE("Offline: a household place-only command the grammar reads whole is the grammar's",
+          "[nl][offline][household]") {
+  // The older reader reads these otherwise (the order's "F desk_a" dropped; the condition as
+  // a sequence); the grammar reads every word but filler, so its reading is the answer, not
+  // a refusal as "read two ways".
+  const std::vector<std::string> house = {"room1",        "room2",     "room3",  "kitchen",
+                                          "hall",         "desk_a",    "desk_b", "dishes",
+                                          "vacuum_room1", "mop_room1", "book"};
+  CHECK(same_language(command("go to desk a before desk b", house),
+                      f("(!desk_b U desk_a) & F desk_b")));
+  CHECK(same_language(command("Should you end up in the hall, head to room 3 afterwards", house),
+                      f("G(hall -> F room3)")));
+  CHECK(same_language(command("go to the kitchen before you go to the hall", house),
+                      f("(!hall U kitchen) & F hall")));
+  CHECK(same_language(command("head to the hall and then, if you can, to desk b", house),
+                      f("F(hall & F desk_b)")));
+  // Both unsure: refused.
+  CHECK_THROWS_AS(command("go to the hall, no wait, the kitchen", house), TranslationError);
+  CHECK_THROWS_AS(command("go to room 1 and room 2 or room 3", house), TranslationError);
+  // "every room" is some of the places: the grammar's, or refused; never every place.
+  try {
+    CHECK(same_language(command("visit every room except room 2", house), f("F room1 & F room3")));
+  } catch (const TranslationError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Contains("room"));
+  }
+}
+
+TEST_CASE("Offline: an exception over every place leaves it out; other exceptions are refused",
+          "[nl][offline][exceptions]") {
+  const std::vector<std::string> v = {"a", "b", "c", "d", "h"};
+  CHECK(same_language(command("visit every place except a", v), f("F b & F c & F d & F h")));
+  CHECK(same_language(command("go everywhere but h", v), f("F a & F b & F c & F d")));
+  CHECK(same_language(command("stay out of every area but a and d", v), f("G !b & G !c & G !h")));
+  CHECK(same_language(command("go to all the locations apart from c and d", v),
+                      f("F a & F b & F h")));
+  // An exception of no quantifier would be visited if read as filler: refused, named.
+  CHECK_THROWS_WITH(command("go to a other than b", v),
+                    Catch::Contains("\"other than\" (column 9)"));
+  // The exception named before it in the same sentence, or an order over the quantifier.
+  CHECK_THROWS_AS(command("visit a, c and d, all of them except d", v), TranslationError);
+  CHECK_THROWS_WITH(command("visit every place except a, then go to a", v),
+                    Catch::Contains("no order"));
+  // Before no place, the exception is the reactions' ("b never occurs other than right after
+  // a").
+  CHECK(same_language(command("c never occurs other than right after b, and every b is "
+                              "followed at once by c",
+                              v),
+                      f("G(b <-> X c)")));
+}
+
+TEST_CASE("Offline: words the constructions cannot read are refused, not dropped",
+          "[nl][offline][errors]") {
+  // A restart: read as filler, both the corrected and the correcting place were asked for.
+  CHECK_THROWS_WITH(command("go to a, no wait, go to b"),
+                    Catch::Contains("\"no wait\" (column 10)"));
+  CHECK_THROWS_AS(command("head to d, or rather to h"), TranslationError);
+  CHECK_THROWS_AS(command("visit a or b, but not both"), TranslationError);
+  CHECK_THROWS_AS(command("it must never happen that you are at a and then never at d"),
+                  TranslationError);
+  CHECK_THROWS_AS(command("go to a, and then either b or c"), TranslationError);
+  // "from then on" of a condition is read; of none, refused.
+  CHECK(same_language(command("if you go to c, avoid a from then on"), f("G(c -> X G !a)")));
+  CHECK_THROWS_WITH(command("going to a rules out going to d from then on"),
+                    Catch::Contains("\"from then on\""));
+  // One arrow is an implication (refused as a formula); a chain of them ("b -> c -> d") is
+  // read as its words, not refused.
+  CHECK_THROWS_WITH(command("h -> a eventually"), Catch::Contains("looks like a formula"));
+  CHECK_THROWS_WITH(command("d \xe2\x86\x92 eventually b"),
+                    Catch::Contains("looks like a formula"));
+  CHECK_NOTHROW(command("visit b -> c -> d"));
+  // An upper bound on a visit asked for keeps the visit; on a permitted one, not.
+  CHECK(same_language(command("visit d, but never more than once"),
+                      f("F d & !F(d & (d U (!d & F d)))")));
+  CHECK(same_language(command("you can go to d, but only once at most"),
+                      f("!F(d & (d U (!d & F d)))")));
+}
+
 TEST_CASE("Offline: the person's own part in a command is set aside, the rest kept",
           "[nl][offline][own]") {
   // The demo's world and its command (examples/cli/demo_command.hpp).

@@ -22,7 +22,7 @@ namespace paraphrase_sets_test {
 namespace {
 
 struct Score {
-  std::size_t right = 0, total = 0;
+  std::size_t right = 0, wrong = 0, total = 0;
   double rate() const {
     return total == 0 ? 0.0 : static_cast<double>(right) / static_cast<double>(total);
   }
@@ -37,18 +37,23 @@ std::map<std::string, Score> score(const std::string& name) {
   std::map<std::string, Score> out;
   for (std::size_t i = 0; i < rows->size(); i += tandem::testing::sample_stride) {
     const auto& [pattern, text, expected] = (*rows)[i];
-    const auto want = tandem::ltl::try_parse(expected);
+    // A gold of REFUSE: a sentence of no one meaning, where refusing is right.
+    const bool refuse = expected == "REFUSE";
+    const auto want = tandem::ltl::try_parse(refuse ? std::string("true") : expected);
     INFO(name << ": " << expected);
     REQUIRE(want);
-    bool ok = false;
+    bool ok = false, answered = false;
     try {
       const auto got = tandem::nl::OfflineTranslator{}.command(text, vocab);
-      ok = tandem::testing::same_language(got, *want.formula);
+      answered = true;
+      ok = !refuse && tandem::testing::same_language(got, *want.formula);
     } catch (const tandem::nl::TranslationError&) {
+      ok = refuse;
     }
     for (const auto& key : {pattern, std::string()}) {
       ++out[key].total;
       out[key].right += ok ? 1U : 0U;
+      out[key].wrong += answered && !ok ? 1U : 0U;
     }
   }
   return out;
@@ -81,7 +86,7 @@ TEST_CASE("Offline: the writers' paraphrase sets stay above their marks",
 TEST_CASE("Offline: a fresh writer's navigation sentences and nl-nav's own stay above their marks",
           "[nl][offline]") {
   // navigation_review6_dev.tsv: 300 sentences of a writer who saw only the patterns' meanings
-  // (222 right before any change for them, 74.0 %; 257 now); paraphrases_navdev.tsv: sentences
+  // (222 right before any change for them, 74.0 %); paraphrases_navdev.tsv: sentences
   // written for the constructions added with them (each fix is more than its first sentence).
   const auto review = score("navigation_review6_dev.tsv");
   const auto own = score("paraphrases_navdev.tsv");
@@ -91,9 +96,26 @@ TEST_CASE("Offline: a fresh writer's navigation sentences and nl-nav's own stay 
     return;
   }
   REQUIRE(review.at("").total == 300);
-  REQUIRE(own.at("").total > 90);
   CHECK(review.at("").rate() >= 0.84);
-  CHECK(own.at("").rate() >= 0.95);
+  // review6 was 260 right, 2 refused, 38 wrong at the start of stop 25; 260, 8, 32 after it.
+  CHECK(review.at("").wrong <= 32);
+  // nl-nav's sentences of the constructions fixed with them, and its risky sentences (the
+  // "risky_" patterns: exceptions, "or", negated orders, counts, "not both", restarts,
+  // asides), written before they were run: 34 right, 1 refused, 33 wrong at once; 44, 20, 4
+  // at the end of stop 25.
+  Score fixed, risky;
+  for (const auto& [pattern, s] : own) {
+    if (pattern.empty()) continue;
+    Score& to = pattern.rfind("risky_", 0) == 0 ? risky : fixed;
+    to.right += s.right;
+    to.wrong += s.wrong;
+    to.total += s.total;
+  }
+  REQUIRE(fixed.total > 90);
+  REQUIRE(risky.total >= 60);
+  CHECK(fixed.rate() >= 0.95);
+  CHECK(risky.right >= 44);
+  CHECK(risky.wrong <= 4);
 }
 
 }  // namespace paraphrase_sets_test

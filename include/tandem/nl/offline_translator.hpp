@@ -7,16 +7,18 @@
 /// `nl/grammar/reader.hpp`). While the navigation constructions move onto it, a command
 /// that names no task and no object of the vocabulary is read by the older construction
 /// reader (`nl/detail/offline_command.hpp`), which the Lang2LTL benchmark measures; the
-/// grammar reads it when that reader refuses. A command that names a task or an object and
-/// that the grammar refuses is refused (never guessed by the older reader). Preferences over
+/// grammar reads it when that reader refuses. In a household vocabulary, where the two read
+/// a place-only command differently, the grammar's reading is taken when it read every word
+/// but filler, else the command is refused as read two ways. A command that names a task or
+/// an object and that the grammar refuses is refused (never guessed by the older reader). Preferences over
 /// a vocabulary of tasks are read by the preference grammar (`nl/grammar/preference_reader.hpp`);
 /// over letters and places only by the older reader (`nl/detail/offline_preference.hpp`).
 ///
 /// Grounding: a name of the vocabulary is recognised by its phrases (`nl::Vocabulary`: "room
 /// 1", "the vacuuming of room 1", "the washing-up"); a word in a place slot that is no name
 /// ("go to the garage") is refused with a `TranslationError` naming it and its column. A
-/// text written as a formula ("G !room2"), a negative count and a number too large to be a
-/// count are refused. With an empty vocabulary, words in place slots become propositions.
+/// text written as a formula ("G !room2", one arrow: "d -> eventually b"), a negative count
+/// and a number too large to be a count are refused. With an empty vocabulary, words in place slots become propositions.
 
 #include <algorithm>
 #include <cctype>
@@ -92,6 +94,7 @@ class OfflineTranslator {
   static bool plain_route(const grammar::Reading& r);
   static bool filler_only(const grammar::Reading& r);
   static bool has_kind(const Vocabulary& vocabulary, EntryKind kind);
+  static std::vector<std::string> places_of(const Vocabulary& vocabulary);
   static void answered_by(OfflineReading& out, std::string_view text, std::string reader,
                           std::string_view step);
 };
@@ -116,18 +119,31 @@ inline void OfflineTranslator::check_text(std::string_view text) {
     return std::to_string(c);
   };
   auto alpha = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; };
+  auto is_arrow = [&text](std::size_t i) {
+    const auto at = [&text](std::size_t k) {
+      return k < text.size() ? static_cast<unsigned char>(text[k]) : 0U;
+    };
+    return ((at(i) == '-' || at(i) == '=') && at(i + 1) == '>') ||
+           (at(i) == 0xE2U && (at(i + 1) == 0x86U || at(i + 1) == 0x87U) && at(i + 2) == 0x92U);
+  };
+  std::size_t arrows = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) arrows += is_arrow(i) ? 1U : 0U;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     const char next = i + 1 < text.size() ? text[i + 1] : '\0';
+    // One arrow ("d -> eventually b", "d → b", U+2192 and U+21D2) is an implication; a
+    // chain of them ("b -> c -> d") is a route, read as words.
+    const bool arrow = arrows == 1 && is_arrow(i);
     const bool formula_sign =
-        (c == '!' && (alpha(next) || next == '(')) || (c == '&' && next == '&') ||
+        arrow || (c == '!' && (alpha(next) || next == '(')) || (c == '&' && next == '&') ||
         (c == '|' && next == '|') ||
         ((c == 'G' || c == 'F' || c == 'X') && (i == 0 || !alpha(text[i - 1])) &&
          (next == '(' || next == '!' ||
           (next == ' ' && i + 2 < text.size() && (text[i + 2] == '!' || text[i + 2] == '('))));
     if (formula_sign)
       throw TranslationError(std::string(text),
-                             "this looks like a formula (\"" + std::string(text.substr(i, 2)) +
+                             "this looks like a formula (\"" +
+                                 std::string(text.substr(i, arrow && next != '>' ? 3 : 2)) +
                                  "\" at column " + column(i) +
                                  "); the translator reads plain language: give a formula to "
                                  "ltl::parse or `tandem dfa` instead");
@@ -151,6 +167,14 @@ inline void OfflineTranslator::check_text(std::string_view text) {
 inline bool OfflineTranslator::has_kind(const Vocabulary& vocabulary, EntryKind kind) {
   return std::any_of(vocabulary.entries().begin(), vocabulary.entries().end(),
                      [kind](const VocabularyEntry& e) { return e.kind == kind; });
+}
+
+/// The names of the vocabulary's places, in its order ("every place" ranges over them).
+inline std::vector<std::string> OfflineTranslator::places_of(const Vocabulary& vocabulary) {
+  std::vector<std::string> out;
+  for (const auto& e : vocabulary.entries())
+    if (e.kind == EntryKind::place) out.push_back(e.name);
+  return out;
 }
 
 /// A reading of visits alone, in sequence or in any order, with only filler skipped ("go to
@@ -356,18 +380,21 @@ inline OfflineReading OfflineTranslator::read(std::string_view text, TextKind ki
   ltl::Formula older;
   try {
     if (routed && !readings) throw *refusal;
-    older =
-        routed ? readings->best.formula : detail::translate_constructions(text, vocabulary.names());
+    older = routed
+                ? readings->best.formula
+                : detail::translate_constructions(text, vocabulary.names(), places_of(vocabulary));
   } catch (const TranslationError&) {
     if (readings && filler_only(readings->best)) return from_grammar(std::move(*readings));
     throw;
   }
-  // A household vocabulary (tasks or objects) where the grammar read places only and skipped
-  // words that are not filler: the older reader's guess is taken only where it reads the
-  // same formula. "Would one of you go to the kitchen, please? There is nothing you need to
-  // do there." is F kitchen to the grammar and G !kitchen to the older reader: refused, not
-  // guessed.
+  // A household vocabulary (tasks or objects) where the grammar read places only and the
+  // older reader reads another formula: the grammar's reading where it is complete (only
+  // filler skipped: "go to desk a before desk b", "should you end up in the hall, head to
+  // room 3 afterwards"), else refused, not guessed. "Would one of you go to the kitchen,
+  // please? There is nothing you need to do there." is F kitchen to the grammar (which
+  // skipped "nothing") and G !kitchen to the older reader: refused.
   if (household && readings && older != readings->best.formula) {
+    if (filler_only(readings->best)) return from_grammar(std::move(*readings));
     std::string skipped;
     for (const auto& w : readings->best.skipped)
       if (!grammar::reader_detail::is_filler(w) && std::any_of(w.begin(), w.end(), [](char c) {

@@ -79,8 +79,36 @@ inline void add_motion_words(Lexicon& l) {
       "go together|goes together|happen together",
       S::iff);
   l.many("one step later|a step later|one step afterwards|one moment later", S::immediately);
-  // "b never occurs other than right after a": an exception (read_reaction).
-  l.many("except|except for|apart from|save for|other than", S::filler);
+  // An exception: over a quantifier, the places left out ("visit every place except a",
+  // resolve_exceptions); before no place, "b never occurs other than right after a"
+  // (read_reaction).
+  l.many(
+      "except|except for|apart from|aside from|save for|other than|excluding|not including|"
+      "with the exception of",
+      S::except);
+  // What the constructions cannot read, refused rather than dropped: a restart ("go to a, no
+  // wait, go to b": the last word is meant, not both), "not both" (no construction says
+  // it), a statement that something never happens ("it must never happen that ...").
+  l.many(
+      "no wait|wait no|scratch that|make that|or rather|never mind|nevermind|i mean|"
+      "i meant|correction|let me rephrase|on second thought|on second thoughts|not both|"
+      "never both|not both of them|not go to both|not visit both|not enter both|"
+      "never go to both|never visit both|never enter both|not to both|never happen that|"
+      "never happens that|not happen that|must not happen that",
+      S::unsure);
+  // "sooner or later": eventually ("later" a step after, as before; no "or").
+  l.add("sooner or later", {S::word, S::then});
+  // "from then on" (as before: "from", "then", "on"), said of a trigger.
+  l.add("from then on", {S::prep, S::then, S::if_, S::thereafter});
+  l.add("from then onwards", {S::prep, S::then, S::word, S::thereafter});
+  l.add("from that point on", {S::then, S::if_, S::thereafter});
+  l.add("from that point onwards", {S::then, S::word, S::thereafter});
+  // "everywhere but a", "all but b", "every place but c": a quantifier and its exception.
+  l.many("everywhere except|everywhere but|everywhere other than|everywhere apart from",
+         {S::each, S::place_noun, S::except});
+  l.many("all but|all of them but|each of them but|them all but", {S::each, S::except});
+  l.many("place but|places but|location but|locations but|spot but|spots but|area but|areas but",
+         {S::place_noun, S::except});
   // "the same goes for c": the statement before, said of other places.
   l.many(
       "the same goes for|same goes for|the same for|same for|the same applies to|"
@@ -101,6 +129,16 @@ inline void add_motion_words(Lexicon& l) {
       "on your way|on its way|on the way there|on your way there|en route|on the way to|"
       "on your way to|on its way to|en route to|along the way to|on the road to",
       S::but_);
+  // The phrases of a route (the conjunctions above, and "on the way" of the order words;
+  // "on the road to" is a new conjunct only).
+  for_each_phrase(
+      "on your way|on its way|on the way there|on your way there|en route|on the way to|"
+      "on your way to|on its way to|en route to|along the way to|along the way|on the way",
+      [&](std::string_view p) { l.route_phrases.emplace(p); });
+  // "once you have been there", "if you do": the place and the verb said before.
+  for_each_phrase("there|it|that|so|this|them",
+                  [&](std::string_view p) { l.back_references.emplace(p); });
+  for_each_phrase("do|does|did", [&](std::string_view p) { l.do_forms.emplace(p); });
   l.many(
       "never|at no time|at no point|under no circumstances|not ever|in no case|not once|"
       "no matter what|never ever|not at any time|at no moment|on no account",

@@ -78,6 +78,9 @@ enum class Sym : std::uint8_t {
   unable,      ///< can not, unable, too busy, no time, not good at
   touch,       ///< touch, bother with, worry about, interfere with
   request,     ///< could you, can you, would you, please, i need you to
+  // Command words the constructions cannot read: the command is refused, naming them.
+  unsure,      ///< "scratch that", "or rather", "not both", "it must never happen that"
+  thereafter,  ///< "from then on": read after a trigger ("if you go to c"), else refused
 };
 
 /// Calls `f` with each phrase of a '|'-separated list ("go to|head to|reach"), in order:
@@ -113,6 +116,13 @@ struct Lexicon {
   std::set<std::string> known_words;
   /// The words a misspelt word may be read as: first words of phrases, of 4+ letters.
   std::vector<std::string> correctable;
+  /// Features of phrases that keep their symbol but are read apart by a pass: the phrases
+  /// of a route ("on the way", "en route to": a release of a prohibition), the words that
+  /// name the place said before in a subordinate clause ("once you have been there"), and
+  /// the forms of "do" that stand for the verb said before ("if you do").
+  std::set<std::string> route_phrases;
+  std::set<std::string> back_references;
+  std::set<std::string> do_forms;
 
   /// Adds `phrase` (words separated by single spaces) standing for `syms` (and `value`).
   void add(std::string_view phrase, std::initializer_list<Sym> syms, int value = 0) {

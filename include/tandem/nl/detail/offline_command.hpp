@@ -37,7 +37,9 @@
 /// The benchmark `bench_translate --confusion` shows what wrong answers mean by pattern.
 ///
 /// Where each part is: the words and the names of the vocabulary found, and a word in a place
-/// slot that names nothing, in `offline_text.hpp`; the constructions and formula builders in
+/// slot that names nothing, in `offline_text.hpp`; exceptions over a quantifier ("every place
+/// except a") in `offline_exceptions.hpp`; the words it refuses rather than drop (a restart,
+/// "not both", "or" with "and") in `offline_unsure.hpp`; the constructions and formula builders in
 /// `offline_construction.hpp`; the passes before statements are read ("once", "never stop",
 /// "in any order", the split) in `offline_statements.hpp`; a statement's queries in
 /// `offline_statement.hpp`, its readers in `offline_read_reaction.hpp` (conditions, reactions,
@@ -58,12 +60,14 @@
 #include <tandem/nl/detail/lexicon.hpp>
 #include <tandem/nl/detail/offline_compose.hpp>
 #include <tandem/nl/detail/offline_construction.hpp>
+#include <tandem/nl/detail/offline_exceptions.hpp>
 #include <tandem/nl/detail/offline_read.hpp>
 #include <tandem/nl/detail/offline_read_reaction.hpp>
 #include <tandem/nl/detail/offline_read_visit.hpp>
 #include <tandem/nl/detail/offline_statement.hpp>
 #include <tandem/nl/detail/offline_statements.hpp>
 #include <tandem/nl/detail/offline_text.hpp>
+#include <tandem/nl/detail/offline_unsure.hpp>
 #include <tandem/nl/translator.hpp>
 #include <tandem/nl/vocabulary.hpp>
 
@@ -71,10 +75,14 @@ namespace tandem::nl::detail {
 
 /// Translates a command by the constructions (see the file comment). In a household
 /// vocabulary, `OfflineTranslator::read` gives the grammar the commands this reader reads
-/// wrong ("on the way" kept for ever, a return dropped) before it asks here.
+/// wrong ("on the way" kept for ever, a return dropped) before it asks here. `quantified` are
+/// the names a quantifier ranges over ("every place except a"); empty: every name of
+/// `vocabulary`.
 inline ltl::Formula translate_constructions(std::string_view text,
-                                            const std::vector<std::string>& vocabulary) {
+                                            const std::vector<std::string>& vocabulary,
+                                            const std::vector<std::string>& quantified = {}) {
   std::vector<Item> items = lex_text(text, vocabulary, command_lexicon());
+  resolve_exceptions(items, quantified.empty() ? vocabulary : quantified, text);
   // A count builds a formula of its size (and an automaton of about as many states): large
   // counts are refused, not built for seconds.
   for (const auto& it : items)
@@ -87,6 +95,7 @@ inline ltl::Formula translate_constructions(std::string_view text,
   resolve_never_stop(items);
   resolve_free_order(items);
   resolve_once(items);
+  refuse_unsure(items, text);  // after "once" is read as a condition or a count
   resolve_on_the_way(items);
   resolve_pronoun_clauses(items);
   ground_slots(items, vocabulary, text);
@@ -314,6 +323,20 @@ inline ltl::Formula translate_constructions(std::string_view text,
       counted.insert(counted.begin() + static_cast<std::ptrdiff_t>(at), place);
       auto cs = read_statement(counted);
       if (!cs.empty() && cs[0].kind == Construction::Kind::count) {
+        // "visit d, but never more than once": the visit asked for by a verb (with no modal:
+        // "you can go to d, but only once at most" allows it; "b: one visit max." asks for
+        // none) is one visit at least.
+        const bool asked = std::any_of(all.begin(), all.end(), [&](const Construction& c) {
+          if (c.kind != Construction::Kind::visit || c.disjunctive || c.chain[0].size() != 1 ||
+              c.chain[0][0] != named[0] || c.statement < 1 || c.statement > stmts.size())
+            return false;
+          const auto& from = stmts[c.statement - 1];
+          auto has_sym = [&from](Sym s) {
+            return std::any_of(from.begin(), from.end(), [s](const Item& i) { return i.sym == s; });
+          };
+          return has_sym(Sym::visit) && !has_sym(Sym::modal);
+        });
+        if (asked && cs[0].min <= 0 && cs[0].max >= 1) cs[0].min = 1;
         std::erase_if(all, [&named](const Construction& c) {
           return c.kind == Construction::Kind::visit && c.chain[0].size() == 1 &&
                  c.chain[0][0] == named[0];

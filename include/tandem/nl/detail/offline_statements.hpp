@@ -83,9 +83,7 @@ inline void resolve_once(std::vector<Item>& items) {
 /// before); in one without, a new conjunct.
 inline void resolve_on_the_way(std::vector<Item>& items) {
   for (std::size_t k = 0; k < items.size(); ++k) {
-    const std::string& t = items[k].text;
-    if (items[k].sym != Sym::but_ ||
-        (t.find(" way") == std::string::npos && t.rfind("en route", 0) != 0))
+    if (items[k].sym != Sym::but_ || command_lexicon().route_phrases.count(items[k].text) == 0)
       continue;
     std::size_t from = k, to = k;
     while (from > 0 && items[from - 1].sym != Sym::stop) --from;
@@ -103,9 +101,8 @@ inline void resolve_on_the_way(std::vector<Item>& items) {
 /// there, go to d" (then: the place named before, then d); "visit d if you like, but if you
 /// do, avoid c" (the trigger is the place named before).
 inline void resolve_pronoun_clauses(std::vector<Item>& items) {
-  auto pro_word = [](const std::string& w) {
-    return w == "there" || w == "it" || w == "that" || w == "so" || w == "this" || w == "them";
-  };
+  const Lexicon& lex = command_lexicon();
+  auto pro_word = [&lex](const std::string& w) { return lex.back_references.count(w) != 0; };
   std::string last_prop;
   for (std::size_t k = 0; k < items.size(); ++k) {
     if (items[k].sym == Sym::prop) last_prop = items[k].prop;
@@ -121,7 +118,7 @@ inline void resolve_pronoun_clauses(std::vector<Item>& items) {
       const Item& i = items[end];
       if (i.sym == Sym::comma || i.sym == Sym::stop || i.sym == Sym::prop) break;
       if (!is_light(i.sym) && i.sym != Sym::visit && i.sym != Sym::revisit) break;
-      does = does || i.text == "do" || i.text == "does" || i.text == "did";
+      does = does || lex.do_forms.count(i.text) != 0;
       if (pro_word(i.text) && i.sym != Sym::modal) {
         pronoun = end;
         break;
