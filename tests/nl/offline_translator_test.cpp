@@ -206,6 +206,23 @@ TEST_CASE("Offline: words the constructions cannot read are refused, not dropped
   CHECK_THROWS_AS(command("it must never happen that you are at a and then never at d"),
                   TranslationError);
   CHECK_THROWS_AS(command("go to a, and then either b or c"), TranslationError);
+  // A correction, a question, a duration, a repetition of nothing said before (review9).
+  const std::vector<std::string> house = {"room2",  "room3",  "kitchen", "hall",
+                                          "desk_a", "desk_b", "dishes"};
+  CHECK_THROWS_WITH(command("Go to room 2, no, room 3, then to the hall.", house),
+                    Catch::Contains("\"no\" (column 15)"));
+  CHECK_THROWS_AS(command("Go to desk A and then the hall, sorry, not the hall, desk B.", house),
+                  TranslationError);
+  CHECK_THROWS_WITH(command("You never go into the hall, do you?", house),
+                    Catch::Contains("question"));
+  CHECK(same_language(command("could you go to a and then b?"), f("F(a & F b)")));
+  CHECK_THROWS_AS(command("Stay out of the kitchen for the next two hours.", house),
+                  TranslationError);
+  CHECK_THROWS_WITH(command("Do the same for room 2.", house),
+                    Catch::Contains("refers to no statement before it"));
+  CHECK(same_language(command("Never go to b. The same goes for d."), f("G !b & G !d")));
+  CHECK(same_language(command("avoid room 2 on way to bins", {"room2", "bins", "dishes"}),
+                      f("!room2 U bins")));
   // "from then on" of a condition is read; of none, refused.
   CHECK(same_language(command("if you go to c, avoid a from then on"), f("G(c -> X G !a)")));
   CHECK_THROWS_WITH(command("going to a rules out going to d from then on"),

@@ -94,8 +94,11 @@ inline void add_motion_words(Lexicon& l) {
       "i meant|correction|let me rephrase|on second thought|on second thoughts|not both|"
       "never both|not both of them|not go to both|not visit both|not enter both|"
       "never go to both|never visit both|never enter both|not to both|never happen that|"
-      "never happens that|not happen that|must not happen that",
+      "never happens that|not happen that|must not happen that|sorry|oops|"
+      // A time or a duration ("for half an hour", "tomorrow"): no construction says it.
+      "half an hour|an hour|hours|minutes|minute|tonight|tomorrow",
       S::unsure);
+  l.many("tour|tours", S::filler);  // known words ("a tour: d, then a"), never "hour"
   // "sooner or later": eventually ("later" a step after, as before; no "or").
   l.add("sooner or later", {S::word, S::then});
   // "from then on" (as before: "from", "then", "on"), said of a trigger.
@@ -109,13 +112,16 @@ inline void add_motion_words(Lexicon& l) {
   l.many("all but|all of them but|each of them but|them all but", {S::each, S::except});
   l.many("place but|places but|location but|locations but|spot but|spots but|area but|areas but",
          {S::place_noun, S::except});
-  // "the same goes for c": the statement before, said of other places.
-  l.many(
+  // "the same goes for c": the statement before, said of other places (refused when there
+  // is no such statement before it: "do the same for room 2.").
+  const std::string_view same =
       "the same goes for|same goes for|the same for|same for|the same applies to|"
       "same applies to|the same holds for|same holds for|likewise for|do the same for|"
       "do the same with|the same with|same with|same thing for|the same is true for|"
-      "ditto for|and likewise|likewise",
-      S::filler);
+      "ditto for|and likewise|likewise|the same thing in|same thing in|the same thing at|"
+      "the same thing for|do the same in|do the same at";
+  l.many(same, S::filler);
+  for_each_phrase(same, [&](std::string_view p) { l.same_as_before.emplace(p); });
   // "you do not have to go to a, but if you do": no obligation ("not optional" is one).
   l.many(
       "not have to|not need to|not required to|not obliged to|not obligated to|"
@@ -127,13 +133,15 @@ inline void add_motion_words(Lexicon& l) {
   // resolve_on_the_way); else a new conjunct.
   l.many(
       "on your way|on its way|on the way there|on your way there|en route|on the way to|"
-      "on your way to|on its way to|en route to|along the way to|on the road to",
+      "on your way to|on its way to|en route to|along the way to|on the road to|on way to|"
+      "on way",
       S::but_);
   // The phrases of a route (the conjunctions above, and "on the way" of the order words;
   // "on the road to" is a new conjunct only).
   for_each_phrase(
       "on your way|on its way|on the way there|on your way there|en route|on the way to|"
-      "on your way to|on its way to|en route to|along the way to|along the way|on the way",
+      "on your way to|on its way to|en route to|along the way to|along the way|on the way|"
+      "on way to|on way",
       [&](std::string_view p) { l.route_phrases.emplace(p); });
   // "once you have been there", "if you do": the place and the verb said before.
   for_each_phrase("there|it|that|so|this|them",

@@ -123,6 +123,8 @@ struct Lexicon {
   std::set<std::string> route_phrases;
   std::set<std::string> back_references;
   std::set<std::string> do_forms;
+  /// The phrases that say a statement again of other places ("the same goes for c").
+  std::set<std::string> same_as_before;
 
   /// Adds `phrase` (words separated by single spaces) standing for `syms` (and `value`).
   void add(std::string_view phrase, std::initializer_list<Sym> syms, int value = 0) {

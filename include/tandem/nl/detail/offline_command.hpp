@@ -427,12 +427,16 @@ inline ltl::Formula translate_constructions(std::string_view text,
       continue;
     }
     // "the same goes for c": the construction of the statement before, of other places.
-    if (!all.empty() && std::any_of(stmt.begin(), stmt.end(), [](const Item& i) {
-          return i.sym == Sym::filler && ((i.text.find("same ") != std::string::npos &&
-                                           i.text.find(' ') != std::string::npos) ||
-                                          i.text.find("likewise") != std::string::npos ||
-                                          i.text.find("ditto") != std::string::npos);
-        })) {
+    const auto same_phrase = std::find_if(stmt.begin(), stmt.end(), [](const Item& i) {
+      return i.sym == Sym::filler && command_lexicon().same_as_before.count(i.text) != 0;
+    });
+    // "do the same for room 2." with nothing said before it: no statement to repeat.
+    if (same_phrase != stmt.end() && all.empty() && stmt_index == 1)
+      throw TranslationError(std::string(text),
+                             "\"" + same_phrase->text + "\" (column " +
+                                 std::to_string(same_phrase->column) +
+                                 ") refers to no statement before it; say what to do");
+    if (!all.empty() && same_phrase != stmt.end()) {
       const Construction::Kind k = all.back().kind;
       if ((k == Construction::Kind::patrol || k == Construction::Kind::avoid ||
            k == Construction::Kind::visit || k == Construction::Kind::count) &&

@@ -4,8 +4,11 @@
 ///
 /// Words it knows but cannot read are refused with a `TranslationError` that names them and
 /// their column, where dropping them would give a formula of another meaning:
-/// - a restart or correction ("go to a, no wait, go to b", "or rather", "scratch that"): read
-///   as filler, both the corrected and the correcting words would be asked for;
+/// - a restart or correction ("go to a, no wait, go to b", "or rather", "sorry", "go to room
+///   2, no, room 3"): read as filler, both the corrected and the correcting words would be
+///   asked for;
+/// - a question ("you never go into the hall, do you?"; a request, "could you ...?", is read)
+///   and a time or a duration ("for half an hour", "tomorrow");
 /// - "not both" and "it must never happen that ...": no construction reads them;
 /// - "from then on" after no trigger ("going to a rules out d from then on"): with one ("if
 ///   you go to c, avoid a from then on") the reactions read it;
@@ -53,6 +56,31 @@ inline void refuse_unsure(std::vector<Item>& items, std::string_view text) {
       });
       if (!trigger) refuse(items[k], "is said of no condition (\"if you go to a, ...\")");
     }
+    // A question ("you never go into the hall, do you?") is no command; a request is ("could
+    // you go to a?", "would one of you ...?").
+    if (to < items.size() && items[to].text == "?") {
+      // Its first word: "you", "is", "what" ("so, ..." and "and" set aside); a place ("then...
+      // b???") or a verb starts no question.
+      std::size_t first = from;
+      while (first < to) {
+        const Sym s = items[first].sym;
+        if (s == Sym::comma || s == Sym::and_ || s == Sym::but_) {
+          ++first;
+        } else if (s == Sym::filler && first + 1 < to && items[first + 1].sym == Sym::comma) {
+          first += 2;
+        } else {
+          break;
+        }
+      }
+      const Sym s = first < to ? items[first].sym : Sym::prop;
+      if (s == Sym::you || s == Sym::filler || s == Sym::me || s == Sym::word)
+        refuse(items[to], "ends a question, not a command; say what the robots should do");
+    }
+    // A correction: a negation alone between commas ("go to room 2, no, room 3").
+    for (std::size_t k = from + 1; k + 1 < to; ++k)
+      if (items[k].sym == Sym::neg && items[k - 1].sym == Sym::comma &&
+          items[k + 1].sym == Sym::comma)
+        refuse(items[k], "between commas reads as a correction; say the command without it");
     const bool prohibition = in([](const Item& i) {
       return i.sym == Sym::neg || i.sym == Sym::never || i.sym == Sym::avoid;
     });
