@@ -464,15 +464,19 @@ TEST_CASE("Preference grammar: bad input is refused with the word and its column
 
 TEST_CASE("Preference grammar: a preference past the chart's budget is refused, saying why",
           "[nl][pref]") {
-  // Nine clauses that each say who does a task, 147 words: a round of the chart would keep
-  // about 100,000 derivations, past `preference_chart_budget`; the preference is refused as a
-  // whole (never read in part), and the reason says what to do. Two of the clauses are read.
+  // Four chatty lists of tasks with "or" and fillers, 104 words: a round of the chart would
+  // keep more than `preference_chart_budget` derivations; the preference is refused as a
+  // whole (never read in part), and the reason says what to do. Two plain clauses are read.
+  // (Nine clauses that each say who does a task, 147 words, once past the budget, now fit
+  // in it: the chart bounds an item by the exact cost of what lies before it.)
+  const std::string chatty =
+      "so um well, honestly, like, I mean the dishes and the laundry or the trash, you know, "
+      "and the watering, I guess, mine or yours, whatever, ";
   const std::string clauses[] = {
       "I'll do the dishes myself, honestly, and you robots do the laundry, ",
-      "so um well the trash is yours and I really hate watering the plants, ",
-      "oh and mopping room 1 is mine but vacuuming room 1, that is up to you, "};
+      "so um well the trash is yours and I really hate watering the plants, "};
   std::string text;
-  for (int i = 0; i < 9; ++i) text += clauses[i % 3];
+  for (int i = 0; i < 4; ++i) text += chatty;
   CHECK_THROWS_WITH(preference(text),
                     Catch::Contains("too long or too ambiguous for the grammar") &&
                         Catch::Contains("say it in shorter sentences"));

@@ -26,8 +26,13 @@
 /// be one of its item's `max_parses` cheapest at its position (one that cannot would be
 /// dropped when finalised, so dropping it when made changes no parse); and a derivation is
 /// dropped when no parse through it can cost at most a limit: its cost, plus the least cost
-/// of covering the words before its item and after its position (each word read by an edge
-/// or skipped), plus the least rule weight of the symbols its rule still needs, is more.
+/// of what lies before its item, plus the least cost of covering the words after its position
+/// (each word read by an edge or skipped), plus the least rule weight of the symbols its rule
+/// still needs, is more. What lies before an item is known exactly once the position it
+/// begins at is closed (its agenda empty, every item that waits there known): the least, over
+/// the items waiting there for its symbol, of what lies before them, their cost and the least
+/// weight of the rest of their rule (`Chart::close`); until then it is the least cost of
+/// covering the words before it.
 /// A derivation waiting for a nonterminal keeps what that check needs of its next step, so
 /// that a completion's many steps that fail it are dropped without reading the derivations.
 /// The limit starts a little above the least cost of any parse and is raised (at last to
@@ -128,6 +133,8 @@ class Chart {
         before_(workspace.before),
         after_(workspace.after),
         gap_(workspace.gap),
+        left_(workspace.left),
+        nts_(workspace.nonterminals()),
         workspace_(workspace) {
     if (n_ >= (std::size_t{1} << 16))
       throw Error("chart parser: at most 2^16 words (" + std::to_string(n_) + " words)");
@@ -211,6 +218,15 @@ class Chart {
  private:
   void push(Deriv d);
   void predict(std::size_t k);
+  void close(std::size_t k);
+  /// The least cost of what lies outside an item of `rule` from `origin` before it and of
+  /// the rule weights its ancestors still need: exact once `origin` is closed, the least cost
+  /// of covering the words before it until then.
+  double left(std::int32_t rule, std::uint32_t origin) const {
+    if (origin >= closed_) return before_[origin];
+    return left_[origin * nts_ +
+                 static_cast<std::size_t>(rules_[static_cast<std::size_t>(rule)].lhs - terminals_)];
+  }
 
   const Tables& tables_;
   const std::vector<ChartRule>& rules_;
@@ -231,6 +247,8 @@ class Chart {
   std::vector<double>& before_;
   std::vector<double>& after_;
   std::vector<double>& gap_;
+  std::vector<double>& left_;
+  std::size_t nts_, closed_ = 0;
   Workspace& workspace_;
 };
 
@@ -249,7 +267,7 @@ inline void Chart::push(Deriv d) {
     const double tail = dot == rhs.size() ? after_[d.pos]
                                           : gap_[static_cast<std::size_t>(d.pos) * tables_.symbols +
                                                  static_cast<std::size_t>(rhs[dot])];
-    bound = before_[d.origin] + d.cost + tables_.rest_of(d.rule, d.dot) + tail;
+    bound = left(d.rule, d.origin) + d.cost + tables_.rest_of(d.rule, d.dot) + tail;
   }
   if (bound > limit_) {
     ++pruned_;
@@ -320,6 +338,45 @@ inline void Chart::predict(std::size_t k) {
   }
 }
 
+// Closes position `k` (its agenda is empty: every item that waits there is known): the left
+// cost of each nonterminal from `k` is the least, over the items waiting for it there, of
+// their left cost, their cost and the least weight of the rest of their rule. An item that
+// begins at `k` itself waits with a left cost from `k` too (a left corner), so the costs are
+// relaxed until they settle (they are never negative). The items from `k` made later (by
+// scanning at `k`, by completions past it) are bounded by these costs; so are their steps
+// checked from their waiters.
+inline void Chart::close(std::size_t k) {
+  double* out = left_.data() + k * nts_;
+  auto& corners = workspace_.corners;
+  corners.clear();
+  const std::int32_t* lists = workspace_.waiting.data() + k * nts_;
+  for (std::size_t x = 0; x < nts_; ++x) {
+    if (lists[x] < 0) continue;
+    for (Waiter& w : workspace_.waiters[static_cast<std::size_t>(lists[x])]) {
+      const Deriv& d = ds_[static_cast<std::size_t>(w.id)];
+      if (d.origin == k) {
+        corners.push_back(
+            {&w, x,
+             static_cast<std::size_t>(rules_[static_cast<std::size_t>(d.rule)].lhs - terminals_)});
+        continue;
+      }
+      out[x] = std::min(out[x], w.before + w.cost + w.rest);
+    }
+  }
+  for (bool changed = !corners.empty(); changed;) {
+    changed = false;
+    for (const Corner& c : corners) {
+      const double via = out[c.lhs] + c.waiter->cost + c.waiter->rest;
+      if (via < out[c.wanted]) {
+        out[c.wanted] = via;
+        changed = true;
+      }
+    }
+  }
+  for (const Corner& c : corners) c.waiter->before = out[c.lhs];
+  closed_ = k + 1;
+}
+
 inline void Chart::guide_from(const std::vector<std::int32_t>& roots) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   std::vector<double>& out = workspace_.guide;
@@ -355,6 +412,11 @@ inline std::vector<std::int32_t> Chart::run(double limit, std::size_t max_parses
   workspace_.reset(n_ + 1);
   limit_ = limit + 1e-9 * (1 + limit);
   finalised_ = pruned_ = 0;
+  closed_ = 0;
+  if (!guided) {
+    left_.assign((n_ + 1) * nts_, std::numeric_limits<double>::infinity());
+    left_[static_cast<std::size_t>(root_ - terminals_)] = 0;  // the root from 0 has no outside
+  }
   const auto terms = static_cast<std::size_t>(terminals_);
   std::vector<std::int32_t> roots;
   for (std::size_t k = 0; k <= n_; ++k) {
@@ -398,7 +460,7 @@ inline std::vector<std::int32_t> Chart::run(double limit, std::size_t max_parses
         if (sym >= terminals_) {
           const auto after = static_cast<std::size_t>(d.dot) + 1;
           workspace_.waiters_for(k, static_cast<std::size_t>(sym - terminals_))
-              .push_back({before_[d.origin], d.cost, tables_.rest_of(d.rule, d.dot + 1),
+              .push_back({left(d.rule, d.origin), d.cost, tables_.rest_of(d.rule, d.dot + 1),
                           after < rule.rhs.size() ? rule.rhs[after] : -1, id});
         } else
           scanning_[k].push_back(id);
@@ -413,6 +475,7 @@ inline std::vector<std::int32_t> Chart::run(double limit, std::size_t max_parses
         push(next);
       }
     }
+    if (!guided_) close(k);
     for (std::int32_t id : scanning_[k]) {
       const Deriv d = ds_[static_cast<std::size_t>(id)];
       const auto sym = static_cast<std::size_t>(

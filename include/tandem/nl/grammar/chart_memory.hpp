@@ -203,11 +203,18 @@ struct Step {
 /// A derivation waiting for a nonterminal, with what the limit's check of its next step needs
 /// (the step is checked without reading the derivation itself).
 struct Waiter {
-  double before = 0;  ///< the least cost of the words before its item
+  double before = 0;  ///< the least cost outside its item before it (`Chart::left`)
   double cost = 0;    ///< its cost
   double rest = 0;    ///< the least rule weight of its rule's symbols after the one it waits for
   std::int32_t next = -1;  ///< the symbol after the one it waits for, or -1
   std::int32_t id = 0;
+};
+
+/// An item waiting at the position it begins at (a left corner), while the position's left
+/// costs are relaxed: the nonterminal it waits for, and its own.
+struct Corner {
+  Waiter* waiter = nullptr;
+  std::size_t wanted = 0, lhs = 0;
 };
 
 /// The memory of a parse, kept by each thread for its next parse (up to a size).
@@ -232,6 +239,10 @@ struct Workspace {
   std::vector<Step> steps;    // of a round that records them
   SlotIndex guide_of;         // the items of that round
   std::vector<double> guide;  // per item of it: its outside cost
+  // Per position and nonterminal: the least cost outside an item of it from there, before it
+  // (`Chart::left`); and the left corners of the position being closed.
+  std::vector<double> left;
+  std::vector<Corner> corners;
 
   /// Empty for `positions` positions; memory past about 16 MiB goes back.
   void reset(std::size_t positions) {
