@@ -464,14 +464,17 @@ TEST_CASE("Preference grammar: bad input is refused with the word and its column
 
 TEST_CASE("Preference grammar: a preference past the chart's budget is refused, saying why",
           "[nl][pref]") {
-  // Twenty-four clauses that each say who does a task, 132 words: a round of the chart would
-  // keep about 100,000 derivations, past `preference_chart_budget`; the preference is refused
-  // as a whole (never read in part), and the reason says what to do. (The longest development
-  // preference keeps under 8,000 since the root alone skips words around its text.) Two of
-  // the clauses are read.
-  const std::string clauses = "you do the dishes, I do the laundry, and ";
+  // Four chatty lists of tasks with "or" and fillers, 104 words: a round of the chart would
+  // keep more than `preference_chart_budget` derivations; the preference is refused as a
+  // whole (never read in part), and the reason says what to do. (Plain clauses such as "you do
+  // the dishes, I do the laundry, and ..." fit in the budget up to the 150-word limit since the
+  // root alone skips words around its text and the chart bounds an item by the exact cost of
+  // what lies before it.)
+  const std::string chatty =
+      "so um well, honestly, like, I mean the dishes and the laundry or the trash, you know, "
+      "and the watering, I guess, mine or yours, whatever, ";
   std::string text;
-  for (int i = 0; i < 12; ++i) text += clauses;
+  for (int i = 0; i < 4; ++i) text += chatty;
   CHECK_THROWS_WITH(preference(text),
                     Catch::Contains("too long or too ambiguous for the grammar") &&
                         Catch::Contains("say it in shorter sentences"));
