@@ -464,9 +464,9 @@ TEST_CASE("Preference grammar: bad input is refused with the word and its column
 
 TEST_CASE("Preference grammar: a preference past the chart's budget is refused, saying why",
           "[nl][pref]") {
-  // Four chatty lists of tasks with "or" and fillers, 104 words: a round of the chart would
-  // keep more than `preference_chart_budget` derivations; the preference is refused as a
-  // whole (never read in part), and the reason says what to do. (Plain clauses such as "you do
+  // Four chatty lists of tasks with "or" and fillers and one plain clause, 112 words: a round
+  // of the chart would keep more than `preference_chart_budget` derivations; the preference
+  // is refused as a whole (never read in part), and the reason says what to do. (Plain clauses such as "you do
   // the dishes, I do the laundry, and ..." fit in the budget up to the 150-word limit since the
   // root alone skips words around its text and the chart bounds an item by the exact cost of
   // what lies before it.)
@@ -475,6 +475,7 @@ TEST_CASE("Preference grammar: a preference past the chart's budget is refused, 
       "and the watering, I guess, mine or yours, whatever, ";
   std::string text;
   for (int i = 0; i < 4; ++i) text += chatty;
+  text += "you do the dishes, I do the laundry";
   CHECK_THROWS_WITH(preference(text),
                     Catch::Contains("too long or too ambiguous for the grammar") &&
                         Catch::Contains("say it in shorter sentences"));
