@@ -8,10 +8,12 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
+#include <tandem/nl/detail/english_words.hpp>
 #include <tandem/nl/detail/household_lexicon.hpp>
 #include <tandem/nl/detail/inflect.hpp>
 #include <tandem/nl/translator.hpp>
@@ -285,6 +287,58 @@ TEST_CASE("Vocabulary: inflections agree with WordNet's exception list",
     ++checked;
   }
   CHECK(checked >= 8);
+}
+
+TEST_CASE("English words: the lists' own search finds every word and no other",
+          "[nl][vocabulary][english]") {
+  // english_words.hpp searches its '|'-separated literals in place (no table built at run
+  // time); checked against a plain binary search over the words split out here, for every
+  // word and for every word with one letter left out or put in.
+  namespace english = tandem::nl::detail::english;
+  const auto words = [](const auto& lists) {
+    std::vector<std::string_view> out;
+    for (std::string_view list : lists)
+      for (std::size_t from = 0, i = 0; i < list.size(); ++i)
+        if (list[i] == '|') {
+          out.push_back(list.substr(from, i - from));
+          from = i + 1;
+        }
+    return out;
+  };
+  const auto lemmas = words(english::lemmas), irregular = words(english::irregular);
+  CHECK(lemmas.size() == 17277);
+  CHECK(irregular.size() == 1794);
+  REQUIRE(std::is_sorted(lemmas.begin(), lemmas.end()));
+  REQUIRE(std::is_sorted(irregular.begin(), irregular.end()));
+  int missed = 0, disagree = 0;
+  for (const auto* list : {&lemmas, &irregular}) {
+    const bool lemma = list == &lemmas;
+    const auto search = [&](std::string_view w) {
+      return lemma ? english::english_detail::is_lemma(w)
+                   : english::english_detail::is_irregular(w);
+    };
+    for (const std::string_view w : *list) {
+      missed += search(w) ? 0 : 1;
+      for (std::size_t k = 0; k < w.size(); ++k) {
+        std::string shorter(w), longer(w);
+        shorter.erase(k, 1);
+        longer.insert(k, 1, 'e');
+        for (const std::string& x : {shorter, longer})
+          disagree +=
+              search(x) == std::binary_search(list->begin(), list->end(), std::string_view(x)) ? 0
+                                                                                               : 1;
+      }
+    }
+  }
+  CHECK(missed == 0);
+  CHECK(disagree == 0);
+  for (const char* w : {"", "a", "zzzzzz", "Plant", "1plant", "{"})
+    CHECK_FALSE(english::english_detail::is_lemma(w));
+  CHECK(english::is_english("plants"));
+  CHECK(english::is_english("putting"));
+  CHECK(english::is_english("mice"));
+  CHECK_FALSE(english::is_english("dishs"));
+  CHECK_FALSE(english::is_english("moop"));
 }
 
 }  // namespace vocabulary_test

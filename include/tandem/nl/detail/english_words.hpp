@@ -22,13 +22,11 @@
 /// database. Title to copyright in this software, database and any associated documentation
 /// shall at all times remain with Princeton University and LicenseE agrees to preserve same.
 
-#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <string>
 #include <string_view>
 #include <utility>
-#include <vector>
 
 namespace tandem::nl::detail::english {
 
@@ -701,30 +699,36 @@ bool is_english(std::string_view w);
 
 namespace english_detail {
 
-/// The words of sorted '|'-terminated lists, in order.
+/// Whether `w` is one of the words of `lists`: sorted, '|'-terminated words, one list per first
+/// letter. A binary search over the characters of the one list `w` can be in, each probe moved
+/// back to the start of its word: nothing is built at run time, so no call (the first one
+/// included) pays for splitting the 17,000 words.
 template <std::size_t N>
-std::vector<std::string_view> split(const std::array<std::string_view, N>& lists) {
-  std::vector<std::string_view> out;
+bool in_lists(const std::array<std::string_view, N>& lists, std::string_view w) {
+  if (w.empty()) return false;
   for (std::string_view list : lists) {
-    std::size_t from = 0;
-    for (std::size_t i = 0; i < list.size(); ++i)
-      if (list[i] == '|') {
-        out.push_back(list.substr(from, i - from));
-        from = i + 1;
-      }
+    if (list.empty() || list.front() != w.front()) continue;
+    // [lo, hi) holds whole words: lo at the start of one, hi just past a '|'.
+    std::size_t lo = 0, hi = list.size();
+    while (lo < hi) {
+      std::size_t start = lo + (hi - lo) / 2;
+      while (start > lo && list[start - 1] != '|') --start;
+      const std::size_t end = list.find('|', start);
+      const std::string_view word = list.substr(start, end - start);
+      if (word == w) return true;
+      if (word < w)
+        lo = end + 1;
+      else
+        hi = start;
+    }
+    return false;
   }
-  return out;
+  return false;
 }
 
-inline bool is_lemma(std::string_view w) {
-  static const std::vector<std::string_view> words = split(lemmas);
-  return std::binary_search(words.begin(), words.end(), w);
-}
+inline bool is_lemma(std::string_view w) { return in_lists(lemmas, w); }
 
-inline bool is_irregular(std::string_view w) {
-  static const std::vector<std::string_view> words = split(irregular);
-  return std::binary_search(words.begin(), words.end(), w);
-}
+inline bool is_irregular(std::string_view w) { return in_lists(irregular, w); }
 
 }  // namespace english_detail
 
