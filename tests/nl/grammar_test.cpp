@@ -617,6 +617,90 @@ TEST_CASE("Grammar: the third review's household commands", "[nl][grammar][house
   CHECK(s.right >= 190);
 }
 
+/// The fifth outside review's commands (tests/nl/data/household_commands_review5.tsv, world
+/// H; 218 right, 19 refused, 3 wrong at main 61c3d38): every row not disputed (2 are) is right
+/// or refused, never wrong, and at least 218 of the 238 are right.
+TEST_CASE("Grammar: the fifth review's household commands", "[nl][grammar][household]") {
+  const SetScore s = score_command_set(
+      "household_commands_review5.tsv",
+      [](const std::vector<std::string>& c) { return c[6] == "ok"; },
+      [](const std::vector<std::string>& c) {
+        REQUIRE(c[1] == "H");
+        return household();
+      });
+  INFO(s.right << " of " << s.rows << " right, " << s.refused << " refused");
+  CHECK(s.rows == 238);
+  CHECK(s.right >= 218);
+}
+
+/// A set scored without a check per row: how many rows are right, refused and wrong (a gold
+/// of REFUSE is right when refused and wrong when answered).
+struct SetCount {
+  std::size_t rows = 0, right = 0, refused = 0, wrong = 0;
+  std::size_t refuse_rows = 0, refuse_answered = 0;  ///< gold REFUSE rows, and those answered
+};
+SetCount count_command_set(const std::string& file) {
+  std::ifstream in(std::string(TANDEM_TEST_DATA) + "/" + file);
+  REQUIRE(in);
+  SetCount n;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    auto c = columns(line);
+    c.resize(8);
+    REQUIRE(c[1] == "H");
+    ++n.rows;
+    const bool refuse = c[4] == "REFUSE";
+    n.refuse_rows += refuse ? 1U : 0U;
+    try {
+      const Formula got = command(c[3]);
+      const bool ok = !refuse && (same(got, f(c[4])) || (!c[5].empty() && same(got, f(c[5]))));
+      n.right += ok ? 1U : 0U;
+      n.wrong += ok ? 0U : 1U;
+      n.refuse_answered += refuse ? 1U : 0U;
+    } catch (const TranslationError&) {
+      n.right += refuse ? 1U : 0U;
+      n.refused += refuse ? 0U : 1U;
+    }
+  }
+  return n;
+}
+
+/// The seventh outside review's commands (tests/nl/data/household_commands_review7.tsv, world
+/// H): six new voices, scored once at main 61c3d38 (112 right, 112 refused, 16 wrong).
+TEST_CASE("Grammar: the seventh review's household commands", "[nl][grammar][household]") {
+  const SetCount n = count_command_set("household_commands_review7.tsv");
+  INFO(n.right << " right, " << n.refused << " refused, " << n.wrong << " wrong");
+  CHECK(n.rows == 240);
+  CHECK(n.right >= 122);
+  CHECK(n.wrong <= 12);
+}
+
+/// The ninth outside review's minimal pairs (tests/nl/data/household_commands_review9.tsv,
+/// world H): of the 100 rows that must be refused, 45 were answered at main 61c3d38; of the 100
+/// with a meaning, 92 were right.
+TEST_CASE("Grammar: the ninth review's minimal pairs", "[nl][grammar][household]") {
+  const SetCount n = count_command_set("household_commands_review9.tsv");
+  INFO(n.right << " right, " << n.refused << " refused, " << n.wrong << " wrong, "
+               << n.refuse_answered << " of " << n.refuse_rows << " REFUSE rows answered");
+  CHECK(n.rows == 200);
+  CHECK(n.refuse_rows == 100);
+  CHECK(n.refuse_answered <= 5);
+  CHECK(n.right - (n.refuse_rows - n.refuse_answered) >= 94);
+}
+
+/// The nl-cmd engineer's own sentences for the ninth review's constructions
+/// (tests/nl/data/household_commands_nlcmd_refusals.tsv, world H): 57 of the 61 right when
+/// first scored.
+TEST_CASE("Grammar: the own refusal pairs", "[nl][grammar][household]") {
+  const SetCount n = count_command_set("household_commands_nlcmd_refusals.tsv");
+  INFO(n.right << " right, " << n.refused << " refused, " << n.wrong << " wrong, "
+               << n.refuse_answered << " of " << n.refuse_rows << " REFUSE rows answered");
+  CHECK(n.rows == 61);
+  CHECK(n.right >= 58);
+  CHECK(n.refuse_answered == 0);
+}
+
 /// The constructions behind the third review's silently wrong answers, read by the grammar
 /// (the offline translator's arbitration with the older reader aside).
 TEST_CASE("Grammar: the third review's wrong answers, by construction",

@@ -181,7 +181,7 @@ inline void repeat_likewise(Meaning& m, const Vocabulary& v) {
     }
     std::size_t word = 0;
     for_each_goal(part, [&word](const Goal& g) { word = g.word; });
-    if (i == 0) throw Refusal{"\"the same\" repeats nothing said before it", word};
+    if (i == 0) throw Refusal{"\"the same\" repeats nothing said before it", word, true};
     // "bring the book to desk A; do the same with the cup": the clause before with the cup in
     // place of its object.
     bool objects = true;
@@ -231,7 +231,7 @@ inline void repeat_likewise(Meaning& m, const Vocabulary& v) {
   if (c->shape == Shape::likewise) {
     std::size_t word = 0;
     for_each_goal(m, [&word](const Goal& g) { word = g.word; });
-    throw Refusal{"\"the same\" repeats nothing said before it", word};
+    throw Refusal{"\"the same\" repeats nothing said before it", word, true};
   }
 }
 

@@ -170,7 +170,8 @@ inline void resolve_mentions(Meaning& m, const Vocabulary& v) {
     // A pronoun.
     if (!g->at.empty()) {
       // A task named by its place: the nearest task said at the place (before it, else
-      // after it); none said there: every task of the place ("do room 1").
+      // after it); none said there: the place's one task, and a refusal when it has several
+      // ("do room 1": vacuum it or mop it?).
       const VocabularyEntry* found = nullptr;
       for (const auto& [word, e] : said_tasks)
         if (e->place == g->at && (found == nullptr || word < g->word)) found = e;
@@ -184,6 +185,10 @@ inline void resolve_mentions(Meaning& m, const Vocabulary& v) {
         out.push_back(r);
       }
       if (out.empty()) throw Refusal{"no task at " + g->at + " in the vocabulary", g->word};
+      if (out.size() > 1)
+        throw Refusal{"which task at " + g->at + "? " + std::to_string(out.size()) +
+                          " are done there; name the one meant",
+                      g->word, true};
       resolved[g] = std::move(out);
       continue;
     }

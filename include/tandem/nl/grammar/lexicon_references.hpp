@@ -136,6 +136,12 @@ inline constexpr FunctionWord reference_words[] = {
     {"likewise for", Term::same},
     {"likewise with", Term::same},
     {"the same thing for", Term::same},
+    // "mop room 2, then the same thing in room 3", "do that in room 1 as well".
+    {"the same thing in", Term::same},
+    {"the same in", Term::same},
+    {"do the same in", Term::same},
+    {"do that in", Term::same},
+    {"do that for", Term::same},
     {"last", Term::last},
     {"at the end", Term::last},
     {"at the very end", Term::last},

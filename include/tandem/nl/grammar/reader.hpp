@@ -14,6 +14,7 @@
 /// actions (`actions.hpp`, `actions_order.hpp`), resolved by the discourse passes
 /// (`discourse.hpp`) and made a formula (`meaning.hpp`).
 
+#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -29,6 +30,7 @@
 #include <tandem/nl/grammar/parse_walk.hpp>
 #include <tandem/nl/grammar/reader_checks.hpp>
 #include <tandem/nl/grammar/reader_lex.hpp>
+#include <tandem/nl/grammar/reader_remarks.hpp>
 #include <tandem/nl/grammar/rules.hpp>
 #include <tandem/nl/translator.hpp>
 #include <tandem/nl/vocabulary.hpp>
@@ -100,6 +102,78 @@ inline void derivation(const ParseTree& t, const Lexed& lx, std::vector<RuleUse>
   derivation_walk(t, lx.words, name_of, out);
 }
 
+/// "or" said beside another part of the command ("vacuum room 1 or room 2 and mop room 3",
+/// "take the cup to the kitchen or the hall", "do the dishes and the laundry or the trash"):
+/// which parts go together is not said. A choice stands alone, of goals, or as what is kept
+/// out of or what sets off a reaction ("never enter room 1 or room 2").
+inline void check_choice(const Meaning& m, const Lexed& lx, bool alone, bool firm) {
+  const Compound* c = m.compound();
+  if (c == nullptr) return;
+  // What is kept out of, and until when: "or" there forbids each ("never go to b before a or
+  // to c before b").
+  if (c->shape == Shape::avoid || c->shape == Shape::avoid_until) return;
+  if (c->shape == Shape::any) {
+    bool goals = true, prohibitions = true;
+    for (const auto& p : c->parts) {
+      goals = goals && p.goal() != nullptr;
+      prohibitions = prohibitions && (p.is(Shape::avoid) || p.is(Shape::avoid_until));
+    }
+    if (prohibitions) return;
+    if (!alone || !goals) {
+      std::size_t word = 0;
+      for_each_goal(m, [&word](const Goal& g) { word = word == 0 ? g.word : word; });
+      while (word < lx.words.size() && lx.words[word].text != "or") ++word;
+      throw Refusal{"\"or\" beside another part of the command: say which go together", word, firm};
+    }
+    return;
+  }
+  for (std::size_t i = 0; i < c->parts.size(); ++i) {
+    const bool chosen = i == 0 && (c->shape == Shape::reaction || c->shape == Shape::own);
+    if (chosen && c->parts[i].is(Shape::any)) continue;
+    check_choice(c->parts[i], lx, false, firm);
+  }
+}
+
+/// "Don't vacuum room 1 and mop room 2": the "not" may cover both tasks or the first alone.
+/// A task kept from being done, joined by "and" to a task to do, is refused (a place kept out
+/// of beside a task, "never enter the hall and mop room 2", is read as said).
+inline void check_negation_scope(const Meaning& m, const Lexed& lx, const Vocabulary& v) {
+  const Compound* c = m.compound();
+  if (c == nullptr) return;
+  if (c->shape == Shape::all)
+    for (std::size_t i = 0; i + 1 < c->parts.size(); ++i) {
+      const Meaning& a = c->parts[i];
+      const Goal* kept = a.is(Shape::avoid) ? a.compound()->parts[0].goal() : nullptr;
+      const Goal* next = c->parts[i + 1].goal();
+      const VocabularyEntry* ek = kept != nullptr ? v.find(kept->name) : nullptr;
+      const VocabularyEntry* en = next != nullptr ? v.find(next->name) : nullptr;
+      if (ek == nullptr || en == nullptr || ek->kind != EntryKind::task ||
+          en->kind != EntryKind::task || next->word <= kept->word)
+        continue;
+      std::size_t word = kept->word;
+      while (word < next->word && lx.words[word].text != "and") ++word;
+      if (word < next->word)
+        throw Refusal{
+            "the \"not\" before it may cover the task after \"and\" too: say \"don't "
+            "do A, but do B\"",
+            word, true};
+    }
+  for (const auto& p : c->parts) check_negation_scope(p, lx, v);
+}
+
+/// A pronoun said before anything it could name ("Water them after mopping room 2", "take it
+/// to the kitchen" alone): a reference with nothing before it.
+inline void check_references_back(const Meaning& m) {
+  std::size_t first_named = static_cast<std::size_t>(-1);
+  for_each_goal(m, [&first_named](const Goal& g) {
+    if (g.ref != Reference::pronoun || !g.at.empty()) first_named = std::min(first_named, g.word);
+  });
+  for_each_goal(m, [first_named](const Goal& g) {
+    if (g.ref == Reference::pronoun && g.at.empty() && !g.binder && g.word < first_named)
+      throw Refusal{"\"" + g.name + "\" names nothing said before it", g.word, true};
+  });
+}
+
 inline std::string where(const Lexed& lx, std::size_t word) {
   if (word >= lx.words.size()) return "at the end";
   return "\"" + lx.words[word].text + "\" (column " + std::to_string(lx.words[word].column) + ")";
@@ -118,6 +192,10 @@ inline CommandReadings read_command(const Lexed& lx, std::string_view text,
   if (lx.words.size() > 150)
     throw TranslationError(whole, "the command is too long for the grammar (" +
                                       std::to_string(lx.words.size()) + " words; at most 150)");
+  if (auto r = unsaid_bound(lx)) throw FirmRefusal(whole, where(lx, r->word) + ": " + r->message);
+  if (auto r = follows_nothing(lx))
+    throw FirmRefusal(whole, where(lx, r->word) + ": " + r->message);
+  const std::vector<RemarkSpan> remarks = remark_spans(lx);
   std::vector<ParseTree> trees;
   try {
     trees = parse_chart(command_chart_rules(), static_cast<int>(Term::count_),
@@ -131,12 +209,23 @@ inline CommandReadings read_command(const Lexed& lx, std::string_view text,
   for (const auto& t : trees) {
     std::vector<std::size_t> skips;
     skipped_walk(t, skips);
+    std::optional<std::size_t> dropped_thing;
     try {
       check_own_part(t);
       check_sentence_ends(t, lx);
       std::vector<bool> is_skipped(lx.words.size(), false);
       for (std::size_t s : skips) is_skipped[s] = true;
       for (std::size_t s : skips) {
+        // "likewise for room 4", "do the same for room 2" read as a visit: the repetition
+        // dropped (a refusal about the sentence: no other reader guesses at it either).
+        for (const LexEdge& x : lx.edges)
+          if (x.term == static_cast<int>(Term::same) && x.from <= s && s < x.to &&
+              std::all_of(is_skipped.begin() + static_cast<std::ptrdiff_t>(x.from),
+                          is_skipped.begin() + static_cast<std::ptrdiff_t>(x.to),
+                          [](bool b) { return b; }))
+            throw Refusal{
+                "\"" + words_between(lx.words, x.from, x.to) + "\" repeats nothing said before it",
+                x.from, true};
         if (const auto marker = unread_marker(lx, s, is_skipped))
           throw Refusal{"\"" + *marker + "\" is read by no construction here", s};
         if (lx.unknown[s] && opens_slot(lx, s))
@@ -149,6 +238,13 @@ inline CommandReadings read_command(const Lexed& lx, std::string_view text,
         // A word of a phrase that carries nothing, skipped whole ("make sure", "if that
         // makes sense"), drops nothing.
         if (in_skipped_filler(lx, s, is_skipped)) continue;
+        // "bring it back to desk A": the thing carried, dropped (checked below).
+        if (s > 0 && (lx.words[s].text == "it" || lx.words[s].text == "them"))
+          for (const LexEdge& x : lx.edges) {
+            const auto term = static_cast<Term>(x.term);
+            if (x.to == s && (term == Term::carry || term == Term::pick || term == Term::drop))
+              dropped_thing = s;
+          }
         for (std::size_t e = 0; e < lx.edges.size(); ++e) {
           const auto term = static_cast<Term>(lx.edges[e].term);
           if (lx.edges[e].from == s && term == Term::number &&
@@ -164,6 +260,25 @@ inline CommandReadings read_command(const Lexed& lx, std::string_view text,
       check_bare_places(t, lx, is_skipped);
       Value v = evaluate(t, lx, cx);
       if (!v.has_meaning) continue;
+      if (dropped_thing) {
+        bool object = false;
+        for_each_goal(v.meaning,
+                      [&object](const Goal& g) { object = object || g.kind == EntryKind::object; });
+        if (!object)
+          throw Refusal{"\"" + lx.words[*dropped_thing].text + "\" is read by no construction here",
+                        *dropped_thing};
+      }
+      // Firm in a household vocabulary (tasks or objects): no other reader guesses at it.
+      check_choice(
+          v.meaning, lx, true,
+          std::any_of(vocabulary.entries().begin(), vocabulary.entries().end(),
+                      [](const VocabularyEntry& e) { return e.kind != EntryKind::place; }));
+      check_references_back(v.meaning);
+      check_negation_scope(v.meaning, lx, vocabulary);
+      for (const auto& span : remarks)
+        for_each_goal(v.meaning, [&span](const Goal& g) {
+          if (span.from <= g.word && g.word < span.to) throw Refusal{span.message, span.from, true};
+        });
       const bool again = mark_again(v.meaning, lx, is_skipped);
       Reading r;
       r.said_again = again;
@@ -192,7 +307,8 @@ inline CommandReadings read_command(const Lexed& lx, std::string_view text,
       if (!seen) readings.push_back(std::move(r));
       if (readings.size() == 2) break;
     } catch (const Refusal& r) {
-      if (!first_refusal) first_refusal = r;
+      // A refusal about the sentence itself wins over one about a parse of it.
+      if (!first_refusal || (r.firm && !first_refusal->firm)) first_refusal = r;
     }
   }
   if (readings.empty()) {

@@ -152,6 +152,7 @@ inline std::optional<std::string> unread_marker(const Lexed& lx, std::size_t wor
       case Term::count_word:
       case Term::at_least:
       case Term::repeat:
+      case Term::same:  // "likewise for room 4" with nothing before it to repeat
         if (!marker && all_skipped) marker = words_between(lx.words, x.from, x.to);
         break;
       case Term::at_most:

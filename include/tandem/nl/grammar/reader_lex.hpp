@@ -21,6 +21,7 @@
 #include <tandem/nl/grammar/chart.hpp>
 #include <tandem/nl/grammar/lexicon.hpp>
 #include <tandem/nl/grammar/meaning.hpp>
+#include <tandem/nl/grammar/parse_walk.hpp>
 #include <tandem/nl/grammar/preference_lexicon.hpp>
 #include <tandem/nl/grammar/vocabulary_index.hpp>
 #include <tandem/nl/vocabulary.hpp>
@@ -83,7 +84,10 @@ inline bool never_corrected(const std::string& w) {
 
 }  // namespace reader_detail
 
-inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
+namespace reader_detail {
+
+/// The words and edges of `text`, its self-corrections left as said.
+inline Lexed lex_command_once(std::string_view text, const Vocabulary& vocabulary) {
   using reader_detail::PhraseIndex;
   Lexed lx;
   // "dishes + trash": a plus sign is "and" (the word splitter drops it; "&", of the same
@@ -220,6 +224,8 @@ inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
       number = std::stoi(w);
     for (std::size_t k = 0; k < detail::household::number_words.size(); ++k)
       if (w == detail::household::number_words[k]) number = static_cast<int>(k);
+    // "one of the rooms": no number (a choice the grammar does not read).
+    if (w == "one" && i + 1 < n && words[i + 1].text == "of") number = -1;
     if (number >= 0) {
       Value v;
       v.number = number;
@@ -313,6 +319,104 @@ inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
   for (const auto& e : lx.edges)
     if (e.term == static_cast<int>(Term::filler))
       for (std::size_t k = e.from; k < e.to; ++k) lx.skip[k] = std::min(lx.skip[k], skip_filler);
+  return lx;
+}
+
+/// The end of the name (a place, task or object of the vocabulary, "the" before it allowed)
+/// that starts at `from`, and its kind; or `from` when none does. A task verb counts as a task.
+inline std::pair<std::size_t, int> name_at(const Lexed& lx, std::size_t from) {
+  std::size_t at = from < lx.words.size() && lx.words[from].text == "the" ? from + 1 : from;
+  std::pair<std::size_t, int> best{from, -1};
+  for (const LexEdge& e : lx.edges) {
+    const auto t = static_cast<Term>(e.term);
+    if (e.from != at || e.to <= best.first) continue;
+    if (t == Term::place || t == Term::object || t == Term::task)
+      best = {e.to, e.term};
+    else if (t == Term::task_verb && at == from)
+      best = {e.to, static_cast<int>(Term::task)};
+  }
+  return best;
+}
+
+/// A self-correction ("desk A, no, desk B", "room 1, sorry, room 2", "the hall, I mean the
+/// kitchen", "mop, no, water the plants", "room 1 room 3 sorry"): the words from the name
+/// taken back up to the name said in its place (the correction marker and the name taken back),
+/// or an empty range when there is none. The name said in its place has the kind of the one
+/// taken back (a task for a task verb).
+inline std::pair<std::size_t, std::size_t> correction(const Lexed& lx) {
+  static constexpr std::string_view markers[][3] = {
+      {"no", "wait", ""},   {"no", "sorry", ""},   {"sorry", "i", "mean"}, {"i", "mean", ""},
+      {"i", "meant", ""},   {"no", ",", ""},       {"sorry", "", ""},      {"wait", "", ""},
+      {"make", "that", ""}, {"or", "rather", ""},  {"actually", "", ""},   {"oops", "", ""},
+      {"hang", "on", ""},   {"correction", "", ""}};
+  const auto& w = lx.words;
+  const std::size_t n = w.size();
+  auto marker_at = [&](std::size_t i) -> std::size_t {  // the marker's end, or i
+    for (const auto& m : markers) {
+      std::size_t len = 0;
+      while (len < 3 && !m[len].empty() && i + len < n && w[i + len].text == m[len]) ++len;
+      if (len > 0 && (len == 3 || m[len].empty())) return i + len;
+    }
+    return i;
+  };
+  auto commas = [&](std::size_t i) {
+    while (i < n && (w[i].text == "," || w[i].text == "and")) ++i;
+    return i;
+  };
+  for (std::size_t x = 0; x < n; ++x) {
+    const auto [x_end, kind] = name_at(lx, x);
+    if (kind < 0) continue;
+    const std::size_t m = commas(x_end);
+    const std::size_t m_end = marker_at(m);
+    if (m_end != m) {
+      // "X, no, Y", "X, sorry, not X, Y", "X and, wait, make that Y".
+      std::size_t y = commas(m_end);
+      while (y < n && marker_at(y) != y) y = commas(marker_at(y));
+      if (y < n && w[y].text == "not") {
+        const auto [not_end, not_kind] = name_at(lx, y + 1);
+        if (not_kind == kind) y = commas(not_end);
+      }
+      const auto [y_end, y_kind] = name_at(lx, y);
+      // The same name again ("then the dishes, no wait, dishes first"): the clause is said
+      // anew, not the name; left as said.
+      const std::size_t xs = w[x].text == "the" ? x + 1 : x, ys = w[y].text == "the" ? y + 1 : y;
+      if (y_kind == kind && y_end > y && words_between(w, xs, x_end) != words_between(w, ys, y_end))
+        return {x, y};
+      continue;
+    }
+    // "X, Y, sorry": the second name, then the marker.
+    const std::size_t y = commas(x_end);
+    if (y >= n) continue;
+    const auto [y_end, y_kind] = name_at(lx, y);
+    if (y_kind != kind || kind == static_cast<int>(Term::task) || y_end == y) continue;
+    std::size_t after = y_end;
+    while (after < n && w[after].text == ",") ++after;
+    if (after < n && marker_at(after) != after && w[after].text != "no") return {x, y};
+  }
+  return {0, 0};
+}
+
+}  // namespace reader_detail
+
+/// The words and edges of `text`, each self-correction read as its correction alone ("bring
+/// the cup to desk A, no, desk B": "bring the cup to desk B"); the words keep their columns.
+inline Lexed lex_command(std::string_view text, const Vocabulary& vocabulary) {
+  Lexed lx = reader_detail::lex_command_once(text, vocabulary);
+  for (int round = 0; round < 4; ++round) {
+    const auto [from, to] = reader_detail::correction(lx);
+    if (from == to) break;
+    std::vector<detail::Word> kept;
+    std::string said;
+    for (std::size_t i = 0; i < lx.words.size(); ++i) {
+      if (from <= i && i < to) continue;
+      kept.push_back(lx.words[i]);
+      said += (said.empty() ? "" : " ") + lx.words[i].text;
+    }
+    Lexed again = reader_detail::lex_command_once(said, vocabulary);
+    if (again.words.size() != kept.size()) break;
+    for (std::size_t i = 0; i < kept.size(); ++i) again.words[i].column = kept[i].column;
+    lx = std::move(again);
+  }
   return lx;
 }
 
