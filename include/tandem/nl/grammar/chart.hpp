@@ -277,7 +277,7 @@ inline void Chart::push(Deriv d) {
   const std::uint32_t slot =
       slot_of_.find_or_add(k, static_cast<std::uint32_t>(slots_.size()), added);
   if (added) {
-    slots_.push_back({0, best_.size(), 0});
+    slots_.push_back({});
     best_.resize(best_.size() + k_);
   }
   if (record_ && d.prev >= 0) {
@@ -290,7 +290,7 @@ inline void Chart::push(Deriv d) {
     workspace_.steps.push_back(step);
   }
   Slot& s = slots_[slot];
-  double* costs = best_.data() + s.offset;
+  double* costs = best_.data() + static_cast<std::size_t>(slot) * k_;
   if (s.kept < k_) {
     costs[s.kept++] = d.cost;
   } else {
@@ -424,7 +424,7 @@ inline std::vector<std::int32_t> Chart::run(double limit, std::size_t max_parses
     while (!agenda_[k].empty()) {
       const std::int32_t id = agenda_[k].pop().id;
       const Deriv d = ds_[static_cast<std::size_t>(id)];
-      std::size_t& count = slots_[d.slot].finalised;
+      std::uint32_t& count = slots_[d.slot].finalised;
       if (count >= k_) continue;
       ++count;
       ++finalised_;

@@ -28,13 +28,12 @@ struct Deriv {
   std::uint32_t slot = 0;   ///< its item at its position (set when it is kept)
 };
 
-/// One item (rule, dot, origin) at one position: how many of its derivations were finalised,
-/// and the costs of its cheapest kept ones (`max_parses` places from `offset` in
-/// `Chart::best_`).
+/// One item (rule, dot, origin) at one position: how many of its derivations were finalised
+/// and kept (the costs of the kept ones are `max_parses` places from slot * `max_parses` in
+/// `Chart::best_`). Both count derivations, whose ids are 32 bits.
 struct Slot {
-  std::size_t finalised = 0;
-  std::size_t offset = 0;
-  std::size_t kept = 0;
+  std::uint32_t finalised = 0;
+  std::uint32_t kept = 0;
 };
 
 /// An item at a position as one key: rule, dot, origin, position in 24, 8, 16 and 16 bits.

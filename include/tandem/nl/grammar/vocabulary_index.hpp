@@ -93,18 +93,24 @@ inline bool filler_word(std::string_view w) {
 }
 
 /// Whether `w` is a household place or object noun of the lexicon ("hallway", "mug") or the
-/// plural of one: a hash set built once (the plurals are made once, not per word read).
+/// plural of one: a hash set built once (the plurals are made once, not per word read), of
+/// views into the lexicon and into the plurals it keeps, so that a lookup makes no string.
 inline bool household_noun(std::string_view w) {
-  static const std::unordered_set<std::string> words = [] {
-    std::unordered_set<std::string> out;
+  struct Nouns {
+    std::vector<std::string> plurals;
+    std::unordered_set<std::string_view> words;
+  };
+  static const Nouns nouns = [] {
+    Nouns out;
+    std::vector<std::string_view> lemmas;
     for (auto list : {detail::household::place_nouns, detail::household::object_nouns})
-      for (auto n : detail::vocabulary::alternatives(list)) {
-        out.emplace(n);
-        out.insert(detail::plural(n));
-      }
+      for (auto n : detail::vocabulary::alternatives(list)) lemmas.push_back(n);
+    for (auto n : lemmas) out.plurals.push_back(detail::plural(n));
+    for (auto n : lemmas) out.words.insert(n);
+    for (const auto& p : out.plurals) out.words.insert(p);
     return out;
   }();
-  return words.count(std::string(w)) != 0;
+  return nouns.words.count(w) != 0;
 }
 
 /// The vocabulary's phrases as lexical items, its place nouns ("room", "rooms" for
@@ -220,31 +226,18 @@ inline VocabularyKey vocabulary_key(const Vocabulary& vocabulary) noexcept {
   return {vocabulary.revision(), h};
 }
 
-/// What `build_vocabulary_index` reads of an entry, and nothing else: two vocabularies with
-/// the same of it, in the same order, have the same index.
-struct IndexedEntry {
-  std::string name, verb, place, thing;
-  EntryKind kind = EntryKind::place;
-  std::vector<std::string> phrases;
-  bool operator==(const VocabularyEntry& e) const {
-    return name == e.name && kind == e.kind && verb == e.verb && place == e.place &&
-           thing == e.thing && phrases == e.phrases;
-  }
-};
-
-inline std::vector<IndexedEntry> indexed_content(const Vocabulary& vocabulary) {
-  std::vector<IndexedEntry> out;
-  out.reserve(vocabulary.size());
-  for (const auto& e : vocabulary.entries())
-    out.push_back({e.name, e.verb, e.place, e.thing, e.kind, e.phrases});
-  return out;
+/// Whether two entries are the same to `build_vocabulary_index`: the fields it reads (not the
+/// user's description), so that two vocabularies with the same of them, in the same order,
+/// have the same index.
+inline bool same_indexed(const VocabularyEntry& a, const VocabularyEntry& b) {
+  return a.name == b.name && a.kind == b.kind && a.verb == b.verb && a.place == b.place &&
+         a.thing == b.thing && a.phrases == b.phrases;
 }
 
-inline bool same_content(const std::vector<IndexedEntry>& content, const Vocabulary& vocabulary) {
-  if (content.size() != vocabulary.size()) return false;
-  for (std::size_t i = 0; i < content.size(); ++i)
-    if (!(content[i] == vocabulary.entries()[i])) return false;
-  return true;
+inline bool same_content(const std::vector<VocabularyEntry>& content,
+                         const Vocabulary& vocabulary) {
+  return std::equal(content.begin(), content.end(), vocabulary.entries().begin(),
+                    vocabulary.entries().end(), same_indexed);
 }
 
 /// The indexes of the last few vocabularies a thread read, the least recently read one
@@ -259,7 +252,7 @@ struct VocabularyIndexCache {
     VocabularyKey key;
     std::uint64_t used = 0;  ///< when it was last read (0: empty)
     std::unique_ptr<const VocabularyIndex> index;
-    std::vector<IndexedEntry> content;  ///< what the index was built of
+    std::vector<VocabularyEntry> content;  ///< the entries the index was built of
   };
   std::array<Slot, capacity> slots;
   std::uint64_t clock = 0;
@@ -293,7 +286,7 @@ inline const VocabularyIndex& vocabulary_index(const Vocabulary& vocabulary) {
       return *slot.index;
     }
   oldest->index = std::make_unique<const VocabularyIndex>(build_vocabulary_index(vocabulary));
-  oldest->content = indexed_content(vocabulary);
+  oldest->content = vocabulary.entries();
   oldest->key = key;
   oldest->used = ++cache.clock;
   ++cache.builds;
