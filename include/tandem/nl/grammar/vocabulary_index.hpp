@@ -28,10 +28,29 @@
 
 namespace tandem::nl::grammar::reader_detail {
 
-/// A phrase split into words as the text is ("the washing-up" -> the washing up).
+/// A phrase split into words as the text is ("the washing-up" -> the washing up). The text's
+/// splitting reads each space-separated token alone, so a token's words are kept, per thread,
+/// for the next phrase that has it (a vocabulary's index splits thousands of phrases made of
+/// a few dozen tokens; the words kept are forgotten past 4,096 tokens).
 inline std::vector<std::string> phrase_words(std::string_view phrase) {
+  thread_local std::unordered_map<std::string, std::vector<std::string>> tokens;
   std::vector<std::string> out;
-  for (auto& w : detail::split_words(phrase)) out.push_back(std::move(w.text));
+  for (std::size_t from = 0; from < phrase.size();) {
+    std::size_t to = phrase.find(' ', from);
+    if (to == std::string_view::npos) to = phrase.size();
+    if (to > from) {
+      std::string token(phrase.substr(from, to - from));
+      auto it = tokens.find(token);
+      if (it == tokens.end()) {
+        if (tokens.size() >= 4096) tokens.clear();
+        std::vector<std::string> words;
+        for (auto& w : detail::split_words(token)) words.push_back(std::move(w.text));
+        it = tokens.emplace(std::move(token), std::move(words)).first;
+      }
+      out.insert(out.end(), it->second.begin(), it->second.end());
+    }
+    from = to + 1;
+  }
   return out;
 }
 
@@ -113,6 +132,29 @@ inline bool household_noun(std::string_view w) {
   return nouns.words.count(w) != 0;
 }
 
+/// The words of the lexicon's own phrases (`lexicon_index`), every vocabulary's index starts
+/// from: built once.
+inline const std::set<std::string>& lexicon_known() {
+  static const std::set<std::string> words = [] {
+    std::set<std::string> out;
+    for (const auto& [first, items] : lexicon_index().by_first)
+      for (const auto& item : items) out.insert(item.words.begin(), item.words.end());
+    return out;
+  }();
+  return words;
+}
+
+/// The groups of household synonyms (`noun_synonyms`), split once.
+inline const std::vector<std::vector<std::string_view>>& noun_synonym_groups() {
+  static const std::vector<std::vector<std::string_view>> groups = [] {
+    std::vector<std::vector<std::string_view>> out;
+    for (auto group : detail::household::noun_synonyms)
+      out.push_back(detail::vocabulary::alternatives(group));
+    return out;
+  }();
+  return groups;
+}
+
 /// The vocabulary's phrases as lexical items, its place nouns ("room", "rooms" for
 /// room1..room4) and every word they use.
 struct VocabularyIndex {
@@ -156,8 +198,7 @@ inline VocabularyIndex build_vocabulary_index(const Vocabulary& vocabulary) {
       // The household synonyms of a thing ("hens" for the chickens of `feed_chickens`): the
       // task's verb, any form, and the synonym name the task ("feed the hens").
       for (const std::string& thing : things)
-        for (auto group : detail::household::noun_synonyms) {
-          const auto words = detail::vocabulary::alternatives(group);
+        for (const auto& words : noun_synonym_groups()) {
           if (std::find(words.begin(), words.end(), thing) == words.end()) continue;
           for (auto other : words) {
             if (other == thing || e.verb.empty()) continue;
@@ -176,8 +217,7 @@ inline VocabularyIndex build_vocabulary_index(const Vocabulary& vocabulary) {
     std::string said;
     for (const auto& w : detail::vocabulary::name_words(e.name))
       said += (said.empty() ? "" : " ") + w;
-    for (auto group : detail::household::noun_synonyms) {
-      const auto words = detail::vocabulary::alternatives(group);
+    for (const auto& words : noun_synonym_groups()) {
       if (std::find(words.begin(), words.end(), said) == words.end()) continue;
       for (auto other : words) {
         if (other == said) continue;
@@ -196,10 +236,15 @@ inline VocabularyIndex build_vocabulary_index(const Vocabulary& vocabulary) {
       vocab.add(g, Term::place_noun, g);
       vocab.add(detail::plural(g), Term::place_noun, g);
     }
-  for (const PhraseIndex* ix : {static_cast<const PhraseIndex*>(&vocab), &lexicon_index()})
-    for (const auto& [first, items] : ix->by_first)
-      for (const auto& item : items)
-        for (const auto& w : item.words) vx.known.insert(w);
+  // The lexicon's words copied whole (a copy of a tree, no comparisons), then the
+  // vocabulary's own, each once.
+  std::vector<std::string_view> own;
+  for (const auto& [first, items] : vocab.by_first)
+    for (const auto& item : items) own.insert(own.end(), item.words.begin(), item.words.end());
+  std::sort(own.begin(), own.end());
+  own.erase(std::unique(own.begin(), own.end()), own.end());
+  vx.known = lexicon_known();
+  for (std::string_view w : own) vx.known.emplace(w);
   return vx;
 }
 
