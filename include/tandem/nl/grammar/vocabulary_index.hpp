@@ -28,10 +28,29 @@
 
 namespace tandem::nl::grammar::reader_detail {
 
-/// A phrase split into words as the text is ("the washing-up" -> the washing up).
+/// A phrase split into words as the text is ("the washing-up" -> the washing up). The text's
+/// splitting reads each space-separated token alone, so a token's words are kept, per thread,
+/// for the next phrase that has it (a vocabulary's index splits thousands of phrases made of
+/// a few dozen tokens; the words kept are forgotten past 4,096 tokens).
 inline std::vector<std::string> phrase_words(std::string_view phrase) {
+  thread_local std::unordered_map<std::string, std::vector<std::string>> tokens;
   std::vector<std::string> out;
-  for (auto& w : detail::split_words(phrase)) out.push_back(std::move(w.text));
+  for (std::size_t from = 0; from < phrase.size();) {
+    std::size_t to = phrase.find(' ', from);
+    if (to == std::string_view::npos) to = phrase.size();
+    if (to > from) {
+      std::string token(phrase.substr(from, to - from));
+      auto it = tokens.find(token);
+      if (it == tokens.end()) {
+        if (tokens.size() >= 4096) tokens.clear();
+        std::vector<std::string> words;
+        for (auto& w : detail::split_words(token)) words.push_back(std::move(w.text));
+        it = tokens.emplace(std::move(token), std::move(words)).first;
+      }
+      out.insert(out.end(), it->second.begin(), it->second.end());
+    }
+    from = to + 1;
+  }
   return out;
 }
 
@@ -93,18 +112,47 @@ inline bool filler_word(std::string_view w) {
 }
 
 /// Whether `w` is a household place or object noun of the lexicon ("hallway", "mug") or the
-/// plural of one: a hash set built once (the plurals are made once, not per word read).
+/// plural of one: a hash set built once (the plurals are made once, not per word read), of
+/// views into the lexicon and into the plurals it keeps, so that a lookup makes no string.
 inline bool household_noun(std::string_view w) {
-  static const std::unordered_set<std::string> words = [] {
-    std::unordered_set<std::string> out;
+  struct Nouns {
+    std::vector<std::string> plurals;
+    std::unordered_set<std::string_view> words;
+  };
+  static const Nouns nouns = [] {
+    Nouns out;
+    std::vector<std::string_view> lemmas;
     for (auto list : {detail::household::place_nouns, detail::household::object_nouns})
-      for (auto n : detail::vocabulary::alternatives(list)) {
-        out.emplace(n);
-        out.insert(detail::plural(n));
-      }
+      for (auto n : detail::vocabulary::alternatives(list)) lemmas.push_back(n);
+    for (auto n : lemmas) out.plurals.push_back(detail::plural(n));
+    for (auto n : lemmas) out.words.insert(n);
+    for (const auto& p : out.plurals) out.words.insert(p);
     return out;
   }();
-  return words.count(std::string(w)) != 0;
+  return nouns.words.count(w) != 0;
+}
+
+/// The words of the lexicon's own phrases (`lexicon_index`), every vocabulary's index starts
+/// from: built once.
+inline const std::set<std::string>& lexicon_known() {
+  static const std::set<std::string> words = [] {
+    std::set<std::string> out;
+    for (const auto& [first, items] : lexicon_index().by_first)
+      for (const auto& item : items) out.insert(item.words.begin(), item.words.end());
+    return out;
+  }();
+  return words;
+}
+
+/// The groups of household synonyms (`noun_synonyms`), split once.
+inline const std::vector<std::vector<std::string_view>>& noun_synonym_groups() {
+  static const std::vector<std::vector<std::string_view>> groups = [] {
+    std::vector<std::vector<std::string_view>> out;
+    for (auto group : detail::household::noun_synonyms)
+      out.push_back(detail::vocabulary::alternatives(group));
+    return out;
+  }();
+  return groups;
 }
 
 /// The vocabulary's phrases as lexical items, its place nouns ("room", "rooms" for
@@ -150,8 +198,7 @@ inline VocabularyIndex build_vocabulary_index(const Vocabulary& vocabulary) {
       // The household synonyms of a thing ("hens" for the chickens of `feed_chickens`): the
       // task's verb, any form, and the synonym name the task ("feed the hens").
       for (const std::string& thing : things)
-        for (auto group : detail::household::noun_synonyms) {
-          const auto words = detail::vocabulary::alternatives(group);
+        for (const auto& words : noun_synonym_groups()) {
           if (std::find(words.begin(), words.end(), thing) == words.end()) continue;
           for (auto other : words) {
             if (other == thing || e.verb.empty()) continue;
@@ -170,8 +217,7 @@ inline VocabularyIndex build_vocabulary_index(const Vocabulary& vocabulary) {
     std::string said;
     for (const auto& w : detail::vocabulary::name_words(e.name))
       said += (said.empty() ? "" : " ") + w;
-    for (auto group : detail::household::noun_synonyms) {
-      const auto words = detail::vocabulary::alternatives(group);
+    for (const auto& words : noun_synonym_groups()) {
       if (std::find(words.begin(), words.end(), said) == words.end()) continue;
       for (auto other : words) {
         if (other == said) continue;
@@ -190,10 +236,15 @@ inline VocabularyIndex build_vocabulary_index(const Vocabulary& vocabulary) {
       vocab.add(g, Term::place_noun, g);
       vocab.add(detail::plural(g), Term::place_noun, g);
     }
-  for (const PhraseIndex* ix : {static_cast<const PhraseIndex*>(&vocab), &lexicon_index()})
-    for (const auto& [first, items] : ix->by_first)
-      for (const auto& item : items)
-        for (const auto& w : item.words) vx.known.insert(w);
+  // The lexicon's words copied whole (a copy of a tree, no comparisons), then the
+  // vocabulary's own, each once.
+  std::vector<std::string_view> own;
+  for (const auto& [first, items] : vocab.by_first)
+    for (const auto& item : items) own.insert(own.end(), item.words.begin(), item.words.end());
+  std::sort(own.begin(), own.end());
+  own.erase(std::unique(own.begin(), own.end()), own.end());
+  vx.known = lexicon_known();
+  for (std::string_view w : own) vx.known.emplace(w);
   return vx;
 }
 
@@ -220,31 +271,18 @@ inline VocabularyKey vocabulary_key(const Vocabulary& vocabulary) noexcept {
   return {vocabulary.revision(), h};
 }
 
-/// What `build_vocabulary_index` reads of an entry, and nothing else: two vocabularies with
-/// the same of it, in the same order, have the same index.
-struct IndexedEntry {
-  std::string name, verb, place, thing;
-  EntryKind kind = EntryKind::place;
-  std::vector<std::string> phrases;
-  bool operator==(const VocabularyEntry& e) const {
-    return name == e.name && kind == e.kind && verb == e.verb && place == e.place &&
-           thing == e.thing && phrases == e.phrases;
-  }
-};
-
-inline std::vector<IndexedEntry> indexed_content(const Vocabulary& vocabulary) {
-  std::vector<IndexedEntry> out;
-  out.reserve(vocabulary.size());
-  for (const auto& e : vocabulary.entries())
-    out.push_back({e.name, e.verb, e.place, e.thing, e.kind, e.phrases});
-  return out;
+/// Whether two entries are the same to `build_vocabulary_index`: the fields it reads (not the
+/// user's description), so that two vocabularies with the same of them, in the same order,
+/// have the same index.
+inline bool same_indexed(const VocabularyEntry& a, const VocabularyEntry& b) {
+  return a.name == b.name && a.kind == b.kind && a.verb == b.verb && a.place == b.place &&
+         a.thing == b.thing && a.phrases == b.phrases;
 }
 
-inline bool same_content(const std::vector<IndexedEntry>& content, const Vocabulary& vocabulary) {
-  if (content.size() != vocabulary.size()) return false;
-  for (std::size_t i = 0; i < content.size(); ++i)
-    if (!(content[i] == vocabulary.entries()[i])) return false;
-  return true;
+inline bool same_content(const std::vector<VocabularyEntry>& content,
+                         const Vocabulary& vocabulary) {
+  return std::equal(content.begin(), content.end(), vocabulary.entries().begin(),
+                    vocabulary.entries().end(), same_indexed);
 }
 
 /// The indexes of the last few vocabularies a thread read, the least recently read one
@@ -259,7 +297,7 @@ struct VocabularyIndexCache {
     VocabularyKey key;
     std::uint64_t used = 0;  ///< when it was last read (0: empty)
     std::unique_ptr<const VocabularyIndex> index;
-    std::vector<IndexedEntry> content;  ///< what the index was built of
+    std::vector<VocabularyEntry> content;  ///< the entries the index was built of
   };
   std::array<Slot, capacity> slots;
   std::uint64_t clock = 0;
@@ -293,7 +331,7 @@ inline const VocabularyIndex& vocabulary_index(const Vocabulary& vocabulary) {
       return *slot.index;
     }
   oldest->index = std::make_unique<const VocabularyIndex>(build_vocabulary_index(vocabulary));
-  oldest->content = indexed_content(vocabulary);
+  oldest->content = vocabulary.entries();
   oldest->key = key;
   oldest->used = ++cache.clock;
   ++cache.builds;
