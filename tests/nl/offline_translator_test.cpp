@@ -227,12 +227,13 @@ TEST_CASE("Offline: words the constructions cannot read are refused, not dropped
   CHECK(same_language(command("if you go to c, avoid a from then on"), f("G(c -> X G !a)")));
   CHECK_THROWS_WITH(command("going to a rules out going to d from then on"),
                     Catch::Contains("\"from then on\""));
-  // One arrow is an implication (refused as a formula); a chain of them ("b -> c -> d") is
-  // read as its words, not refused.
+  // One arrow is an implication (refused as a formula); a chain of them is a route, each
+  // arrow "then".
   CHECK_THROWS_WITH(command("h -> a eventually"), Catch::Contains("looks like a formula"));
   CHECK_THROWS_WITH(command("d \xe2\x86\x92 eventually b"),
                     Catch::Contains("looks like a formula"));
-  CHECK_NOTHROW(command("visit b -> c -> d"));
+  CHECK(same_language(command("visit b -> c -> d"), f("F(b & F(c & F d))")));
+  CHECK(same_language(command("go c \xe2\x86\x92 b \xe2\x86\x92 h"), f("F(c & F(b & F h))")));
   // An upper bound on a visit asked for keeps the visit; on a permitted one, not.
   CHECK(same_language(command("visit d, but never more than once"),
                       f("F d & !F(d & (d U (!d & F d)))")));

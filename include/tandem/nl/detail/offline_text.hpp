@@ -88,6 +88,17 @@ inline std::vector<Word> split_words(std::string_view text) {
     } else if (c == '\'' && kind == Kind::alpha && i + 1 < text.size() &&
                std::isalpha(static_cast<unsigned char>(text[i + 1]))) {
       cur += '\'';
+    } else if (((c == '-' || c == '=') && i + 1 < text.size() && text[i + 1] == '>') ||
+               (c == 0xE2 && i + 2 < text.size() &&
+                (static_cast<unsigned char>(text[i + 1]) == 0x86 ||
+                 static_cast<unsigned char>(text[i + 1]) == 0x87) &&
+                static_cast<unsigned char>(text[i + 2]) == 0x92)) {
+      // An arrow of a route ("c -> b -> h", "→", "⇒") is "then" (one arrow alone is refused
+      // before as a formula's implication).
+      flush();
+      out.push_back({"then", col});
+      i += c == 0xE2 ? 2 : 1;
+      if (c != 0xE2) ++col;
     } else {
       flush();
       if (c == ',' || c == '.' || c == ';' || c == '!' || c == '?' || c == ':' || c == '&')
