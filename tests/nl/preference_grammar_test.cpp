@@ -249,6 +249,8 @@ const std::vector<Row> rule_rows = {
      "split the vacuuming with me: I'll do the first two rooms, you do the last two",
      "!vacuum_room1 & !vacuum_room2 & vacuum_room3 & vacuum_room4"},
     {"claim: leave T to me", "leave the dishes for me", "!dishes"},
+    {"correction: T, I mean", "I'll vacuum room 3, room 2 I mean", "!vacuum_room2"},
+    {"correction: I mean T", "you mop room 3, I mean room 4", "mop_room4"},
 };
 
 /// A rule's name without the elliptic variant's suffix.
@@ -273,17 +275,20 @@ struct Scored {
   std::string got;
 };
 
+/// A gold of REFUSE: the sentence must be refused (refused is right, any answer wrong).
 Scored score(const std::string& text, const Vocabulary& v, const std::string& gold) {
+  const bool refuse = gold == "REFUSE";
   try {
     const Formula x = preference(text, v);
-    return {same(x, f(gold)) ? Verdict::right : Verdict::wrong, tandem::ltl::to_string(x)};
+    return {!refuse && same(x, f(gold)) ? Verdict::right : Verdict::wrong,
+            tandem::ltl::to_string(x)};
   } catch (const TranslationError& e) {
-    return {Verdict::refused, std::string("(refused) ") + e.what()};
+    return {refuse ? Verdict::right : Verdict::refused, std::string("(refused) ") + e.what()};
   }
 }
 
-/// The sentences of preference_constructions.tsv the grammar reads right (of 326).
-constexpr int constructions_right = 319;
+/// The sentences of preference_constructions.tsv the grammar reads right (of 356).
+constexpr int constructions_right = 347;
 
 /// The sentences of review2_preferences_dev.tsv the grammar reads right (of 75).
 constexpr int review2_right = 75;
@@ -293,6 +298,13 @@ constexpr int review3_right = 98;
 
 /// The sentences of review5_preferences_dev.tsv the grammar reads right (of 120).
 constexpr int review5_right = 114;
+
+/// The sentences of review7_preferences_dev.tsv the grammar reads right (of 120).
+constexpr int review7_right = 79;
+
+/// The sentences of review9_preferences_dev.tsv the grammar reads right (of 100; a REFUSE row
+/// refused is right).
+constexpr int review9_right = 98;
 
 }  // namespace
 
@@ -457,6 +469,10 @@ TEST_CASE("Preference grammar: bad input is refused with the word and its column
   CHECK_THROWS_WITH(preference("I will mop rooms 3 through 1."),
                     Catch::Contains("number") && Catch::Contains("\"1\""));
   CHECK_THROWS_WITH(preference("I'll mop room 1 and 2 9 times"), Catch::Contains("number"));
+  // Who does it left open: refused, naming the words.
+  CHECK_THROWS_WITH(preference("Someone should do the dishes."),
+                    Catch::Contains("left open") && Catch::Contains("\"someone\" (column 1)"));
+  CHECK_THROWS_WITH(preference("I may or may not mop room 2."), Catch::Contains("left open"));
   CHECK_THROWS_AS(preference("G !dishes"), TranslationError);
   CHECK_THROWS_AS(preference(""), TranslationError);
   CHECK_THROWS_AS(preference(std::string(3000, 'a')), TranslationError);
@@ -464,14 +480,14 @@ TEST_CASE("Preference grammar: bad input is refused with the word and its column
 
 TEST_CASE("Preference grammar: a preference past the chart's budget is refused, saying why",
           "[nl][pref]") {
-  // Twenty-four clauses that each say who does a task, 132 words: a round of the chart would
-  // keep about 100,000 derivations, past `preference_chart_budget`; the preference is refused
+  // Twenty-six clauses that each say who does a task, 143 words: a round of the chart would
+  // keep about 114,000 derivations, past `preference_chart_budget`; the preference is refused
   // as a whole (never read in part), and the reason says what to do. (The longest development
   // preference keeps under 8,000 since the root alone skips words around its text.) Two of
   // the clauses are read.
   const std::string clauses = "you do the dishes, I do the laundry, and ";
   std::string text;
-  for (int i = 0; i < 12; ++i) text += clauses;
+  for (int i = 0; i < 13; ++i) text += clauses;
   CHECK_THROWS_WITH(preference(text),
                     Catch::Contains("too long or too ambiguous for the grammar") &&
                         Catch::Contains("say it in shorter sentences"));
@@ -576,6 +592,23 @@ TEST_CASE("Preference grammar: the fifth review's preferences, scored by meaning
   // tests/nl/data/review5_preferences_dev.tsv: a fresh writer set of 120 preferences over
   // world H in six personas (91 right, 24 refused, 5 wrong before they were development data).
   score_review("review5_preferences_dev.tsv", 120, review5_right);
+}
+
+TEST_CASE("Preference grammar: the seventh review's preferences, scored by meaning",
+          "[nl][pref][review7]") {
+  // tests/nl/data/review7_preferences_dev.tsv: a fresh writer set of 120 preferences over
+  // world H in six personas, one of them correcting themselves (70 right, 44 refused, 6 wrong
+  // before they were development data).
+  score_review("review7_preferences_dev.tsv", 120, review7_right);
+}
+
+TEST_CASE("Preference grammar: the ninth review's refusal pairs, scored by meaning",
+          "[nl][pref][review9]") {
+  // tests/nl/data/review9_preferences_dev.tsv: 50 pairs over world H, one sentence of each
+  // to be refused (gold REFUSE: who does it left open, a task the world lacks, no task), the
+  // other with a meaning (before they were development data: 14 of the 50 to refuse answered,
+  // the 50 with a meaning 48 right and 2 refused).
+  score_review("review9_preferences_dev.tsv", 100, review9_right);
 }
 
 TEST_CASE("Preference grammar: the lexer keeps every word of the preference lexicon as it is",

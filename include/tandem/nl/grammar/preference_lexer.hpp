@@ -58,6 +58,7 @@ struct Clause {
   bool unwanted = false;    ///< after "rather than": what is not wanted, turned round
   bool correction = false;  ///< only a negation of tasks ("not the dishes"): may correct the
                             ///< clause before
+  bool corrects = false;    ///< "room 2, I mean": its tasks replace the clause's before
   std::vector<std::pair<std::size_t, std::string>> verbs;  ///< a verb said for the tasks, by word
   std::vector<TaskItem> tasks;
   std::vector<TaskItem> except;
@@ -94,6 +95,8 @@ struct PLexed {
   std::vector<bool> in_filler;    ///< per word: in a filler phrase
   std::vector<bool> number;       ///< per word: a number
   std::vector<bool> punctuation;  ///< per word: a comma or a sentence's end
+  std::vector<bool> open;         ///< per word: a phrase that leaves who does it open starts here
+  std::vector<bool> retract;      ///< per word: in words that take back what was said ("no, ...")
 };
 
 inline std::string where(const PLexed& lx, std::size_t word) {
@@ -236,6 +239,7 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
     return true;
   };
   std::vector<double> word_cost(n, -1);
+  std::vector<std::pair<std::size_t, std::size_t>> corrections;
   auto cost_of = [](PTerm t) {
     switch (t) {
       case PTerm::me:
@@ -277,7 +281,50 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
         lx.unknown[k] = false;
         if (ws.size() == 1) word_cost[k] = std::max(word_cost[k], cost_of(w->term));
       }
+      // A correction said as a phrase ("I mean") is skipped as filler where it corrects
+      // nothing ("I mean, could you ...").
+      if (w->term == PTerm::correction && ws.size() > 1) corrections.push_back({i, i + ws.size()});
     }
+  }
+  std::vector<bool> in_correction(n, false);
+  for (const auto& [from, to] : corrections)
+    for (std::size_t k = from; k < to; ++k) {
+      word_cost[k] = pskip_filler;
+      in_correction[k] = true;
+    }
+  // Phrases that leave who does a task open ("someone should").
+  static const auto open_index = [] {
+    std::unordered_map<std::string, std::vector<std::vector<std::string>>> by_first;
+    for (auto phrase : detail::vocabulary::alternatives(preference_open_phrases)) {
+      auto words = reader_detail::phrase_words(phrase);
+      if (!words.empty()) by_first[words.front()].push_back(std::move(words));
+    }
+    return by_first;
+  }();
+  lx.open.assign(n, false);
+  for (std::size_t i = 0; i < n; ++i)
+    if (const auto it = open_index.find(lx.words[i].text); it != open_index.end())
+      for (const auto& ws : it->second) lx.open[i] = lx.open[i] || matches(ws, i);
+  // The person taking back what they said: a correction, or "no" said alone ("- no, I'll").
+  static const auto retract_index = [] {
+    std::unordered_map<std::string, std::vector<std::vector<std::string>>> by_first;
+    for (auto phrase : detail::vocabulary::alternatives(preference_retractions)) {
+      auto words = reader_detail::phrase_words(phrase);
+      if (!words.empty()) by_first[words.front()].push_back(std::move(words));
+    }
+    return by_first;
+  }();
+  lx.retract.assign(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string& w = lx.words[i].text;
+    const bool alone = i + 1 == n || (lx.words[i + 1].text.size() == 1 &&
+                                      std::string_view(",.;:!?-").find(lx.words[i + 1].text[0]) !=
+                                          std::string_view::npos);
+    if ((w == "no" || w == "nope" || w == "nah") && alone) lx.retract[i] = true;
+    if (const auto it = retract_index.find(w); it != retract_index.end())
+      for (const auto& ws : it->second)
+        if (matches(ws, i))
+          for (std::size_t k = i; k < i + ws.size(); ++k) lx.retract[k] = true;
   }
   // Filler phrases ("no worries", "if you would not mind") and words: a phrase's words are
   // read as nothing else.
@@ -317,11 +364,14 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
     std::vector<LexEdge> edges;
     std::vector<PValue> values;
     for (std::size_t e = 0; e < lx.edges.size(); ++e) {
-      bool inside = true, for_me = true;
+      bool inside = true, for_me = true, correcting = true;
       for (std::size_t k = lx.edges[e].from; k < lx.edges[e].to; ++k) {
         inside = inside && in_filler[k];
         for_me = for_me && not_subject[k];
+        correcting = correcting && in_correction[k];
       }
+      // (The words of "I mean" are read as nothing else.)
+      if (correcting && lx.edges[e].term != static_cast<int>(PTerm::correction)) continue;
       if (inside || (for_me && lx.edges[e].term == static_cast<int>(PTerm::me))) continue;
       edges.push_back(lx.edges[e]);
       values.push_back(std::move(lx.values[e]));

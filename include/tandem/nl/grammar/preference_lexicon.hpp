@@ -76,6 +76,7 @@ enum class PTerm : std::uint8_t {
   through,       ///< through, to (a range of numbers: "rooms 1 through 3")
   rather,        ///< rather than, instead of (a boundary: the clause after is what is not wanted)
   other_places,  ///< the other rooms, the rest of the rooms (of the verb of a task said beside)
+  correction,    ///< I mean, sorry, or rather (the tasks said next replace the ones just said)
   // Made by the preference lexer of the ones above.
   me_end,      ///< a word of the person that ends its clause ("Trash: me.")
   you_end,     ///< a word of the robots that ends its clause ("Plants: you.")
@@ -379,6 +380,15 @@ inline constexpr PreferenceWord preference_words[] = {
     {"we split", PTerm::split}, {"we share", PTerm::split}, {"we can split", PTerm::split},
     {"we will split", PTerm::split}, {"lets split", PTerm::split}, {"lets share", PTerm::split},
     {"through", PTerm::through}, {"thru", PTerm::through}, {"to", PTerm::through},
+    {"i mean", PTerm::correction}, {"i meant", PTerm::correction}, {"sorry", PTerm::correction},
+    {"no wait", PTerm::correction}, {"wait no", PTerm::correction}, {"or rather", PTerm::correction},
+    {"scratch that", PTerm::correction}, {"make that", PTerm::correction},
+    {"bar", PTerm::except},
+    // Scots negations ("dinnae touch the plants").
+    {"dinnae", PTerm::neg}, {"dinna", PTerm::neg}, {"didnae", PTerm::neg}, {"disnae", PTerm::neg},
+    {"cannae", PTerm::neg}, {"canna", PTerm::neg}, {"wouldnae", PTerm::neg},
+    {"widnae", PTerm::neg}, {"couldnae", PTerm::neg}, {"shouldnae", PTerm::neg},
+    {"willnae", PTerm::neg}, {"winnae", PTerm::neg}, {"isnae", PTerm::neg}, {"wasnae", PTerm::neg},
     {"no way", PTerm::no_way}, {"no chance", PTerm::no_way}, {"not a chance", PTerm::no_way},
     {"not a hope", PTerm::no_way}, {"no way on earth", PTerm::no_way},
 };
@@ -406,13 +416,32 @@ inline constexpr std::string_view preference_filler_phrases =
     "after dinner|this weekend|that is fine|that would be lovely|that would be great|"
     "that would be lovely|as well|of course|for now|at the moment|right now|for the day|"
     "this week|next week|every day|each day|all day|at all|for a change|as usual|okay|"
-    "i mean|you know|i guess|i think|i suppose|i am afraid|to be fair|in a bit|"
+    "you know|i guess|i think|i suppose|i am afraid|to be fair|in a bit|"
     "one of those days|be a darling|be a dear|that is all|ever so|so much|for once|"
     "i would be ever so grateful|i would be grateful|that would be great thanks|"
     "is fine by me|is fine with me|is ok by me|is ok with me|is okay by me|is okay with me|"
     "fine by me|fine with me|ok by me|ok with me|okay by me|okay with me|"
     "if it is not too much to ask|if it is not too much trouble|i think it best that|"
     "i think it best if|it is best that|it is best if|it would be best if|it would be best that";
+
+/// Phrases that leave open who does a task ("someone should do the dishes", "either of us
+/// can", "up to whoever") or whether it is done by the person at all ("I may or may not",
+/// "maybe not", "it depends"): a preference with one says nobody's share, and is refused.
+inline constexpr std::string_view preference_open_phrases =
+    "someone|somebody|some one|whoever|whomever|one of us|either of us|either one of us|"
+    "any of us|you or me|you or i|me or you|i or you|either you or|either me or|either i or|"
+    "may or may not|maybe not|might not|i might|we might|not sure|unsure|undecided|"
+    "can not decide|cannot decide|cant decide|not decided|have not decided|depends on|"
+    "it depends|whether i|whether we|whether you|whether to|do not care who|dont care who|"
+    "does not matter who|doesnt matter who|do not mind who|dont mind who|do not mind about|"
+    "dont mind about|let us get|lets get";
+
+/// Phrases with which the person takes back what they just said ("you do the dishes - no
+/// wait, I'll do them"; the lexer adds "no" said alone): a task given one way and then the
+/// other across one is given the later way.
+inline constexpr std::string_view preference_retractions =
+    "i mean|i meant|sorry|no wait|wait|hang on|hold on|scratch that|or rather|"
+    "make that|on second thought|on second thoughts|correction|my mistake|my bad";
 
 /// The cost of skipping a word: filler, a known word the parse did not use, a word of the
 /// person or the robots (a subject left out can turn a reading round), a negation (it

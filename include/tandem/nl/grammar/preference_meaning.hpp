@@ -95,12 +95,20 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
   // A task is said in words side by side: none of its words is past a comma or a stop, nor
   // past a word that says something else ("mop room 3 for me except the mopping" is no one
   // task of "mop room 3" and "mopping"); so is a vocative ("<clause>, robots").
-  if (rule.lhs == PNt::item || rule.action == PAction::vocative)
+  if (rule.lhs == PNt::item || rule.action == PAction::vocative ||
+      rule.action == PAction::clause_correction)
     for (std::size_t s : t.skipped) {
-      if (lx.punctuation[s]) return fail("a task said over a comma", s);
-      if (lx.skip[s] > pskip_filler && !lx.unknown[s])
+      if (lx.punctuation[s] && rule.action != PAction::clause_correction)
+        return fail("a task said over a comma", s);
+      if ((lx.skip[s] > pskip_filler && !lx.unknown[s]) || lx.retract[s])
         return fail("a task said over a word that says something else", s);
     }
+  // Nor is a list of places or numbers ("rooms one to three, and you can have four" is no
+  // list of four rooms).
+  if (rule.lhs == PNt::places || rule.lhs == PNt::numbers)
+    for (std::size_t s : t.skipped)
+      if (!lx.punctuation[s] && ((lx.skip[s] > pskip_filler && !lx.unknown[s]) || lx.retract[s]))
+        return fail("a list said over a word that says something else", s);
   auto of_term = [&](PTerm term) -> PValue* {
     for (std::size_t k = 0; k < kids.size(); ++k)
       if (t.kids[k].rule < 0 &&
@@ -457,6 +465,26 @@ inline PValue evaluate(const ParseTree& t, const PLexed& lx, const Vocabulary& v
           break;
         }
       }
+      out.clauses.push_back(std::move(c));
+      return out;
+    }
+    case PAction::clause_correction: {
+      // The tasks or places a correction names (no reference: "I mean it" corrects nothing).
+      Clause c;
+      c.corrects = true;
+      c.word = t.from;
+      for (std::size_t k = 0; k < kids.size(); ++k) {
+        if (t.kids[k].rule < 0) continue;
+        if (kids[k].choice) return fail("a choice of tasks (\"or\"): say which", t.from);
+        c.tasks = kids[k].items;
+      }
+      // ("I mean it, ...": no correction, and nothing said of a task.)
+      for (const auto& i : c.tasks)
+        if (i.kind != TaskItem::Kind::named && i.kind != TaskItem::Kind::place) {
+          c.corrects = false;
+          c.tasks.clear();
+          break;
+        }
       out.clauses.push_back(std::move(c));
       return out;
     }

@@ -79,6 +79,7 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
                                                          const Vocabulary& vocabulary,
                                                          const std::string& text) {
   std::vector<std::pair<std::string, bool>> verdicts;
+  std::vector<std::size_t> verdict_words;  // the word of the clause that gave each verdict
   std::vector<std::string> last_group, flat;
   struct Topic {
     std::vector<std::string> names;
@@ -232,12 +233,24 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
       refuse("'" + task + "' is " + (e->kind == EntryKind::place ? "a place" : "an object") +
                  ", not a task: a preference says who does a task",
              word);
-    for (const auto& [t, r] : verdicts)
-      if (t == task) {
-        if (r != robot) refuse(task + " is given both to the person and to the robots", word);
-        return;
+    for (std::size_t v = 0; v < verdicts.size(); ++v) {
+      if (verdicts[v].first != task) continue;
+      if (verdicts[v].second != robot) {
+        // "You do the dishes - no, I'll do them": said again the other way after the person
+        // takes back what they said, the later verdict stands.
+        const auto from = static_cast<std::ptrdiff_t>(verdict_words[v]);
+        const auto to = static_cast<std::ptrdiff_t>(std::min(word + 1, lx.words.size()));
+        const bool taken_back =
+            from < to && std::any_of(lx.retract.begin() + from, lx.retract.begin() + to,
+                                     [](bool b) { return b; });
+        if (!taken_back) refuse(task + " is given both to the person and to the robots", word);
+        verdicts[v].second = robot;
+        verdict_words[v] = word;
       }
+      return;
+    }
     verdicts.emplace_back(task, robot);
+    verdict_words.push_back(word);
   };
   for (const auto& c : clauses) {
     const bool topic_before = after_topic;
@@ -259,6 +272,35 @@ inline std::vector<std::pair<std::string, bool>> resolve(const std::vector<Claus
       last_group.clear();
       for (const auto& [task, robot] : again) last_group.push_back(task);
       previous = std::move(again);
+      continue;
+    }
+    if (c.corrects) {
+      // "I'll vacuum room 3, room 2 I mean": the tasks said replace those of the clause
+      // before (a topic's, or its verdicts), with the same verdict.
+      const std::vector<std::string> named = names_of(c.tasks, false, {});
+      if (topic_before && !topics.empty()) {
+        topics.back().names = named;
+        topics.back().except.clear();
+        after_topic = true;
+      } else {
+        if (previous.empty()) refuse("a correction of nothing said before", c.word);
+        const bool robot = previous.front().second;
+        for (const auto& [task, r] : previous)
+          if (r != robot) refuse("a correction of tasks given both ways", c.word);
+        for (std::size_t v = verdicts.size(); v-- > 0;)
+          if (std::find(previous.begin(), previous.end(), verdicts[v]) != previous.end()) {
+            verdicts.erase(verdicts.begin() + static_cast<std::ptrdiff_t>(v));
+            verdict_words.erase(verdict_words.begin() + static_cast<std::ptrdiff_t>(v));
+          }
+        previous.clear();
+        for (const auto& n : named) {
+          assign(n, robot, c.word);
+          previous.emplace_back(n, robot);
+        }
+      }
+      last_group = named;
+      for (const auto& m : named)
+        if (std::find(flat.begin(), flat.end(), m) == flat.end()) flat.push_back(m);
       continue;
     }
     std::vector<std::string> main, except;
@@ -387,6 +429,33 @@ inline std::optional<std::string> unread(const ParseTree& tree, const PLexed& lx
   // A number left unread could be a room of a task ("mop rooms 1 through 3"): refuse.
   for (std::size_t s : skips)
     if (lx.number[s]) return "a number no construction reads here (" + where(lx, s) + ")";
+  // A word no lexicon knows, left unread between a place and "and", could be the verb of a
+  // task there ("rm 2 vac + mop"): refuse.
+  for (std::size_t s : skips)
+    if (lx.unknown[s] && s + 1 < lx.words.size() &&
+        (lx.words[s + 1].text == "and" || lx.words[s + 1].text == "&") &&
+        std::any_of(lx.edges.begin(), lx.edges.end(), [&](const LexEdge& e) {
+          return e.to == s && e.term == static_cast<int>(PTerm::place);
+        }))
+      return "a word no lexicon knows where a task is expected (" + where(lx, s) + ")";
+  // A correction left unread beside a task or a place ("you mop room 3, I mean room 4")
+  // could replace it: refuse.
+  std::vector<bool> named(lx.words.size(), false), correcting(lx.words.size(), false);
+  for (const LexEdge& e : lx.edges) {
+    if (e.term == static_cast<int>(PTerm::task) || e.term == static_cast<int>(PTerm::place) ||
+        e.term == static_cast<int>(PTerm::number))
+      for (std::size_t k = e.from; k < e.to; ++k) named[k] = true;
+    if (e.term == static_cast<int>(PTerm::correction))
+      for (std::size_t k = e.from; k < e.to; ++k) correcting[k] = true;
+  }
+  for (std::size_t s : skips) {
+    if (!correcting[s]) continue;
+    std::size_t before = s, after = s;
+    while (before > 0 && (lx.retract[before - 1] || lx.punctuation[before - 1])) --before;
+    while (after < lx.words.size() && (lx.retract[after] || lx.punctuation[after])) ++after;
+    if ((before > 0 && named[before - 1]) || (after < lx.words.size() && named[after]))
+      return "a correction no construction reads here (" + where(lx, s) + ")";
+  }
   // A negation left unread could turn a clause round ("I want neither"): refuse.
   for (std::size_t s : skips)
     if (lx.skip[s] >= pskip_negation)
@@ -450,6 +519,11 @@ inline PreferenceReadings read_preference(std::string_view text, const Vocabular
   using namespace preference_detail;
   const std::string whole(text);
   const PLexed lx = lex(text, vocabulary);
+  // "Someone should do the dishes", "either of us can": nobody's share is said.
+  for (std::size_t i = 0; i < lx.words.size(); ++i)
+    if (lx.open[i])
+      throw TranslationError(
+          whole, "who does the task is left open (" + where(lx, i) + "): say who does it");
   if (lx.words.size() > 150)
     throw TranslationError(whole, "the preference is too long for the grammar (" +
                                       std::to_string(lx.words.size()) + " words; at most 150)");

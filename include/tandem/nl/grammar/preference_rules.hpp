@@ -94,6 +94,8 @@ enum class PAction : std::uint8_t {
   clause_split,       ///< clause -> split task_verb ("let's split the mopping": a topic)
   excepted_verb,      ///< excepted -> task_verb ("except the mopping": the tasks of the verb
                       ///< in the list excepted from)
+  clause_correction,  ///< clause -> tasks correction | correction tasks ("room 2, I mean": the
+                      ///< tasks replace those of the clause before)
 };
 
 /// One rule of the preference grammar.
@@ -466,6 +468,12 @@ inline std::vector<PreferenceRule> build_rules() {
       }
     }
   }
+  // A self-correction: the tasks said replace those of the clause before, with its verdict
+  // ("I'll vacuum room 3, room 2 I mean", "you do the trash, sorry, the laundry").
+  add("correction: T, I mean", PNt::clause, {nt(PNt::tasks), t(PTerm::correction)}, 0.3,
+      PAction::clause_correction);
+  add("correction: I mean T", PNt::clause, {t(PTerm::correction), nt(PNt::tasks)}, 0.3,
+      PAction::clause_correction);
   return out;
 }
 
