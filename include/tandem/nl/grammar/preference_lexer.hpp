@@ -283,7 +283,7 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
       }
       // A correction said as a phrase ("I mean") is skipped as filler where it corrects
       // nothing ("I mean, could you ...").
-      if (w->term == PTerm::correction && ws.size() > 1) corrections.push_back({i, i + ws.size()});
+      if (w->term == PTerm::correction && ws.size() > 1) corrections.emplace_back(i, i + ws.size());
     }
   }
   std::vector<bool> in_correction(n, false);
