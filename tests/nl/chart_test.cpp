@@ -441,9 +441,10 @@ TEST_CASE("Chart: every development sentence parses as with the reference chart,
   };
   const Tally household = commands(dev.household_commands, household_reference);
   const Tally navigation = commands(dev.navigation_commands, navigation_reference);
-  const Tally preferences = compare(
-      dev.preferences, preference_chart_rules(), static_cast<int>(PTerm::count_),
-      static_cast<int>(PNt::text), preference_parses, preference_chart_budget, household_reference);
+  const Tally preferences =
+      compare(dev.preferences, preference_chart_rules(), static_cast<int>(PTerm::count_),
+              static_cast<int>(PNt::sentence), preference_parses, preference_chart_budget,
+              household_reference);
   WARN(report("household commands", household));
   WARN(report("navigation commands", navigation));
   WARN(report("household preferences", preferences));

@@ -162,8 +162,9 @@ TEST_CASE("Offline: a household place-only command the grammar reads whole is th
                       f("(!hall U kitchen) & F hall")));
   CHECK(same_language(command("head to the hall and then, if you can, to desk b", house),
                       f("F(hall & F desk_b)")));
+  // A self-correction the grammar reads as the correction (the older reader would visit both).
+  CHECK(same_language(command("go to the hall, no wait, the kitchen", house), f("F kitchen")));
   // Both unsure: refused.
-  CHECK_THROWS_AS(command("go to the hall, no wait, the kitchen", house), TranslationError);
   CHECK_THROWS_AS(command("go to room 1 and room 2 or room 3", house), TranslationError);
   // "every room" is some of the places: the grammar's, or refused; never every place.
   try {
@@ -206,20 +207,22 @@ TEST_CASE("Offline: words the constructions cannot read are refused, not dropped
   CHECK_THROWS_AS(command("it must never happen that you are at a and then never at d"),
                   TranslationError);
   CHECK_THROWS_AS(command("go to a, and then either b or c"), TranslationError);
-  // A correction, a question, a duration, a repetition of nothing said before (review9).
+  // A correction (the grammar reads a household one as the correction alone), a question, a
+  // duration, a repetition of nothing said before (review9).
   const std::vector<std::string> house = {"room2",  "room3",  "kitchen", "hall",
                                           "desk_a", "desk_b", "dishes"};
-  CHECK_THROWS_WITH(command("Go to room 2, no, room 3, then to the hall.", house),
-                    Catch::Contains("\"no\" (column 15)"));
-  CHECK_THROWS_AS(command("Go to desk A and then the hall, sorry, not the hall, desk B.", house),
-                  TranslationError);
+  CHECK(same_language(command("Go to room 2, no, room 3, then to the hall.", house),
+                      f("F(room3 & F hall)")));
+  CHECK(
+      same_language(command("Go to desk A and then the hall, sorry, not the hall, desk B.", house),
+                    f("F(desk_a & F desk_b)")));
   CHECK_THROWS_WITH(command("You never go into the hall, do you?", house),
                     Catch::Contains("question"));
   CHECK(same_language(command("could you go to a and then b?"), f("F(a & F b)")));
   CHECK_THROWS_AS(command("Stay out of the kitchen for the next two hours.", house),
                   TranslationError);
   CHECK_THROWS_WITH(command("Do the same for room 2.", house),
-                    Catch::Contains("refers to no statement before it"));
+                    Catch::Contains("repeats nothing said before it"));
   CHECK(same_language(command("Never go to b. The same goes for d."), f("G !b & G !d")));
   CHECK(same_language(command("avoid room 2 on way to bins", {"room2", "bins", "dishes"}),
                       f("!room2 U bins")));

@@ -299,8 +299,10 @@ constexpr int review3_right = 98;
 /// The sentences of review5_preferences_dev.tsv the grammar reads right (of 120).
 constexpr int review5_right = 114;
 
-/// The sentences of review7_preferences_dev.tsv the grammar reads right (of 120).
-constexpr int review7_right = 79;
+/// The sentences of review7_preferences_dev.tsv the grammar reads right (of 120). 78 since the
+/// translator refuses text with an arrow as a formula before any reader sees it ("plants ->
+/// robots", a texted assignment, was read as `water_plants` by the preference grammar alone).
+constexpr int review7_right = 78;
 
 /// The sentences of review9_preferences_dev.tsv the grammar reads right (of 100; a REFUSE row
 /// refused is right).

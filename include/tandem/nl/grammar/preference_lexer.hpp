@@ -127,7 +127,9 @@ inline std::string task_of_thing_noun(std::string_view noun, const Vocabulary& v
 
 inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
   // The command lexer never corrects a word of the preference lexicon ("bots" is no "both").
-  const grammar::Lexed cx = lex_command(text, vocabulary);
+  // Its words as said: the preference grammar reads self-corrections itself ("T, I mean"),
+  // so the command lexer's rewriting of them (`lex_command`) must not come first.
+  const grammar::Lexed cx = reader_detail::lex_command_once(text, vocabulary);
   PLexed lx;
   lx.words = cx.words;
   const std::size_t n = lx.words.size();
