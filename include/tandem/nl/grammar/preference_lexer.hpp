@@ -125,6 +125,18 @@ inline std::string task_of_thing_noun(std::string_view noun, const Vocabulary& v
   return {};
 }
 
+/// Phrases given as '|'-separated alternatives, each split into its words once, found by
+/// their first word.
+using PhrasesByFirst = std::unordered_map<std::string, std::vector<std::vector<std::string>>>;
+inline PhrasesByFirst phrases_by_first(std::string_view alternatives) {
+  PhrasesByFirst by_first;
+  for (auto phrase : detail::vocabulary::alternatives(alternatives)) {
+    auto words = reader_detail::phrase_words(phrase);
+    if (!words.empty()) by_first[words.front()].push_back(std::move(words));
+  }
+  return by_first;
+}
+
 inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
   // The command lexer never corrects a word of the preference lexicon ("bots" is no "both").
   // Its words as said: the preference grammar reads self-corrections itself ("T, I mean"),
@@ -295,27 +307,13 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
       in_correction[k] = true;
     }
   // Phrases that leave who does a task open ("someone should").
-  static const auto open_index = [] {
-    std::unordered_map<std::string, std::vector<std::vector<std::string>>> by_first;
-    for (auto phrase : detail::vocabulary::alternatives(preference_open_phrases)) {
-      auto words = reader_detail::phrase_words(phrase);
-      if (!words.empty()) by_first[words.front()].push_back(std::move(words));
-    }
-    return by_first;
-  }();
+  static const PhrasesByFirst open_index = phrases_by_first(preference_open_phrases);
   lx.open.assign(n, false);
   for (std::size_t i = 0; i < n; ++i)
     if (const auto it = open_index.find(lx.words[i].text); it != open_index.end())
       for (const auto& ws : it->second) lx.open[i] = lx.open[i] || matches(ws, i);
   // The person taking back what they said: a correction, or "no" said alone ("- no, I'll").
-  static const auto retract_index = [] {
-    std::unordered_map<std::string, std::vector<std::vector<std::string>>> by_first;
-    for (auto phrase : detail::vocabulary::alternatives(preference_retractions)) {
-      auto words = reader_detail::phrase_words(phrase);
-      if (!words.empty()) by_first[words.front()].push_back(std::move(words));
-    }
-    return by_first;
-  }();
+  static const PhrasesByFirst retract_index = phrases_by_first(preference_retractions);
   lx.retract.assign(n, false);
   for (std::size_t i = 0; i < n; ++i) {
     const std::string& w = lx.words[i].text;
@@ -333,14 +331,7 @@ inline PLexed lex(std::string_view text, const Vocabulary& vocabulary) {
   std::vector<bool>& in_filler = lx.in_filler;
   in_filler.assign(n, false);
   // (The phrases split into words once, by their first word.)
-  static const auto filler_index = [] {
-    std::unordered_map<std::string, std::vector<std::vector<std::string>>> by_first;
-    for (auto phrase : detail::vocabulary::alternatives(preference_filler_phrases)) {
-      auto words = reader_detail::phrase_words(phrase);
-      if (!words.empty()) by_first[words.front()].push_back(std::move(words));
-    }
-    return by_first;
-  }();
+  static const PhrasesByFirst filler_index = phrases_by_first(preference_filler_phrases);
   for (std::size_t i = 0; i < n; ++i) {
     const auto it = filler_index.find(lx.words[i].text);
     if (it == filler_index.end()) continue;
